@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.18)
+project(ahcc_native LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(AHCC_WERROR "Treat compiler warnings as errors" OFF)
+option(AHCC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(AHCC_AVX2 "Compile the AVX2 kernels (selected at run time when the CPU has AVX2)" ON)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
+# Results must match OpenCV's x86-64 builds bit for bit: no fused multiply-add, no fast-math.
+set(AHCC_FP_FLAGS -ffp-contract=off -fno-fast-math)
+set(AHCC_WARN_FLAGS -Wall -Wextra -Wconversion)
+if(AHCC_WERROR)
+  list(APPEND AHCC_WARN_FLAGS -Werror)
+endif()
+
+add_library(ahcc_kernels STATIC
+  cpp/src/integral.cpp
+  cpp/src/resize.cpp
+  cpp/src/group_rectangles.cpp
+  cpp/src/cascade.cpp
+  cpp/src/cascade_scalar.cpp
+  cpp/src/cpu_features.cpp
+)
+if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp)
+  set_source_files_properties(cpp/src/cascade_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
+endif()
+target_include_directories(ahcc_kernels PUBLIC cpp/include ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(ahcc_kernels PUBLIC ${OpenCV_LIBS})
+target_compile_options(ahcc_kernels PRIVATE ${AHCC_WARN_FLAGS} ${AHCC_FP_FLAGS})
+
+pybind11_add_module(_core MODULE
+  cpp/src/bindings/module.cpp
+  cpp/src/bindings/bind_cascade.cpp
+  cpp/src/bindings/bind_image.cpp
+)
+target_link_libraries(_core PRIVATE ahcc_kernels)
+target_compile_options(_core PRIVATE ${AHCC_WARN_FLAGS})
+
+if(AHCC_SANITIZE)
+  foreach(t ahcc_kernels _core)
+    target_compile_options(${t} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${t} PRIVATE -fsanitize=address,undefined)
+  endforeach()
+endif()
+
+install(TARGETS _core DESTINATION ahcc_native)

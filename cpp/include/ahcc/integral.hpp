@@ -1,0 +1,27 @@
+#pragma once
+/// @file integral.hpp
+/// Integral images with the values of OpenCV's `cv::integral` (sum, squared sum, 45-degree tilted sum).
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+
+namespace ahcc {
+
+/// @brief Integral images of an 8-bit grey image, equal to `cv::integral(gray, sum, sqsum, tilted)`.
+/// @param gray   CV_8UC1, any row stride, at least 1x1.
+/// @param sum    out: CV_32SC1 (H+1)x(W+1), sum[y][x] = sum of gray over [0,x) x [0,y).
+/// @param sqsum  out: CV_64FC1 (H+1)x(W+1), the same for squared pixels.
+/// @param tilted out: CV_32SC1 (H+1)x(W+1), tilted[Y][X] = sum of gray(x, y) over y < Y, |X-1-x| <= Y-1-y.
+/// @throws std::invalid_argument on a wrong type or an empty image.
+void integral(const cv::Mat& gray, cv::Mat& sum, cv::Mat& sqsum, cv::Mat& tilted);
+
+/// @brief Sum and squared-sum integrals into caller-provided buffers, squared sum modulo 2^32.
+///
+/// This is the cascade engine's form: rectangle sums of `sqsum` read as unsigned are exact while the
+/// rectangle's true sum is below 2^32. Buffers have (rows+1) rows of `stride` elements, stride >= cols+1.
+/// @param src,src_step  pixels and the byte distance between rows.
+/// @param tilted        may be null; otherwise filled like `tilted` above.
+void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
+                  int32_t* tilted, size_t stride);
+
+}  // namespace ahcc

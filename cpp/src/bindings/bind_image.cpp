@@ -1,0 +1,66 @@
+// Bindings of the image kernels: integral, exact resize, grey conversion, SIMD selection.
+#include <opencv2/imgproc.hpp>
+
+#include "ahcc/cpu_features.hpp"
+#include "ahcc/integral.hpp"
+#include "ahcc/resize.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using ahcc_py::mat_u8;
+
+void bind_image(py::module_& m) {
+    m.def(
+        "integral",
+        [](const py::array& gray) {
+            const cv::Mat g = mat_u8(gray, "gray", 1);
+            const auto H = static_cast<py::ssize_t>(g.rows + 1), W = static_cast<py::ssize_t>(g.cols + 1);
+            py::array_t<int32_t> sum({H, W}), tilted({H, W});
+            py::array_t<double> sq({H, W});
+            cv::Mat s(g.rows + 1, g.cols + 1, CV_32SC1, sum.mutable_data());
+            cv::Mat q(g.rows + 1, g.cols + 1, CV_64FC1, sq.mutable_data());
+            cv::Mat t(g.rows + 1, g.cols + 1, CV_32SC1, tilted.mutable_data());
+            {
+                py::gil_scoped_release nogil;
+                ahcc::integral(g, s, q, t);
+            }
+            return py::make_tuple(sum, sq, tilted);
+        },
+        py::arg("gray"));
+    m.def(
+        "resize_linear_exact",
+        [](const py::array& gray, int width, int height) {
+            const cv::Mat g = mat_u8(gray, "gray", 1);
+            if (width < 1 || height < 1) throw py::value_error("dsize must be positive");
+            py::array_t<uint8_t> out({static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width)});
+            uint8_t* d = out.mutable_data();
+            {
+                py::gil_scoped_release nogil;
+                ahcc::resize_linear_exact_roi(g, cv::Size(width, height), cv::Rect(0, 0, width, height), d, static_cast<size_t>(width));
+            }
+            return out;
+        },
+        py::arg("gray"), py::arg("width"), py::arg("height"));
+    m.def(
+        "bgr_to_gray",
+        [](const py::array& bgr) {
+            const cv::Mat c = mat_u8(bgr, "image", 3);
+            py::array_t<uint8_t> out({static_cast<py::ssize_t>(c.rows), static_cast<py::ssize_t>(c.cols)});
+            cv::Mat g(c.rows, c.cols, CV_8UC1, out.mutable_data());
+            {
+                py::gil_scoped_release nogil;
+                cv::cvtColor(c, g, cv::COLOR_BGR2GRAY);
+            }
+            return out;
+        },
+        py::arg("bgr"));
+    m.def("simd_level", []() { return ahcc::simd_level_name(ahcc::simd_level()); });
+    m.def("best_simd_level", []() { return ahcc::simd_level_name(ahcc::best_simd_level()); });
+    m.def(
+        "set_simd_level",
+        [](const std::string& name) {
+            if (name != "scalar" && name != "avx2") throw py::value_error("simd level must be 'scalar' or 'avx2'");
+            return ahcc::simd_level_name(ahcc::set_simd_level(name == "avx2" ? ahcc::SimdLevel::avx2 : ahcc::SimdLevel::scalar));
+        },
+        py::arg("name"));
+}

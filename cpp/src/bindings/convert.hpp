@@ -1,0 +1,50 @@
+#pragma once
+// Array <-> cv::Mat conversion for the bindings: headers over the caller's buffer, never a copy.
+#include <cstdint>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+namespace ahcc_py {
+
+namespace py = pybind11;
+
+// A uint8 (H, W) or (H, W, C) array whose pixels are contiguous within a row (rows may be strided).
+inline cv::Mat mat_u8(const py::array& a, const char* name, int channels) {
+    if (!py::isinstance<py::array_t<uint8_t>>(a) || a.dtype().kind() != 'u' || a.itemsize() != 1)
+        throw py::type_error(std::string(name) + " must be a uint8 array");
+    const int nd = static_cast<int>(a.ndim());
+    if ((channels == 1 && nd != 2) || (channels > 1 && (nd != 3 || a.shape(2) != channels)))
+        throw py::value_error(std::string(name) + " has the wrong shape");
+    if (a.shape(0) < 1 || a.shape(1) < 1) throw py::value_error(std::string(name) + " is empty");
+    if (a.strides(1) != channels || (nd == 3 && a.strides(2) != 1) || a.strides(0) < a.shape(1) * channels)
+        throw py::value_error(std::string(name) + " must have contiguous rows (the Python wrapper copies other layouts)");
+    return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC(channels), const_cast<void*>(a.data()),
+                   static_cast<size_t>(a.strides(0)));
+}
+
+inline py::array_t<int32_t> rects_to_array(const std::vector<cv::Rect>& rects) {
+    py::array_t<int32_t> out({static_cast<py::ssize_t>(rects.size()), static_cast<py::ssize_t>(4)});
+    auto v = out.mutable_unchecked<2>();
+    for (size_t i = 0; i < rects.size(); ++i) {
+        const auto k = static_cast<py::ssize_t>(i);
+        v(k, 0) = rects[i].x;
+        v(k, 1) = rects[i].y;
+        v(k, 2) = rects[i].width;
+        v(k, 3) = rects[i].height;
+    }
+    return out;
+}
+
+template <typename T>
+std::vector<T> to_vector(const py::array& a, const char* name) {
+    if (!py::isinstance<py::array_t<T>>(a)) throw py::type_error(std::string(name) + " has the wrong dtype");
+    auto c = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
+    if (!c) throw py::type_error(std::string(name) + " cannot be read");
+    const T* p = c.data();
+    return std::vector<T>(p, p + c.size());
+}
+
+}  // namespace ahcc_py

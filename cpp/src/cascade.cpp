@@ -1,0 +1,443 @@
+// The detection driver: OpenCV 4.x's scale list, pyramid, scan order and grouping, with the window
+// work restricted to regions of the mask.
+//
+// Exactness of masked scans: OpenCV walks each row left to right and, after a window that stage 0
+// rejects, skips the next one. Whether a window is scanned therefore depends on the windows to its
+// left. After any window whose verdict is not "stage-0 reject" the next window is always scanned, so
+// a region's rows are started from such a window found in a left margin (widened to the row start
+// when the margin holds none). Work outside the mask is limited to first stages in that margin and
+// between mask pixels of one region's bounding box.
+#include "ahcc/cascade.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include "ahcc/cpu_features.hpp"
+#include "ahcc/group_rectangles.hpp"
+#include "ahcc/integral.hpp"
+#include "ahcc/resize.hpp"
+#include "cascade_kernels.hpp"
+
+namespace ahcc {
+
+using detail::Evaluator;
+using detail::LevelBuffers;
+using detail::Model;
+
+struct Cascade::Impl {
+    Model model;
+};
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("cascade model: " + what); }
+
+Model prepare(CascadeData d) {
+    Model m;
+    m.type = d.feature_type;
+    m.W = d.window_width;
+    m.H = d.window_height;
+    if (m.W < 1 || m.H < 1 || m.W > 1024 || m.H > 1024) bad("window size out of range");
+    if (m.type == FeatureType::haar && (m.W < 3 || m.H < 3)) bad("a HAAR window needs at least 3x3 pixels");
+    const size_t nstages = d.stage_thresholds.size();
+    if (nstages == 0 || d.stage_tree_counts.size() != nstages) bad("stage arrays disagree");
+    const bool lbp = m.type == FeatureType::lbp;
+    const size_t per_feature = lbp ? 4 : 12;
+    if (d.rects.size() % per_feature) bad("rects size");
+    const size_t nfeat = d.rects.size() / per_feature;
+    if (!lbp && (d.weights.size() != nfeat * 3 || d.tilted.size() != nfeat)) bad("feature arrays disagree");
+    m.num_features = static_cast<int>(nfeat);
+    for (size_t f = 0; f < nfeat; ++f) {
+        if (lbp) {
+            const int* q = &d.rects[f * 4];
+            if (q[2] <= 0 || q[3] <= 0 || q[0] < 0 || q[1] < 0 || q[0] + 3 * q[2] > m.W || q[1] + 3 * q[3] > m.H)
+                bad("LBP feature " + std::to_string(f) + " outside the window");
+            continue;
+        }
+        for (int r = 0; r < 3; ++r) {
+            const int* q = &d.rects[f * 12 + static_cast<size_t>(r) * 4];
+            const int x = q[0], y = q[1], w = q[2], h = q[3];
+            const bool ok = d.tilted[f] ? (w >= 0 && h >= 0 && x - h >= 0 && y >= 0 && x + w <= m.W && y + w + h <= m.H)
+                                        : (w >= 0 && h >= 0 && x >= 0 && y >= 0 && x + w <= m.W && y + h <= m.H);
+            if (!ok) bad("feature " + std::to_string(f) + " rectangle " + std::to_string(r) + " outside the window");
+        }
+        if (d.tilted[f]) m.has_tilted = true;
+    }
+    const size_t ntrees = d.tree_node_counts.size();
+    const size_t nnodes = d.node_left.size();
+    if (d.node_right.size() != nnodes || d.node_feature.size() != nnodes) bad("node arrays disagree");
+    if (!lbp && d.node_threshold.size() != nnodes) bad("node thresholds");
+    if (lbp && d.node_subset.size() != nnodes * detail::kLbpWords) bad("node subsets");
+    size_t tree = 0, node = 0, leaf = 0;
+    for (size_t s = 0; s < nstages; ++s) {
+        const int nt = d.stage_tree_counts[s];
+        if (nt < 1 || tree + static_cast<size_t>(nt) > ntrees) bad("stage " + std::to_string(s) + " tree count");
+        m.stages.push_back({static_cast<int>(tree), nt, d.stage_thresholds[s] - detail::kStageEps});
+        for (int t = 0; t < nt; ++t, ++tree) {
+            const int nn = d.tree_node_counts[tree];
+            if (nn < 1 || nn > 1024 || node + static_cast<size_t>(nn) > nnodes) bad("tree " + std::to_string(tree) + " node count");
+            if (leaf + static_cast<size_t>(nn) + 1 > d.leaf_values.size()) bad("tree " + std::to_string(tree) + " leaves");
+            if (nn != 1) m.stumps = false;
+            m.trees.push_back({static_cast<int>(node), static_cast<int>(leaf)});
+            for (int k = 0; k < nn; ++k) {
+                const size_t i = node + static_cast<size_t>(k);
+                detail::Node nd{};
+                nd.left = d.node_left[i];
+                nd.right = d.node_right[i];
+                nd.feature = d.node_feature[i];
+                if (nd.feature < 0 || static_cast<size_t>(nd.feature) >= nfeat) bad("node feature index");
+                for (int c : {nd.left, nd.right}) {
+                    if (c > 0 ? !(c > k && c < nn) : -static_cast<long>(c) > nn) bad("tree " + std::to_string(tree) + " child index");
+                }
+                if (lbp) {
+                    for (int w = 0; w < detail::kLbpWords; ++w) nd.subset[w] = d.node_subset[i * detail::kLbpWords + static_cast<size_t>(w)];
+                } else {
+                    nd.threshold = d.node_threshold[i];
+                }
+                m.nodes.push_back(nd);
+            }
+            node += static_cast<size_t>(nn);
+            leaf += static_cast<size_t>(nn) + 1;
+        }
+    }
+    if (tree != ntrees || node != nnodes || leaf != d.leaf_values.size()) bad("trailing trees, nodes or leaves");
+    m.leaves = std::move(d.leaf_values);
+    if (m.stumps) {
+        for (const detail::Tree& t : m.trees) {
+            const detail::Node& nd = m.nodes[static_cast<size_t>(t.first_node)];
+            detail::Stump sp{};
+            sp.feature = nd.feature;
+            sp.threshold = nd.threshold;
+            sp.left = m.leaves[static_cast<size_t>(t.first_leaf - nd.left)];
+            sp.right = m.leaves[static_cast<size_t>(t.first_leaf - nd.right)];
+            std::copy(nd.subset, nd.subset + detail::kLbpWords, sp.subset);
+            m.stump.push_back(sp);
+        }
+    }
+    m.rects = std::move(d.rects);
+    m.weights = std::move(d.weights);
+    m.tilted = std::move(d.tilted);
+    return m;
+}
+
+struct Level {
+    float scale;
+    cv::Size size;      // level image size
+    int step;
+    int grid_w, grid_h; // windows per row / column range: x in [0, grid_w), y in [0, grid_h)
+    int win_w, win_h;   // window size in image pixels
+};
+
+std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p) {
+    std::vector<Level> out;
+    if (img.width < W || img.height < H) return out;
+    const cv::Size max_size = (p.max_size.width == 0 || p.max_size.height == 0) ? img : p.max_size;
+    std::vector<float> all;
+    for (double factor = 1.0;; factor *= p.scale_factor) {
+        const int ww = static_cast<int>(std::lrint(W * factor)), wh = static_cast<int>(std::lrint(H * factor));
+        if (ww > img.width || wh > img.height) break;
+        all.push_back(static_cast<float>(factor));
+    }
+    std::vector<float> scales;
+    for (float s : all) {
+        const int ww = static_cast<int>(std::lrint(static_cast<float>(W) * s)), wh = static_cast<int>(std::lrint(static_cast<float>(H) * s));
+        if (ww > max_size.width || wh > max_size.height) break;
+        if (ww < p.min_size.width || wh < p.min_size.height) continue;
+        scales.push_back(s);
+    }
+    if (scales.empty() && !all.empty()) {
+        // no scale fits: the one whose window is closest to min_size (L2), as OpenCV 4.x does
+        size_t best = 0;
+        double best_d = 0;
+        for (size_t i = 0; i < all.size(); ++i) {
+            const int ww = static_cast<int>(std::lrint(static_cast<float>(W) * all[i])), wh = static_cast<int>(std::lrint(static_cast<float>(H) * all[i]));
+            const double d = static_cast<double>((p.min_size.width - ww) * (p.min_size.width - ww) + (p.min_size.height - wh) * (p.min_size.height - wh));
+            if (i == 0 || d < best_d) {
+                best = i;
+                best_d = d;
+            }
+        }
+        scales.push_back(all[best]);
+    }
+    for (float s : scales) {
+        Level L;
+        L.scale = s;
+        L.size = cv::Size(static_cast<int>(std::lrint(static_cast<float>(img.width) / s)), static_cast<int>(std::lrint(static_cast<float>(img.height) / s)));
+        L.step = s >= 2.0f ? 1 : 2;
+        L.grid_w = std::max(L.size.width + 1 - W, 0);
+        L.grid_h = std::max(L.size.height + 1 - H, 0);
+        L.win_w = static_cast<int>(std::lrint(static_cast<float>(W) * s));
+        L.win_h = static_cast<int>(std::lrint(static_cast<float>(H) * s));
+        if (L.grid_w > 0 && L.grid_h > 0) out.push_back(L);
+    }
+    return out;
+}
+
+inline int img_coord(int v, float s) { return static_cast<int>(std::lrint(static_cast<float>(v) * s)); }
+
+// A rectangle of grid positions (multiples of the level's step), inclusive bounds.
+struct Box {
+    int x0, y0, x1, y1;
+};
+
+struct Task {
+    int level;
+    Box box;
+};
+
+struct Scratch {
+    std::vector<uint8_t> pixels;
+    std::vector<int32_t> sum, tilted;
+    std::vector<uint32_t> sqsum;
+    std::vector<int8_t> res;
+    std::vector<float> vnf;
+};
+
+struct Job {
+    const Model* model;
+    const cv::Mat* gray;
+    const cv::Mat* mask;         // may be empty
+    const std::vector<Level>* levels;
+    const Evaluator* eval;
+    int stride;
+    detail::FirstStageFn first_stage;
+    int margin;                  // windows scanned left of a masked region to find a known scan state
+};
+
+struct TaskResult {
+    std::vector<cv::Rect> rects;
+    long long pixels = 0, windows = 0, deep = 0;
+    bool need_full_row = false;  // the margin did not reveal the scan state
+};
+
+// Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
+void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
+    const Level& L = (*job.levels)[static_cast<size_t>(task.level)];
+    const Model& m = *job.model;
+    const Box& bx = task.box;
+    const int step = L.step;
+    // level pixels needed: columns [x_start, x1 + W), rows [y0, y1 + H)
+    const cv::Rect roi(x_start, bx.y0, bx.x1 + m.W - x_start, bx.y1 + m.H - bx.y0);
+    const size_t pstride = static_cast<size_t>(roi.width);
+    sc.pixels.resize(pstride * static_cast<size_t>(roi.height));
+    resize_linear_exact_roi(*job.gray, L.size, roi, sc.pixels.data(), pstride);
+    const size_t istride = static_cast<size_t>(job.stride);
+    const size_t isize = istride * static_cast<size_t>(roi.height + 1);
+    if (sc.sum.size() < isize) {
+        sc.sum.resize(isize);
+        sc.sqsum.resize(isize);
+    }
+    if (m.has_tilted && sc.tilted.size() < isize) sc.tilted.resize(isize);
+    integral_u32(sc.pixels.data(), pstride, roi.width, roi.height, sc.sum.data(), sc.sqsum.data(),
+                 m.has_tilted ? sc.tilted.data() : nullptr, istride);
+    out.pixels += static_cast<long long>(roi.width) * roi.height;
+    const LevelBuffers buf{sc.sum.data(), sc.sqsum.data(), m.has_tilted ? sc.tilted.data() : nullptr};
+
+    const int n = (bx.x1 - x_start) / step + 1;
+    const int first = (bx.x0 - x_start) / step;  // index of the region's first window
+    sc.res.resize(static_cast<size_t>(n));
+    sc.vnf.resize(static_cast<size_t>(n));
+    const cv::Mat& mask = *job.mask;
+    const int img_w = job.gray->cols, img_h = job.gray->rows;
+    for (int y = bx.y0; y <= bx.y1; y += step) {
+        const long row_base = static_cast<long>(y - bx.y0) * job.stride;
+        job.first_stage(*job.eval, buf, row_base, step, n, sc.res.data(), sc.vnf.data());
+        out.windows += n;
+        // the scan state: a window is scanned unless the previous one was scanned and rejected by stage 0
+        int i0 = 0;
+        bool scanned = true;
+        if (x_start > 0) {
+            int k = -1;
+            for (int i = first - 1; i >= 0; --i) {
+                if (sc.res[static_cast<size_t>(i)] != 0) {
+                    k = i;
+                    break;
+                }
+            }
+            if (k < 0) {
+                out.need_full_row = true;
+                return;
+            }
+            i0 = k + 1;
+        }
+        const int ry = img_coord(y, L.scale);
+        const int cy = ry + (std::min(ry + L.win_h, img_h) - ry) / 2;
+        const uint8_t* mrow = (!mask.empty() && cy < img_h) ? mask.ptr<uint8_t>(cy) : nullptr;
+        if (!mask.empty() && !mrow) continue;
+        for (int i = i0; i < n; ++i) {
+            const int8_t r = sc.res[static_cast<size_t>(i)];
+            if (!scanned) {
+                scanned = true;
+                continue;
+            }
+            scanned = r != 0;
+            if (r != 1 || i < first) continue;
+            const int x = x_start + i * step;
+            const int rx = img_coord(x, L.scale);
+            if (mrow) {
+                const int cx = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
+                if (cx >= img_w || !mrow[cx]) continue;
+            }
+            out.deep++;
+            if (detail::remaining_stages(*job.eval, buf, row_base + static_cast<long>(i) * step, sc.vnf[static_cast<size_t>(i)]))
+                out.rects.emplace_back(rx, ry, L.win_w, L.win_h);
+        }
+    }
+}
+
+// Grid range of windows whose (clipped) centre falls in [c0, c1] along one axis.
+bool centre_range(int c0, int c1, int grid, int step, float s, int win, int img, int& g0, int& g1) {
+    g0 = -1;
+    g1 = -1;
+    for (int g = 0; g < grid; g += step) {
+        const int r = img_coord(g, s);
+        const int c = r + (std::min(r + win, img) - r) / 2;
+        if (c < c0) continue;
+        if (c > c1) break;
+        if (g0 < 0) g0 = g;
+        g1 = g;
+    }
+    return g0 >= 0;
+}
+
+std::vector<Box> merge_boxes(std::vector<Box> boxes) {
+    bool changed = true;
+    while (changed) {
+        changed = false;
+        for (size_t i = 0; i < boxes.size() && !changed; ++i) {
+            for (size_t j = i + 1; j < boxes.size(); ++j) {
+                const Box& a = boxes[i];
+                const Box& b = boxes[j];
+                if (a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1) {
+                    boxes[i] = {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+                    boxes.erase(boxes.begin() + static_cast<long>(j));
+                    changed = true;
+                    break;
+                }
+            }
+        }
+    }
+    std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.y0 != b.y0 ? a.y0 < b.y0 : a.x0 < b.x0; });
+    return boxes;
+}
+
+void check_params(const cv::Mat& gray, const DetectParams& p, const cv::Mat& mask) {
+    if (gray.type() != CV_8UC1) throw std::invalid_argument("image must be CV_8UC1");
+    if (gray.empty()) throw std::invalid_argument("image is empty");
+    if (!(p.scale_factor > 1.0) || !std::isfinite(p.scale_factor)) throw std::invalid_argument("scale_factor must be > 1");
+    if (p.min_neighbors < 0) throw std::invalid_argument("min_neighbors must be >= 0");
+    if (p.min_size.width < 0 || p.min_size.height < 0) throw std::invalid_argument("min_size must be >= 0");
+    if (p.max_size.width < 0 || p.max_size.height < 0) throw std::invalid_argument("max_size must be >= 0");
+    if (p.num_threads < 1) throw std::invalid_argument("num_threads must be >= 1");
+    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != gray.size()))
+        throw std::invalid_argument("mask must be CV_8UC1 of the image's size");
+}
+
+}  // namespace
+
+Cascade::Cascade(CascadeData data) : impl_(new Impl{prepare(std::move(data))}) {}
+Cascade::~Cascade() = default;
+
+cv::Size Cascade::window_size() const { return {impl_->model.W, impl_->model.H}; }
+FeatureType Cascade::feature_type() const { return impl_->model.type; }
+int Cascade::num_stages() const { return static_cast<int>(impl_->model.stages.size()); }
+
+std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const DetectParams& params, const cv::Mat& mask,
+                                                  DetectStats* stats) const {
+    check_params(gray, params, mask);
+    const Model& m = impl_->model;
+    const std::vector<Level> levels = make_levels(gray.size(), m.W, m.H, params);
+    const int stride = gray.cols + 1;
+    const Evaluator eval(m, stride);
+    detail::FirstStageFn fs = detail::first_stage_scalar;
+#if defined(AHCC_HAVE_AVX2)
+    if (m.stumps && simd_level() == SimdLevel::avx2) fs = detail::first_stage_avx2;
+#endif
+    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, 32};
+
+    // Regions: the bounding boxes of the mask's connected parts (one box when there are many).
+    std::vector<cv::Rect> regions;
+    if (!mask.empty()) {
+        cv::Mat labels, st, centroids;
+        const int n = cv::connectedComponentsWithStats(mask, labels, st, centroids, 8, CV_32S);
+        for (int i = 1; i < n; ++i)
+            regions.emplace_back(st.at<int>(i, cv::CC_STAT_LEFT), st.at<int>(i, cv::CC_STAT_TOP), st.at<int>(i, cv::CC_STAT_WIDTH),
+                                 st.at<int>(i, cv::CC_STAT_HEIGHT));
+        if (regions.size() > 32) {
+            cv::Rect all = regions[0];
+            for (const cv::Rect& r : regions) all |= r;
+            regions.assign(1, all);
+        }
+    }
+    std::vector<Task> tasks;
+    for (size_t li = 0; li < levels.size(); ++li) {
+        const Level& L = levels[li];
+        const int gw = L.grid_w - 1 - (L.grid_w - 1) % L.step;  // last grid position
+        const int gh = L.grid_h - 1 - (L.grid_h - 1) % L.step;
+        if (mask.empty()) {
+            tasks.push_back({static_cast<int>(li), {0, 0, gw, gh}});
+            continue;
+        }
+        std::vector<Box> boxes;
+        for (const cv::Rect& r : regions) {
+            Box b{};
+            if (!centre_range(r.x, r.x + r.width - 1, L.grid_w, L.step, L.scale, L.win_w, gray.cols, b.x0, b.x1)) continue;
+            if (!centre_range(r.y, r.y + r.height - 1, L.grid_h, L.step, L.scale, L.win_h, gray.rows, b.y0, b.y1)) continue;
+            boxes.push_back(b);
+        }
+        for (const Box& b : merge_boxes(boxes)) tasks.push_back({static_cast<int>(li), b});
+    }
+
+    std::vector<TaskResult> results(tasks.size());
+    std::atomic<size_t> next{0};
+    auto worker = [&]() {
+        Scratch sc;
+        for (size_t t; (t = next.fetch_add(1)) < tasks.size();) {
+            const Task& task = tasks[t];
+            const Level& L = levels[static_cast<size_t>(task.level)];
+            const int x_start = std::max(0, task.box.x0 - job.margin * L.step);
+            run_task(job, task, x_start, sc, results[t]);
+            if (results[t].need_full_row) {
+                results[t] = TaskResult();
+                run_task(job, task, 0, sc, results[t]);
+            }
+        }
+    };
+    const int nthreads = std::min<int>(params.num_threads, static_cast<int>(std::max<size_t>(tasks.size(), 1)));
+    if (nthreads <= 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (int i = 1; i < nthreads; ++i) pool.emplace_back(worker);
+        worker();
+        for (std::thread& th : pool) th.join();
+    }
+
+    std::vector<cv::Rect> rects;
+    DetectStats s;
+    s.levels = static_cast<long long>(levels.size());
+    for (const TaskResult& r : results) {
+        rects.insert(rects.end(), r.rects.begin(), r.rects.end());
+        s.pixels += r.pixels;
+        s.windows += r.windows;
+        s.deep_windows += r.deep;
+    }
+    if (stats) *stats = s;
+    group_rectangles(rects, params.min_neighbors, 0.2);
+    const cv::Rect frame(0, 0, gray.cols, gray.rows);
+    std::vector<cv::Rect> out;
+    out.reserve(rects.size());
+    for (const cv::Rect& r : rects) {
+        const cv::Rect c = r & frame;
+        if (c.area() > 0) out.push_back(c);
+    }
+    return out;
+}
+
+}  // namespace ahcc

@@ -1,0 +1,46 @@
+#include "ahcc/cpu_features.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+
+namespace ahcc {
+namespace {
+
+SimdLevel detect_best() {
+#if defined(AHCC_HAVE_AVX2) && (defined(__GNUC__) || defined(__clang__))
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2")) return SimdLevel::avx2;
+#endif
+    return SimdLevel::scalar;
+}
+
+SimdLevel initial_level() {
+    const char* env = std::getenv("AHCC_SIMD");
+    if (env && std::strcmp(env, "scalar") == 0) return SimdLevel::scalar;
+    return detect_best();
+}
+
+std::atomic<int>& current() {
+    static std::atomic<int> level{static_cast<int>(initial_level())};
+    return level;
+}
+
+}  // namespace
+
+SimdLevel best_simd_level() {
+    static const SimdLevel best = detect_best();
+    return best;
+}
+
+SimdLevel simd_level() { return static_cast<SimdLevel>(current().load()); }
+
+SimdLevel set_simd_level(SimdLevel level) {
+    if (static_cast<int>(level) > static_cast<int>(best_simd_level())) level = best_simd_level();
+    current().store(static_cast<int>(level));
+    return level;
+}
+
+std::string simd_level_name(SimdLevel level) { return level == SimdLevel::avx2 ? "avx2" : "scalar"; }
+
+}  // namespace ahcc

@@ -1,0 +1,125 @@
+#include "ahcc/resize.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace ahcc {
+namespace {
+
+// One axis of INTER_LINEAR_EXACT. Destination index d samples the source at
+//   f = scale * (d + 0.5) - 0.5,   scale = 1 / (dst / src)   (both divisions in double, as OpenCV does),
+// i = floor(f); the right weight is round(256 * (f - i)) (half to even), the left one 256 minus it.
+// d < lo (f < 0) takes source pixel 0 alone; d >= hi (i >= src - 1) takes the last pixel alone.
+struct Axis {
+    std::vector<int> offset;     // valid for lo <= d < hi
+    std::vector<uint16_t> c0, c1;
+    int lo = 0, hi = 0;
+
+    Axis(int src, int dst) : offset(static_cast<size_t>(dst)), c0(static_cast<size_t>(dst)), c1(static_cast<size_t>(dst)) {
+        const double inv = static_cast<double>(dst) / static_cast<double>(src);
+        const double scale = 1.0 / inv;
+        lo = 0;
+        hi = dst;
+        for (int d = 0; d < dst; ++d) {
+            const double f = scale * (static_cast<double>(d) + 0.5) - 0.5;
+            const int i = static_cast<int>(std::floor(f));
+            if (i >= 0 && src > 1) {
+                if (i < src - 1) {
+                    offset[static_cast<size_t>(d)] = i;
+                    const int w1 = static_cast<int>(std::nearbyint((f - i) * 256.0));
+                    c1[static_cast<size_t>(d)] = static_cast<uint16_t>(w1);
+                    c0[static_cast<size_t>(d)] = static_cast<uint16_t>(256 - w1);
+                } else if (d < hi) {
+                    hi = d;
+                }
+            } else {
+                lo = std::max(lo, d + 1);
+            }
+        }
+    }
+};
+
+// Horizontal pass of one source row into 8.8 fixed point for destination columns [x0, x1).
+void h_pass(const uint8_t* s, const Axis& ax, int src_w, int x0, int x1, uint16_t* out) {
+    for (int x = x0; x < x1; ++x) {
+        uint16_t v;
+        if (x < ax.lo) {
+            v = static_cast<uint16_t>(s[0] << 8);
+        } else if (x >= ax.hi) {
+            v = static_cast<uint16_t>(s[src_w - 1] << 8);
+        } else {
+            const size_t k = static_cast<size_t>(x);
+            const int o = ax.offset[k];
+            v = static_cast<uint16_t>(s[o] * ax.c0[k] + s[o + 1] * ax.c1[k]);
+        }
+        out[x - x0] = v;
+    }
+}
+
+}  // namespace
+
+void resize_linear_exact_roi(const cv::Mat& src, cv::Size dsize, cv::Rect roi, uint8_t* dst, size_t dst_step) {
+    if (src.type() != CV_8UC1 || src.empty()) throw std::invalid_argument("resize: src must be a non-empty CV_8UC1 image");
+    if (dsize.width <= 0 || dsize.height <= 0) throw std::invalid_argument("resize: dsize must be positive");
+    if (roi.x < 0 || roi.y < 0 || roi.width < 0 || roi.height < 0 || roi.x + roi.width > dsize.width ||
+        roi.y + roi.height > dsize.height)
+        throw std::invalid_argument("resize: roi outside the destination");
+    if (roi.width == 0 || roi.height == 0) return;
+    const int sw = src.cols, sh = src.rows;
+    if (dsize == src.size()) {
+        for (int y = 0; y < roi.height; ++y) {
+            const uint8_t* s = src.ptr<uint8_t>(roi.y + y) + roi.x;
+            std::copy(s, s + roi.width, dst + static_cast<size_t>(y) * dst_step);
+        }
+        return;
+    }
+    const Axis ax(sw, dsize.width), ay(sh, dsize.height);
+    const size_t n = static_cast<size_t>(roi.width);
+    std::vector<uint16_t> buf(2 * n);
+    uint16_t* line0 = buf.data();
+    uint16_t* line1 = buf.data() + n;
+    int have0 = -1, have1 = -1;  // source rows currently in line0 / line1
+    auto row = [&](int r, uint16_t* out) { h_pass(src.ptr<uint8_t>(r), ax, sw, roi.x, roi.x + roi.width, out); };
+    for (int y = roi.y; y < roi.y + roi.height; ++y) {
+        uint8_t* d = dst + static_cast<size_t>(y - roi.y) * dst_step;
+        if (y < ay.lo || y >= ay.hi) {
+            const int r = y < ay.lo ? 0 : sh - 1;
+            if (have0 != r) {
+                row(r, line0);
+                have0 = r;
+            }
+            for (size_t x = 0; x < n; ++x) d[x] = static_cast<uint8_t>((line0[x] + 128) >> 8);
+            continue;
+        }
+        const size_t k = static_cast<size_t>(y);
+        const int r0 = ay.offset[k];
+        if (have0 != r0) {
+            if (have1 == r0) {
+                std::swap(line0, line1);
+                std::swap(have0, have1);
+            } else {
+                row(r0, line0);
+                have0 = r0;
+            }
+        }
+        if (have1 != r0 + 1) {
+            row(r0 + 1, line1);
+            have1 = r0 + 1;
+        }
+        const uint32_t c0 = ay.c0[k], c1 = ay.c1[k];
+        for (size_t x = 0; x < n; ++x) {
+            const uint32_t v = line0[x] * c0 + line1[x] * c1;
+            d[x] = static_cast<uint8_t>((v + (1u << 15)) >> 16);
+        }
+    }
+}
+
+cv::Mat resize_linear_exact(const cv::Mat& src, cv::Size dsize) {
+    if (dsize.width <= 0 || dsize.height <= 0) throw std::invalid_argument("resize: dsize must be positive");
+    cv::Mat dst(dsize, CV_8UC1);
+    resize_linear_exact_roi(src, dsize, cv::Rect(0, 0, dsize.width, dsize.height), dst.data, dst.step);
+    return dst;
+}
+
+}  // namespace ahcc

@@ -1,0 +1,58 @@
+"""Native image kernels with validated arguments: integral images, exact resize, grey, grouping."""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._layout import rows_contiguous
+from ._validate import check_image, check_int, check_rects, check_size
+
+__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+
+
+def integral(gray: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(sum, sqsum, tilted)`` of a uint8 (H, W) image, equal to ``cv2.integral3(gray)``.
+
+    Shapes (H+1, W+1); dtypes int32, float64, int32. ``tilted[Y, X]`` sums ``gray[y, x]`` over
+    ``y < Y`` and ``|X - 1 - x| <= Y - 1 - y`` (the 45-degree integral).
+    """
+    g = check_image("gray", gray, allow_color=False)
+    s, q, t = _core.integral(rows_contiguous(g))
+    return s, q, t
+
+
+def resize_linear_exact(gray: np.ndarray, dsize: Sequence[int]) -> np.ndarray:
+    """``cv2.resize(gray, dsize, interpolation=cv2.INTER_LINEAR_EXACT)`` bit for bit (uint8 grey)."""
+    g = check_image("gray", gray, allow_color=False)
+    w, h = check_size("dsize", dsize)
+    if w < 1 or h < 1:
+        raise ValueError(f"dsize must be positive, got ({w}, {h})")
+    return _core.resize_linear_exact(rows_contiguous(g), w, h)  # type: ignore[no-any-return]
+
+
+def bgr_to_gray(image: np.ndarray) -> np.ndarray:
+    """``cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)`` bit for bit; a grey image is returned as is."""
+    img = check_image("image", image)
+    if img.ndim == 2:
+        return img
+    return _core.bgr_to_gray(rows_contiguous(img))  # type: ignore[no-any-return]
+
+
+def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.ndarray:
+    """Cluster similar rectangles as ``cv2.groupRectangles`` / ``detectMultiScale`` do.
+
+    Returns one averaged rectangle per cluster of more than ``min_neighbors`` members, in the order
+    of each cluster's first member; ``min_neighbors == 0`` returns ``rects`` unchanged (as int32).
+    """
+    r = check_rects("rects", rects)
+    mn = check_int("min_neighbors", min_neighbors, minimum=0)
+    if isinstance(eps, (bool, np.bool_)) or not isinstance(eps, (int, float, np.floating, np.integer)):
+        raise TypeError(f"eps must be a real number, got {type(eps).__name__}")
+    e = float(eps)
+    if not math.isfinite(e) or e <= 0:
+        raise ValueError(f"eps must be a finite number > 0, got {e!r}")
+    return _core.group_rectangles(np.ascontiguousarray(r), mn, e)  # type: ignore[no-any-return]

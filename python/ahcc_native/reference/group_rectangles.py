@@ -1,0 +1,129 @@
+"""OpenCV's ``groupRectangles``: cluster similar detections and average each cluster."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import check_int, check_rects
+
+__all__ = ["group_rectangles", "partition_rects"]
+
+
+def _similar_matrix(r: np.ndarray, eps: float) -> np.ndarray:
+    """``SimilarRects(eps)`` for every pair: all four edges within ``delta`` of each other.
+
+    ``delta = eps * (min(w1, w2) + min(h1, h2)) * 0.5`` in double, evaluated left to right;
+    the edge differences are exact integers.
+    """
+    x, y, w, h = (r[:, k].astype(np.int64) for k in range(4))
+    minw = np.minimum(w[:, None], w[None, :])
+    minh = np.minimum(h[:, None], h[None, :])
+    delta = eps * (minw + minh).astype(np.float64) * 0.5
+    return (
+        (np.abs(x[:, None] - x[None, :]) <= delta)
+        & (np.abs(y[:, None] - y[None, :]) <= delta)
+        & (np.abs((x + w)[:, None] - (x + w)[None, :]) <= delta)
+        & (np.abs((y + h)[:, None] - (y + h)[None, :]) <= delta)
+    )
+
+
+def partition_rects(rects: np.ndarray, eps: float) -> np.ndarray:
+    """Class label of every rectangle: connected components of the similarity graph.
+
+    Labels are numbered by first appearance: the class of ``rects[0]`` is 0, the next
+    rectangle not in class 0 opens class 1, and so on (what ``cv::partition``'s final pass
+    produces). The similarity relation is symmetric, so the components do not depend on the
+    order in which a union-find merges them.
+    """
+    n = len(rects)
+    sim = _similar_matrix(rects, eps)
+    parent = list(range(n))
+
+    def find(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    ii, jj = np.nonzero(np.triu(sim, 1))
+    for i, j in zip(ii.tolist(), jj.tolist()):
+        ri, rj = find(i), find(j)
+        if ri != rj:
+            parent[max(ri, rj)] = min(ri, rj)
+
+    labels = np.empty(n, np.int64)
+    label_of_root: dict = {}
+    for i in range(n):
+        root = find(i)
+        if root not in label_of_root:
+            label_of_root[root] = len(label_of_root)
+        labels[i] = label_of_root[root]
+    return labels
+
+
+def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> np.ndarray:
+    """``cv2.groupRectangles(rects, min_neighbors, eps)[0]`` as an int32 (N, 4) array.
+
+    Args:
+        rects: integer (N, 4) ``x, y, w, h`` (N may be 0).
+        min_neighbors: OpenCV's ``groupThreshold``.
+        eps: relative edge tolerance.
+
+    Rules (OpenCV 4.x):
+
+    1. ``min_neighbors <= 0`` or no rectangles: the input is returned unchanged (same order,
+       duplicates kept).
+    2. Partition into classes with :func:`partition_rects` (classes numbered by first
+       appearance).
+    3. Each class is averaged: the int sums ``Sx, Sy, Sw, Sh`` of its ``n`` members are
+       multiplied by the float32 ``s = 1.0f / n`` in float32 (the int sum is first converted
+       to float32) and rounded half to even (``saturate_cast<int>(float)``).
+    4. Classes with ``n <= min_neighbors`` are dropped.
+    5. A surviving class i is also dropped when it lies inside another class j with
+       ``n_j > min_neighbors`` (j is any other class, whether or not j itself survives this
+       step): with ``dx = round_half_even(w_j * eps)``, ``dy = round_half_even(h_j * eps)`` in
+       double, ``x_i >= x_j - dx``, ``y_i >= y_j - dy``, ``x_i + w_i <= x_j + w_j + dx``,
+       ``y_i + h_i <= y_j + h_j + dy``, and ``n_j > max(3, n_i) or n_i < 3``.
+    6. Output order = class number.
+    """
+    r = check_rects("rects", rects)
+    thr = check_int("min_neighbors", min_neighbors)
+    eps = float(eps)
+    if thr <= 0 or len(r) == 0:
+        return r.copy()
+
+    labels = partition_rects(r, eps)
+    nclasses = int(labels.max()) + 1
+    sums = np.zeros((nclasses, 4), np.int64)
+    np.add.at(sums, labels, r.astype(np.int64))
+    counts = np.bincount(labels, minlength=nclasses)
+
+    s = np.float32(1.0) / counts.astype(np.float32)
+    avg = np.rint(sums.astype(np.float32) * s[:, None]).astype(np.int64)
+
+    kept = []
+    for i in range(nclasses):
+        n1 = int(counts[i])
+        if n1 <= thr:
+            continue
+        x1, y1, w1, h1 = avg[i].tolist()
+        inside = False
+        for j in range(nclasses):
+            n2 = int(counts[j])
+            if j == i or n2 <= thr:
+                continue
+            x2, y2, w2, h2 = avg[j].tolist()
+            dx = int(np.rint(w2 * eps))
+            dy = int(np.rint(h2 * eps))
+            if (
+                x1 >= x2 - dx
+                and y1 >= y2 - dy
+                and x1 + w1 <= x2 + w2 + dx
+                and y1 + h1 <= y2 + h2 + dy
+                and (n2 > max(3, n1) or n1 < 3)
+            ):
+                inside = True
+                break
+        if not inside:
+            kept.append((x1, y1, w1, h1))
+    return np.asarray(kept, np.int32).reshape(-1, 4)
