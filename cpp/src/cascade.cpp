@@ -197,6 +197,8 @@ struct Scratch {
     std::vector<uint32_t> sqsum;
     std::vector<int8_t> res;
     std::vector<float> vnf;
+    std::vector<uint8_t> flags;  // windows to take through the later stages; all zero between rows
+    std::vector<int> centre;     // clipped centre column of each window of a row
 };
 
 struct Job {
@@ -207,6 +209,7 @@ struct Job {
     const Evaluator* eval;
     int stride;
     detail::FirstStageFn first_stage;
+    detail::DeepFn deep;
     int margin;                  // windows scanned left of a masked region to find a known scan state
 };
 
@@ -228,7 +231,8 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
     sc.pixels.resize(pstride * static_cast<size_t>(roi.height));
     resize_linear_exact_roi(*job.gray, L.size, roi, sc.pixels.data(), pstride);
     const size_t istride = static_cast<size_t>(job.stride);
-    const size_t isize = istride * static_cast<size_t>(roi.height + 1);
+    // vector kernels read up to 16 elements past the last window of a row (lanes that are discarded)
+    const size_t isize = istride * static_cast<size_t>(roi.height + 1) + 64;
     if (sc.sum.size() < isize) {
         sc.sum.resize(isize);
         sc.sqsum.resize(isize);
@@ -243,50 +247,68 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
     const int first = (bx.x0 - x_start) / step;  // index of the region's first window
     sc.res.resize(static_cast<size_t>(n));
     sc.vnf.resize(static_cast<size_t>(n));
-    const cv::Mat& mask = *job.mask;
+    sc.flags.assign(static_cast<size_t>(n), 0);
+    // clipped centre column of each window of the row
+    sc.centre.resize(static_cast<size_t>(n));
     const int img_w = job.gray->cols, img_h = job.gray->rows;
+    for (int i = 0; i < n; ++i) {
+        const int rx = img_coord(x_start + i * step, L.scale);
+        sc.centre[static_cast<size_t>(i)] = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
+    }
+    const cv::Mat& mask = *job.mask;
+    int8_t* res = sc.res.data();
+    float* vnf = sc.vnf.data();
+    uint8_t* flags = sc.flags.data();
     for (int y = bx.y0; y <= bx.y1; y += step) {
         const long row_base = static_cast<long>(y - bx.y0) * job.stride;
-        job.first_stage(*job.eval, buf, row_base, step, n, sc.res.data(), sc.vnf.data());
-        out.windows += n;
-        // the scan state: a window is scanned unless the previous one was scanned and rejected by stage 0
-        int i0 = 0;
-        bool scanned = true;
-        if (x_start > 0) {
-            int k = -1;
-            for (int i = first - 1; i >= 0; --i) {
-                if (sc.res[static_cast<size_t>(i)] != 0) {
-                    k = i;
-                    break;
-                }
+        const int ry = img_coord(y, L.scale);
+        const int cy = ry + (std::min(ry + L.win_h, img_h) - ry) / 2;
+        // the row's windows of interest: [a, b]
+        int a = first, b = n - 1;
+        const uint8_t* mrow = nullptr;
+        if (!mask.empty()) {
+            if (cy >= img_h) continue;
+            mrow = mask.ptr<uint8_t>(cy);
+            while (a <= b && !(sc.centre[static_cast<size_t>(a)] < img_w && mrow[sc.centre[static_cast<size_t>(a)]])) ++a;
+            while (b >= a && !(sc.centre[static_cast<size_t>(b)] < img_w && mrow[sc.centre[static_cast<size_t>(b)]])) --b;
+            if (a > b) continue;
+        }
+        job.first_stage(*job.eval, buf, row_base + static_cast<long>(a) * step, step, b - a + 1, res + a, vnf + a);
+        out.windows += b - a + 1;
+        // The scan state: a window is scanned unless the previous one was scanned and rejected by
+        // stage 0, so the window after any other verdict is scanned. Walk left to such a verdict.
+        int start = a;
+        if (a > 0) {
+            int k = a - 1;
+            for (; k >= 0; --k) {
+                detail::first_stage_scalar(*job.eval, buf, row_base + static_cast<long>(k) * step, step, 1, res + k, vnf + k);
+                out.windows++;
+                if (res[k] != 0) break;
             }
-            if (k < 0) {
+            if (k < 0 && x_start > 0) {
                 out.need_full_row = true;
                 return;
             }
-            i0 = k + 1;
+            start = k < 0 ? 0 : k + 1;
         }
-        const int ry = img_coord(y, L.scale);
-        const int cy = ry + (std::min(ry + L.win_h, img_h) - ry) / 2;
-        const uint8_t* mrow = (!mask.empty() && cy < img_h) ? mask.ptr<uint8_t>(cy) : nullptr;
-        if (!mask.empty() && !mrow) continue;
-        for (int i = i0; i < n; ++i) {
-            const int8_t r = sc.res[static_cast<size_t>(i)];
+        bool scanned = true;
+        for (int i = start; i <= b; ++i) {
             if (!scanned) {
                 scanned = true;
                 continue;
             }
+            const int8_t r = res[i];
             scanned = r != 0;
-            if (r != 1 || i < first) continue;
-            const int x = x_start + i * step;
-            const int rx = img_coord(x, L.scale);
-            if (mrow) {
-                const int cx = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
-                if (cx >= img_w || !mrow[cx]) continue;
-            }
+            if (r != 1 || i < a) continue;
+            if (mrow && !(sc.centre[static_cast<size_t>(i)] < img_w && mrow[sc.centre[static_cast<size_t>(i)]])) continue;
             out.deep++;
-            if (detail::remaining_stages(*job.eval, buf, row_base + static_cast<long>(i) * step, sc.vnf[static_cast<size_t>(i)]))
-                out.rects.emplace_back(rx, ry, L.win_w, L.win_h);
+            flags[i] = 1;
+        }
+        job.deep(*job.eval, buf, row_base + static_cast<long>(a) * step, step, b - a + 1, flags + a, vnf + a);
+        for (int i = a; i <= b; ++i) {
+            if (!flags[i]) continue;
+            flags[i] = 0;
+            out.rects.emplace_back(img_coord(x_start + i * step, L.scale), ry, L.win_w, L.win_h);
         }
     }
 }
@@ -356,10 +378,14 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
     const int stride = gray.cols + 1;
     const Evaluator eval(m, stride);
     detail::FirstStageFn fs = detail::first_stage_scalar;
+    detail::DeepFn deep = detail::deep_scalar;
 #if defined(AHCC_HAVE_AVX2)
-    if (m.stumps && simd_level() == SimdLevel::avx2) fs = detail::first_stage_avx2;
+    if (m.stumps && simd_level() == SimdLevel::avx2) {
+        fs = detail::first_stage_avx2;
+        deep = detail::deep_avx2;
+    }
 #endif
-    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, 32};
+    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, deep, 16};
 
     // Regions: the bounding boxes of the mask's connected parts (one box when there are many).
     std::vector<cv::Rect> regions;

@@ -1,7 +1,199 @@
-// placeholder, replaced below
+// AVX2 first-stage kernel for stump cascades: eight neighbouring windows of one row per iteration.
+//
+// Compiled with -mavx2 -mno-fma and -ffp-contract=off; called only when the CPU has AVX2. Every lane
+// performs the scalar kernel's operations in the same order and precision (int32 rectangle sums,
+// float feature values, double stage sums, double variance rule), so verdicts are identical.
+// Lanes past the row's last window read integral memory that the caller pads, and are discarded.
+#include <immintrin.h>
+
 #include "cascade_kernels.hpp"
-namespace ahcc { namespace detail {
-void first_stage_avx2(const Evaluator& e, const LevelBuffers& b, long base, int step, int n, int8_t* res, float* vnf) {
-    first_stage_scalar(e, b, base, step, n, res, vnf);
+
+namespace ahcc {
+namespace detail {
+namespace {
+
+// Eight int32 values at p, p + STEP, ..., p + 7 * STEP.
+template <int STEP>
+inline __m256i load8(const int32_t* p) {
+    if constexpr (STEP == 1) {
+        return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    } else {
+        const __m256 a = _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+        const __m256 b = _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8)));
+        const __m256 even = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));  // a0 a2 b0 b2 | a4 a6 b4 b6
+        return _mm256_permute4x64_epi64(_mm256_castps_si256(even), _MM_SHUFFLE(3, 1, 2, 0));
+    }
 }
-}}
+
+template <int STEP>
+inline __m256i rect8(const int32_t* p, const int* o) {
+    return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(load8<STEP>(p + o[0]), load8<STEP>(p + o[1])), load8<STEP>(p + o[2])),
+                            load8<STEP>(p + o[3]));
+}
+
+// uint32 lanes (low or high half) to double
+inline __m256d u32_to_pd(__m128i v) {
+    const __m256d d = _mm256_cvtepi32_pd(v);
+    const __m256d wrap = _mm256_and_pd(_mm256_cmp_pd(d, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(4294967296.0));
+    return _mm256_add_pd(d, wrap);
+}
+
+struct Variance {
+    __m256 vnf;
+    int fail_bits;  // lane i rejected by the variance rule
+};
+
+inline void variance_half(__m128i s, __m128i q, double area, __m128& vnf, int& fail) {
+    const __m256d sd = _mm256_cvtepi32_pd(s);
+    const __m256d qd = u32_to_pd(q);
+    const __m256d nf = _mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(area), qd), _mm256_mul_pd(sd, sd));
+    const __m256d pos = _mm256_cmp_pd(nf, _mm256_setzero_pd(), _CMP_GT_OQ);
+    const __m256d inv = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(nf));
+    const __m128 f = _mm256_cvtpd_ps(inv);
+    const __m256d ok = _mm256_and_pd(pos, _mm256_cmp_pd(_mm256_mul_pd(_mm256_set1_pd(area), _mm256_cvtps_pd(f)), _mm256_set1_pd(0.1), _CMP_LT_OQ));
+    vnf = _mm_blendv_ps(_mm_set1_ps(1.0f), f, _mm256_cvtpd_ps(pos));
+    fail = ~_mm256_movemask_pd(ok) & 0xF;
+}
+
+template <int STEP>
+inline Variance variance8(const Evaluator& e, const LevelBuffers& b, long at) {
+    const __m256i s = rect8<STEP>(b.sum + at, e.norm_ofs);
+    const __m256i q = rect8<STEP>(reinterpret_cast<const int32_t*>(b.sqsum) + at, e.norm_ofs);
+    __m128 lo, hi;
+    int flo, fhi;
+    variance_half(_mm256_castsi256_si128(s), _mm256_castsi256_si128(q), e.area, lo, flo);
+    variance_half(_mm256_extracti128_si256(s, 1), _mm256_extracti128_si256(q, 1), e.area, hi, fhi);
+    return {_mm256_set_m128(hi, lo), flo | (fhi << 4)};
+}
+
+inline void accumulate(__m256 leaf, __m256d& acc_lo, __m256d& acc_hi) {
+    acc_lo = _mm256_add_pd(acc_lo, _mm256_cvtps_pd(_mm256_castps256_ps128(leaf)));
+    acc_hi = _mm256_add_pd(acc_hi, _mm256_cvtps_pd(_mm256_extractf128_ps(leaf, 1)));
+}
+
+inline int below(const __m256d& acc_lo, const __m256d& acc_hi, float threshold) {
+    const __m256d t = _mm256_set1_pd(static_cast<double>(threshold));
+    return _mm256_movemask_pd(_mm256_cmp_pd(acc_lo, t, _CMP_LT_OQ)) | (_mm256_movemask_pd(_mm256_cmp_pd(acc_hi, t, _CMP_LT_OQ)) << 4);
+}
+
+template <int STEP>
+int haar_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
+    const Stump* sp = &e.m->stump[static_cast<size_t>(st.first_tree)];
+    __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
+    for (int t = 0; t < st.ntrees; ++t) {
+        const HaarFeature& f = e.haar[static_cast<size_t>(sp[t].feature)];
+        const int32_t* p = (f.tilted ? b.tilted : b.sum) + at;
+        __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
+                                 _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
+        if (f.third) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
+        v = _mm256_mul_ps(v, vnf);
+        const __m256 lt = _mm256_cmp_ps(v, _mm256_set1_ps(sp[t].threshold), _CMP_LT_OQ);
+        accumulate(_mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), lt), acc_lo, acc_hi);
+    }
+    return below(acc_lo, acc_hi, st.threshold);
+}
+
+template <int STEP>
+int lbp_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at) {
+    const Stump* sp = &e.m->stump[static_cast<size_t>(st.first_tree)];
+    __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
+    const int32_t* p = b.sum + at;
+    for (int t = 0; t < st.ntrees; ++t) {
+        const int* o = e.lbp[static_cast<size_t>(sp[t].feature)].ofs;
+        __m256i P[16];
+        for (int k = 0; k < 16; ++k) P[k] = load8<STEP>(p + o[k]);
+        const auto cell = [&P](int a, int bb, int c, int d) {
+            return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(P[a], P[bb]), P[c]), P[d]);
+        };
+        const __m256i c = cell(5, 6, 9, 10);
+        __m256i code = _mm256_setzero_si256();
+        const auto bit = [&](__m256i x, int value) {  // value where x >= c
+            code = _mm256_or_si256(code, _mm256_andnot_si256(_mm256_cmpgt_epi32(c, x), _mm256_set1_epi32(value)));
+        };
+        bit(cell(0, 1, 4, 5), 128);
+        bit(cell(1, 2, 5, 6), 64);
+        bit(cell(2, 3, 6, 7), 32);
+        bit(cell(6, 7, 10, 11), 16);
+        bit(cell(10, 11, 14, 15), 8);
+        bit(cell(9, 10, 13, 14), 4);
+        bit(cell(8, 9, 12, 13), 2);
+        bit(cell(4, 5, 8, 9), 1);
+        const __m256i subset = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sp[t].subset));
+        const __m256i word = _mm256_permutevar8x32_epi32(subset, _mm256_srli_epi32(code, 5));
+        const __m256i set = _mm256_and_si256(_mm256_srlv_epi32(word, _mm256_and_si256(code, _mm256_set1_epi32(31))), _mm256_set1_epi32(1));
+        const __m256 left = _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, _mm256_set1_epi32(1)));
+        accumulate(_mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), left), acc_lo, acc_hi);
+    }
+    return below(acc_lo, acc_hi, st.threshold);
+}
+
+template <int STEP>
+void run(const Evaluator& e, const LevelBuffers& b, long base, int n, int8_t* res, float* vnf) {
+    alignas(32) float lane_vnf[8];
+    for (int i = 0; i < n; i += 8) {
+        const long at = base + static_cast<long>(i) * STEP;
+        int fail = 0, rej;
+        if (e.m->type == FeatureType::haar) {
+            const Variance v = variance8<STEP>(e, b, at);
+            fail = v.fail_bits;
+            _mm256_store_ps(lane_vnf, v.vnf);
+            rej = haar_stage<STEP>(e, e.m->stages[0], b, at, v.vnf);
+        } else {
+            _mm256_store_ps(lane_vnf, _mm256_set1_ps(1.0f));
+            rej = lbp_stage<STEP>(e, e.m->stages[0], b, at);
+        }
+        const int m = n - i < 8 ? n - i : 8;
+        for (int k = 0; k < m; ++k) {
+            res[i + k] = static_cast<int8_t>((fail >> k) & 1 ? -1 : ((rej >> k) & 1 ? 0 : 1));
+            vnf[i + k] = lane_vnf[k];
+        }
+    }
+}
+
+// Stages 1.. for the flagged windows of a group of eight, all lanes at once while at least two are
+// alive; a last survivor finishes on the scalar path.
+template <int STEP>
+void deep(const Evaluator& e, const LevelBuffers& b, long base, int n, uint8_t* flags, const float* vnf) {
+    const std::vector<Stage>& stages = e.m->stages;
+    const size_t S = stages.size();
+    const bool haar = e.m->type == FeatureType::haar;
+    for (int i = 0; i < n; i += 8) {
+        const int m = n - i < 8 ? n - i : 8;
+        int alive = 0;
+        for (int k = 0; k < m; ++k) alive |= flags[i + k] ? 1 << k : 0;
+        if (!alive) continue;
+        const long at = base + static_cast<long>(i) * STEP;
+        alignas(32) float lane_vnf[8] = {1, 1, 1, 1, 1, 1, 1, 1};
+        for (int k = 0; k < m; ++k) lane_vnf[k] = vnf[i + k];
+        const __m256 v = _mm256_load_ps(lane_vnf);
+        size_t s = 1;
+        for (; s < S && (alive & (alive - 1)); ++s)
+            alive &= ~(haar ? haar_stage<STEP>(e, stages[s], b, at, v) : lbp_stage<STEP>(e, stages[s], b, at));
+        if (alive && s < S) {
+            const int k = __builtin_ctz(static_cast<unsigned>(alive));
+            if (!stages_from(e, b, at + static_cast<long>(k) * STEP, lane_vnf[k], s)) alive = 0;
+        }
+        for (int k = 0; k < m; ++k) flags[i + k] = static_cast<uint8_t>((alive >> k) & 1);
+    }
+}
+
+}  // namespace
+
+void deep_avx2(const Evaluator& e, const LevelBuffers& b, long base, int step, int n, uint8_t* flags, const float* vnf) {
+    if (step == 1) {
+        deep<1>(e, b, base, n, flags, vnf);
+    } else {
+        deep<2>(e, b, base, n, flags, vnf);
+    }
+}
+
+void first_stage_avx2(const Evaluator& e, const LevelBuffers& b, long base, int step, int n, int8_t* res, float* vnf) {
+    if (step == 1) {
+        run<1>(e, b, base, n, res, vnf);
+    } else {
+        run<2>(e, b, base, n, res, vnf);
+    }
+}
+
+}  // namespace detail
+}  // namespace ahcc

@@ -93,13 +93,19 @@ struct LevelBuffers {
 using FirstStageFn = void (*)(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
 
 void first_stage_scalar(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
+// The windows with flags[i] != 0 (which passed stage 0) through stages 1..: flags[i] becomes 1 when
+// every stage accepts window i, else 0.
+using DeepFn = void (*)(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
+
+void deep_scalar(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
 #if defined(AHCC_HAVE_AVX2)
 // Stump models only.
 void first_stage_avx2(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
+void deep_avx2(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
 #endif
 
-// Stages 1.. for one window that passed stage 0: true when every stage accepts it.
-bool remaining_stages(const Evaluator&, const LevelBuffers&, long base, float vnf);
+// Stages first.. for one window: true when every one accepts it.
+bool stages_from(const Evaluator&, const LevelBuffers&, long base, float vnf, size_t first);
 
 }  // namespace detail
 }  // namespace ahcc

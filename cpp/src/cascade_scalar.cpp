@@ -147,12 +147,18 @@ void first_stage_scalar(const Evaluator& e, const LevelBuffers& b, long base, in
     }
 }
 
-bool remaining_stages(const Evaluator& e, const LevelBuffers& b, long base, float vnf) {
+bool stages_from(const Evaluator& e, const LevelBuffers& b, long base, float vnf, size_t first) {
     const std::vector<Stage>& stages = e.m->stages;
-    for (size_t s = 1; s < stages.size(); ++s) {
+    for (size_t s = first; s < stages.size(); ++s) {
         if (stage_sum(e, stages[s], b, base, vnf) < stages[s].threshold) return false;
     }
     return true;
+}
+
+void deep_scalar(const Evaluator& e, const LevelBuffers& b, long base, int step, int n, uint8_t* flags, const float* vnf) {
+    for (int i = 0; i < n; ++i) {
+        if (flags[i]) flags[i] = stages_from(e, b, base + static_cast<long>(i) * step, vnf[i], 1) ? 1 : 0;
+    }
 }
 
 }  // namespace detail
