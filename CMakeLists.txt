@@ -29,8 +29,8 @@ add_library(ahcc_kernels STATIC
   cpp/src/cpu_features.cpp
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp)
-  set_source_files_properties(cpp/src/cascade_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp)
+  set_source_files_properties(cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
 endif()
 target_include_directories(ahcc_kernels PUBLIC cpp/include ${OpenCV_INCLUDE_DIRS})

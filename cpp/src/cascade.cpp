@@ -11,12 +11,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
-#include <opencv2/imgproc.hpp>
 
 #include "ahcc/cpu_features.hpp"
 #include "ahcc/group_rectangles.hpp"
@@ -191,10 +192,15 @@ struct Task {
     Box box;
 };
 
-struct Scratch {
+// Pixels and integrals of one region of a level.
+struct Planes {
     std::vector<uint8_t> pixels;
     std::vector<int32_t> sum, tilted;
     std::vector<uint32_t> sqsum;
+};
+
+struct Scratch {
+    Planes main, ext;            // the task's region; regions left of it for scan-state walks
     std::vector<int8_t> res;
     std::vector<float> vnf;
     std::vector<uint8_t> flags;  // windows to take through the later stages; all zero between rows
@@ -210,14 +216,65 @@ struct Job {
     int stride;
     detail::FirstStageFn first_stage;
     detail::DeepFn deep;
-    int margin;                  // windows scanned left of a masked region to find a known scan state
+    int margin;                  // windows left of a masked region integrated with it, for scan-state walks
 };
 
 struct TaskResult {
     std::vector<cv::Rect> rects;
     long long pixels = 0, windows = 0, deep = 0;
-    bool need_full_row = false;  // the margin did not reveal the scan state
+    double pyramid_seconds = 0;
 };
+
+// Resize and integrate the level pixels `roi` into `p`; window offsets are relative to its top-left.
+LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, Planes& p, TaskResult& out) {
+    const Model& m = *job.model;
+    const auto t0 = std::chrono::steady_clock::now();
+    const size_t pstride = static_cast<size_t>(roi.width);
+    p.pixels.resize(pstride * static_cast<size_t>(roi.height));
+    resize_linear_exact_roi(*job.gray, L.size, roi, p.pixels.data(), pstride);
+    const size_t istride = static_cast<size_t>(job.stride);
+    // vector kernels read up to 16 elements past the last window of a row (lanes that are discarded)
+    const size_t isize = istride * static_cast<size_t>(roi.height + 1) + 64;
+    if (p.sum.size() < isize) {
+        p.sum.resize(isize);
+        p.sqsum.resize(isize);
+    }
+    if (m.has_tilted && p.tilted.size() < isize) p.tilted.resize(isize);
+    integral_u32(p.pixels.data(), pstride, roi.width, roi.height, p.sum.data(), p.sqsum.data(), m.has_tilted ? p.tilted.data() : nullptr,
+                 istride);
+    out.pixels += static_cast<long long>(roi.width) * roi.height;
+    out.pyramid_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return LevelBuffers{p.sum.data(), p.sqsum.data(), m.has_tilted ? p.tilted.data() : nullptr};
+}
+
+// Whether OpenCV's scan of row y reaches the window at grid position x (> 0), found by walking left
+// through windows of chunks of the row band until a verdict other than "stage-0 reject" (after which
+// the next window is always scanned) or the row start (always scanned).
+bool scanned_at(const Job& job, const Level& L, int y, int x, Scratch& sc, TaskResult& out) {
+    const Model& m = *job.model;
+    const int step = L.step;
+    int known = 0;  // a grid position known to be scanned
+    for (int right = x, chunk = 8; right > 0; chunk = std::min(2 * chunk, 256)) {
+        const int left = std::max(0, right - chunk * step);
+        const int n = (right - left) / step;  // windows left, left + step, ..., right - step
+        const LevelBuffers buf = build_planes(job, L, cv::Rect(left, y, right - step + m.W - left, m.H), sc.ext, out);
+        int8_t res;
+        float vnf;
+        int k = n - 1;
+        for (; k >= 0; --k) {
+            detail::first_stage_scalar(*job.eval, buf, static_cast<long>(k) * step, step, 1, &res, &vnf);
+            out.windows++;
+            if (res != 0) break;
+        }
+        if (k >= 0) {
+            known = left + (k + 1) * step;
+            break;
+        }
+        right = left;
+    }
+    // every window in [known, x) is a stage-0 reject: scanned ones alternate with skipped ones
+    return ((x - known) / step) % 2 == 0;
+}
 
 // Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
 void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
@@ -226,23 +283,8 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
     const Box& bx = task.box;
     const int step = L.step;
     // level pixels needed: columns [x_start, x1 + W), rows [y0, y1 + H)
-    const cv::Rect roi(x_start, bx.y0, bx.x1 + m.W - x_start, bx.y1 + m.H - bx.y0);
-    const size_t pstride = static_cast<size_t>(roi.width);
-    sc.pixels.resize(pstride * static_cast<size_t>(roi.height));
-    resize_linear_exact_roi(*job.gray, L.size, roi, sc.pixels.data(), pstride);
-    const size_t istride = static_cast<size_t>(job.stride);
-    // vector kernels read up to 16 elements past the last window of a row (lanes that are discarded)
-    const size_t isize = istride * static_cast<size_t>(roi.height + 1) + 64;
-    if (sc.sum.size() < isize) {
-        sc.sum.resize(isize);
-        sc.sqsum.resize(isize);
-    }
-    if (m.has_tilted && sc.tilted.size() < isize) sc.tilted.resize(isize);
-    integral_u32(sc.pixels.data(), pstride, roi.width, roi.height, sc.sum.data(), sc.sqsum.data(),
-                 m.has_tilted ? sc.tilted.data() : nullptr, istride);
-    out.pixels += static_cast<long long>(roi.width) * roi.height;
-    const LevelBuffers buf{sc.sum.data(), sc.sqsum.data(), m.has_tilted ? sc.tilted.data() : nullptr};
-
+    const LevelBuffers buf =
+        build_planes(job, L, cv::Rect(x_start, bx.y0, bx.x1 + m.W - x_start, bx.y1 + m.H - bx.y0), sc.main, out);
     const int n = (bx.x1 - x_start) / step + 1;
     const int first = (bx.x0 - x_start) / step;  // index of the region's first window
     sc.res.resize(static_cast<size_t>(n));
@@ -278,6 +320,7 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
         // The scan state: a window is scanned unless the previous one was scanned and rejected by
         // stage 0, so the window after any other verdict is scanned. Walk left to such a verdict.
         int start = a;
+        bool scanned = true;
         if (a > 0) {
             int k = a - 1;
             for (; k >= 0; --k) {
@@ -285,13 +328,10 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
                 out.windows++;
                 if (res[k] != 0) break;
             }
-            if (k < 0 && x_start > 0) {
-                out.need_full_row = true;
-                return;
-            }
             start = k < 0 ? 0 : k + 1;
+            // all of [x_start, a) are stage-0 rejects: the scan state there comes from further left
+            if (k < 0 && x_start > 0) scanned = scanned_at(job, L, y, x_start, sc, out);
         }
-        bool scanned = true;
         for (int i = start; i <= b; ++i) {
             if (!scanned) {
                 scanned = true;
@@ -349,6 +389,65 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes) {
     return boxes;
 }
 
+// Bounding boxes of the mask's 8-connected parts, measured on 4 x 4 cells (so a box may exceed its
+// part by up to 3 pixels; rows are trimmed to the exact mask later). Many parts become one box.
+std::vector<cv::Rect> mask_regions(const cv::Mat& mask) {
+    constexpr int C = 4;
+    const int gw = (mask.cols + C - 1) / C, gh = (mask.rows + C - 1) / C;
+    std::vector<uint8_t> occ(static_cast<size_t>(gw) * static_cast<size_t>(gh), 0);
+    for (int y = 0; y < mask.rows; ++y) {
+        const uint8_t* r = mask.ptr<uint8_t>(y);
+        uint8_t* o = &occ[static_cast<size_t>(y / C) * static_cast<size_t>(gw)];
+        int x = 0;
+        for (; x + 8 <= mask.cols; x += 8) {
+            uint64_t v;
+            std::memcpy(&v, r + x, 8);
+            if (!v) continue;
+            for (int k = 0; k < 8; ++k)
+                if (r[x + k]) o[(x + k) / C] = 1;
+        }
+        for (; x < mask.cols; ++x)
+            if (r[x]) o[x / C] = 1;
+    }
+    std::vector<cv::Rect> out;
+    std::vector<int> stack;
+    for (int cy = 0; cy < gh; ++cy) {
+        for (int cx = 0; cx < gw; ++cx) {
+            if (occ[static_cast<size_t>(cy * gw + cx)] != 1) continue;
+            int x0 = cx, x1 = cx, y0 = cy, y1 = cy;
+            occ[static_cast<size_t>(cy * gw + cx)] = 2;
+            stack.assign(1, cy * gw + cx);
+            while (!stack.empty()) {
+                const int c = stack.back();
+                stack.pop_back();
+                const int px = c % gw, py = c / gw;
+                x0 = std::min(x0, px);
+                x1 = std::max(x1, px);
+                y0 = std::min(y0, py);
+                y1 = std::max(y1, py);
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = px + dx, ny = py + dy;
+                        if (nx < 0 || ny < 0 || nx >= gw || ny >= gh) continue;
+                        uint8_t& v = occ[static_cast<size_t>(ny * gw + nx)];
+                        if (v == 1) {
+                            v = 2;
+                            stack.push_back(ny * gw + nx);
+                        }
+                    }
+                }
+            }
+            out.emplace_back(x0 * C, y0 * C, std::min((x1 + 1) * C, mask.cols) - x0 * C, std::min((y1 + 1) * C, mask.rows) - y0 * C);
+        }
+    }
+    if (out.size() > 32) {
+        cv::Rect all = out[0];
+        for (const cv::Rect& r : out) all |= r;
+        out.assign(1, all);
+    }
+    return out;
+}
+
 void check_params(const cv::Mat& gray, const DetectParams& p, const cv::Mat& mask) {
     if (gray.type() != CV_8UC1) throw std::invalid_argument("image must be CV_8UC1");
     if (gray.empty()) throw std::invalid_argument("image is empty");
@@ -385,22 +484,9 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         deep = detail::deep_avx2;
     }
 #endif
-    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, deep, 16};
+    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, deep, 8};
 
-    // Regions: the bounding boxes of the mask's connected parts (one box when there are many).
-    std::vector<cv::Rect> regions;
-    if (!mask.empty()) {
-        cv::Mat labels, st, centroids;
-        const int n = cv::connectedComponentsWithStats(mask, labels, st, centroids, 8, CV_32S);
-        for (int i = 1; i < n; ++i)
-            regions.emplace_back(st.at<int>(i, cv::CC_STAT_LEFT), st.at<int>(i, cv::CC_STAT_TOP), st.at<int>(i, cv::CC_STAT_WIDTH),
-                                 st.at<int>(i, cv::CC_STAT_HEIGHT));
-        if (regions.size() > 32) {
-            cv::Rect all = regions[0];
-            for (const cv::Rect& r : regions) all |= r;
-            regions.assign(1, all);
-        }
-    }
+    const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
     std::vector<Task> tasks;
     for (size_t li = 0; li < levels.size(); ++li) {
         const Level& L = levels[li];
@@ -429,10 +515,6 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
             const Level& L = levels[static_cast<size_t>(task.level)];
             const int x_start = std::max(0, task.box.x0 - job.margin * L.step);
             run_task(job, task, x_start, sc, results[t]);
-            if (results[t].need_full_row) {
-                results[t] = TaskResult();
-                run_task(job, task, 0, sc, results[t]);
-            }
         }
     };
     const int nthreads = std::min<int>(params.num_threads, static_cast<int>(std::max<size_t>(tasks.size(), 1)));
@@ -453,6 +535,7 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         s.pixels += r.pixels;
         s.windows += r.windows;
         s.deep_windows += r.deep;
+        s.pyramid_seconds += r.pyramid_seconds;
     }
     if (stats) *stats = s;
     group_rectangles(rects, params.min_neighbors, 0.2);

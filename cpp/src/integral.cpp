@@ -1,5 +1,7 @@
 #include "ahcc/integral.hpp"
 
+#include "ahcc/cpu_features.hpp"
+
 #include <stdexcept>
 #include <vector>
 
@@ -34,8 +36,21 @@ void tilted_rows(const uint8_t* src, size_t src_step, int cols, int rows, T* t, 
 
 }  // namespace
 
+#if defined(AHCC_HAVE_AVX2)
+namespace detail {
+void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum, size_t stride);
+}
+#endif
+
 void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
                   int32_t* tilted, size_t stride) {
+#if defined(AHCC_HAVE_AVX2)
+    if (simd_level() == SimdLevel::avx2) {
+        detail::integral_rows_avx2(src, src_step, cols, rows, sum, sqsum, stride);
+        if (tilted) tilted_rows<int32_t>(src, src_step, cols, rows, tilted, stride);
+        return;
+    }
+#endif
     const size_t W = static_cast<size_t>(cols);
     for (size_t x = 0; x <= W; ++x) {
         sum[x] = 0;

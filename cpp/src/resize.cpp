@@ -1,10 +1,19 @@
 #include "ahcc/resize.hpp"
 
+#include "ahcc/cpu_features.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 namespace ahcc {
+#if defined(AHCC_HAVE_AVX2)
+namespace detail {
+void h_pass_avx2(const uint8_t* s, const int* off, const uint32_t* c01, int lo, int hi, uint16_t* out);
+void v_pass_avx2(const uint16_t* l0, const uint16_t* l1, uint32_t c0, uint32_t c1, size_t n, uint8_t* d);
+}  // namespace detail
+#endif
 namespace {
 
 // One axis of INTER_LINEAR_EXACT. Destination index d samples the source at
@@ -14,6 +23,7 @@ namespace {
 struct Axis {
     std::vector<int> offset;     // valid for lo <= d < hi
     std::vector<uint16_t> c0, c1;
+    std::vector<uint32_t> c01;   // c0 | c1 << 16, for the vector pass
     int lo = 0, hi = 0;
 
     Axis(int src, int dst) : offset(static_cast<size_t>(dst)), c0(static_cast<size_t>(dst)), c1(static_cast<size_t>(dst)) {
@@ -37,24 +47,31 @@ struct Axis {
                 lo = std::max(lo, d + 1);
             }
         }
+        c01.resize(static_cast<size_t>(dst));
+        for (size_t d = 0; d < c01.size(); ++d) c01[d] = c0[d] | static_cast<uint32_t>(c1[d]) << 16;
     }
 };
 
 // Horizontal pass of one source row into 8.8 fixed point for destination columns [x0, x1).
 void h_pass(const uint8_t* s, const Axis& ax, int src_w, int x0, int x1, uint16_t* out) {
-    for (int x = x0; x < x1; ++x) {
-        uint16_t v;
-        if (x < ax.lo) {
-            v = static_cast<uint16_t>(s[0] << 8);
-        } else if (x >= ax.hi) {
-            v = static_cast<uint16_t>(s[src_w - 1] << 8);
-        } else {
-            const size_t k = static_cast<size_t>(x);
-            const int o = ax.offset[k];
-            v = static_cast<uint16_t>(s[o] * ax.c0[k] + s[o + 1] * ax.c1[k]);
-        }
-        out[x - x0] = v;
+    const int lo = std::min(std::max(ax.lo, x0), x1), hi = std::max(std::min(ax.hi, x1), lo);
+    const uint16_t first = static_cast<uint16_t>(s[0] << 8), last = static_cast<uint16_t>(s[src_w - 1] << 8);
+    uint16_t* o = out - x0;
+    for (int x = x0; x < lo; ++x) o[x] = first;
+    const int* off = ax.offset.data();
+    const uint16_t* c0 = ax.c0.data();
+    const uint16_t* c1 = ax.c1.data();
+    int x = lo;
+#if defined(AHCC_HAVE_AVX2)
+    if (simd_level() == SimdLevel::avx2) {
+        int safe = hi;  // the gathers read four bytes from the offset
+        while (safe > lo && off[safe - 1] + 3 >= src_w) --safe;
+        detail::h_pass_avx2(s, off, ax.c01.data(), lo, safe, o);
+        x = safe;
     }
+#endif
+    for (; x < hi; ++x) o[x] = static_cast<uint16_t>(s[off[x]] * c0[x] + s[off[x] + 1] * c1[x]);
+    for (int x = hi; x < x1; ++x) o[x] = last;
 }
 
 }  // namespace
@@ -80,6 +97,8 @@ void resize_linear_exact_roi(const cv::Mat& src, cv::Size dsize, cv::Rect roi, u
     uint16_t* line0 = buf.data();
     uint16_t* line1 = buf.data() + n;
     int have0 = -1, have1 = -1;  // source rows currently in line0 / line1
+    const bool vector = simd_level() == SimdLevel::avx2;
+    (void)vector;
     auto row = [&](int r, uint16_t* out) { h_pass(src.ptr<uint8_t>(r), ax, sw, roi.x, roi.x + roi.width, out); };
     for (int y = roi.y; y < roi.y + roi.height; ++y) {
         uint8_t* d = dst + static_cast<size_t>(y - roi.y) * dst_step;
@@ -108,6 +127,12 @@ void resize_linear_exact_roi(const cv::Mat& src, cv::Size dsize, cv::Rect roi, u
             have1 = r0 + 1;
         }
         const uint32_t c0 = ay.c0[k], c1 = ay.c1[k];
+#if defined(AHCC_HAVE_AVX2)
+        if (vector) {
+            detail::v_pass_avx2(line0, line1, c0, c1, n, d);
+            continue;
+        }
+#endif
         for (size_t x = 0; x < n; ++x) {
             const uint32_t v = line0[x] * c0 + line1[x] * c1;
             d[x] = static_cast<uint8_t>((v + (1u << 15)) >> 16);

@@ -46,6 +46,7 @@ struct DetectStats {
     long long pixels = 0;          ///< level pixels resized and integrated
     long long windows = 0;         ///< windows whose first stage was evaluated
     long long deep_windows = 0;    ///< windows that passed the first stage
+    double pyramid_seconds = 0;    ///< time spent resizing and integrating (summed over threads)
 };
 
 class Cascade {

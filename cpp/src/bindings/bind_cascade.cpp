@@ -83,6 +83,7 @@ void bind_cascade(py::module_& m) {
                 d["pixels"] = st.pixels;
                 d["windows"] = st.windows;
                 d["deep_windows"] = st.deep_windows;
+                d["pyramid_seconds"] = st.pyramid_seconds;
                 return py::object(py::make_tuple(out, d));
             },
             py::arg("image"), py::arg("scale_factor"), py::arg("min_neighbors"), py::arg("min_w"), py::arg("min_h"), py::arg("max_w"),

@@ -1,0 +1,63 @@
+// AVX2 sum and squared-sum integrals (modulo 2^32): eight pixels per step with an in-register prefix sum.
+// Compiled with -mavx2; called only when the CPU has it. Integer arithmetic, so results equal the scalar path.
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace ahcc {
+namespace detail {
+namespace {
+
+inline __m256i prefix8(__m256i x) {
+    x = _mm256_add_epi32(x, _mm256_slli_si256(x, 4));
+    x = _mm256_add_epi32(x, _mm256_slli_si256(x, 8));
+    const __m256i low_total = _mm256_shuffle_epi32(x, _MM_SHUFFLE(3, 3, 3, 3));
+    return _mm256_add_epi32(x, _mm256_permute2x128_si256(low_total, low_total, 0x08));
+}
+
+inline __m256i last_lane(__m256i x) { return _mm256_permutevar8x32_epi32(x, _mm256_set1_epi32(7)); }
+
+}  // namespace
+
+void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum, size_t stride) {
+    const size_t W = static_cast<size_t>(cols);
+    for (size_t x = 0; x <= W; ++x) {
+        sum[x] = 0;
+        sqsum[x] = 0;
+    }
+    for (int y = 0; y < rows; ++y) {
+        const uint8_t* s = src + static_cast<size_t>(y) * src_step;
+        int32_t* so = sum + static_cast<size_t>(y + 1) * stride;
+        const int32_t* si = so - stride;
+        uint32_t* qo = sqsum + static_cast<size_t>(y + 1) * stride;
+        const uint32_t* qi = qo - stride;
+        so[0] = 0;
+        qo[0] = 0;
+        __m256i cs = _mm256_setzero_si256(), cq = _mm256_setzero_si256();
+        size_t x = 0;
+        for (; x + 8 <= W; x += 8) {
+            const __m256i v = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(s + x)));
+            const __m256i ps = _mm256_add_epi32(prefix8(v), cs);
+            const __m256i pq = _mm256_add_epi32(prefix8(_mm256_mullo_epi32(v, v)), cq);
+            cs = last_lane(ps);
+            cq = last_lane(pq);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(so + 1 + x),
+                                _mm256_add_epi32(ps, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(si + 1 + x))));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(qo + 1 + x),
+                                _mm256_add_epi32(pq, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(qi + 1 + x))));
+        }
+        int32_t rs = _mm256_cvtsi256_si32(cs);
+        uint32_t rq = static_cast<uint32_t>(_mm256_cvtsi256_si32(cq));
+        for (; x < W; ++x) {
+            const uint32_t p = s[x];
+            rs += static_cast<int32_t>(p);
+            rq += p * p;
+            so[x + 1] = si[x + 1] + rs;
+            qo[x + 1] = qi[x + 1] + rq;
+        }
+    }
+}
+
+}  // namespace detail
+}  // namespace ahcc

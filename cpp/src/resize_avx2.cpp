@@ -1,0 +1,50 @@
+// AVX2 passes of the exact bilinear resize. Integer arithmetic identical to the scalar passes.
+// Compiled with -mavx2; called only when the CPU has it.
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace ahcc {
+namespace detail {
+
+// out[x] = s[off[x]] * c0[x] + s[off[x] + 1] * c1[x] for x in [lo, hi), with c01[x] = c0 | c1 << 16.
+// The caller guarantees off[x] + 3 < the row's width for x < hi (the gathers read four bytes).
+void h_pass_avx2(const uint8_t* s, const int* off, const uint32_t* c01, int lo, int hi, uint16_t* out) {
+    int x = lo;
+    const __m256i byte = _mm256_set1_epi32(0xFF);
+    for (; x + 8 <= hi; x += 8) {
+        const __m256i o = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + x));
+        const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(s), o, 1);
+        const __m256i pair = _mm256_or_si256(_mm256_and_si256(g, byte), _mm256_slli_epi32(_mm256_and_si256(_mm256_srli_epi32(g, 8), byte), 16));
+        const __m256i v = _mm256_madd_epi16(pair, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c01 + x)));
+        const __m256i p = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0xD8);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), _mm256_castsi256_si128(p));
+    }
+    for (; x < hi; ++x) {
+        const uint32_t c = c01[x];
+        out[x] = static_cast<uint16_t>(s[off[x]] * (c & 0xFFFF) + s[off[x] + 1] * (c >> 16));
+    }
+}
+
+// d[x] = (l0[x] * c0 + l1[x] * c1 + 2^15) >> 16
+void v_pass_avx2(const uint16_t* l0, const uint16_t* l1, uint32_t c0, uint32_t c1, size_t n, uint8_t* d) {
+    size_t x = 0;
+    const __m256i k0 = _mm256_set1_epi32(static_cast<int>(c0)), k1 = _mm256_set1_epi32(static_cast<int>(c1));
+    const __m256i half = _mm256_set1_epi32(1 << 15);
+    for (; x + 16 <= n; x += 16) {
+        __m256i r[2];
+        for (int h = 0; h < 2; ++h) {
+            const __m256i a = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(l0 + x + 8 * h)));
+            const __m256i b = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(l1 + x + 8 * h)));
+            r[h] = _mm256_srli_epi32(_mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(a, k0), _mm256_mullo_epi32(b, k1)), half), 16);
+        }
+        const __m256i w = _mm256_permute4x64_epi64(_mm256_packus_epi32(r[0], r[1]), 0xD8);  // 16 x u16 in order
+        const __m128i bytes = _mm_packus_epi16(_mm256_castsi256_si128(w), _mm256_extracti128_si256(w, 1));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(d + x), bytes);
+    }
+    for (; x < n; ++x) d[x] = static_cast<uint8_t>((l0[x] * c0 + l1[x] * c1 + (1u << 15)) >> 16);
+}
+
+}  // namespace detail
+}  // namespace ahcc
