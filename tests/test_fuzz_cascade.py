@@ -14,11 +14,13 @@ Two families:
   and its contiguous copy.
 
 Everything is derandomised and database-free, so CI sees the same cases on every run.  The
-mutation tests total 4 files x 5 mutation kinds x 500 = 10,000 cases.
+mutation tests total 4 files x 5 mutation kinds x 500 = 10,000 cases, the random-argument
+tests 3 x 2,000.
 
 ``AHCC_FUZZ_IMPL`` picks the implementation: ``ahcc_native`` (default, the C++ engine),
 ``ahcc_native.reference`` (the NumPy reference; slow) or ``loader`` (only
 ``cascade_model.load_cascade``, no detection; for working on the loader).
+``AHCC_FUZZ_REPORT=1`` (with ``-s``) prints how many mutants loaded and how many were rejected.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from ahcc_native._errors import CascadeError
-from conftest import cascade
+from support import cascade
 
 IMPL_NAME = os.environ.get("AHCC_FUZZ_IMPL", "ahcc_native")
 
@@ -51,6 +53,7 @@ FUZZ_FILES = [
 ]
 MUTATIONS = ["flip", "numbers", "delete", "duplicate", "truncate"]
 CASES_PER_MUTATION = 500  # x 4 files x 5 mutations = 10,000
+RANDOM_CASES = 2000  # per random-argument test
 
 LOAD_ERRORS = (CascadeError, ValueError)  # FileNotFoundError cannot happen: the file is written
 ARG_ERRORS = (TypeError, ValueError)
@@ -296,25 +299,20 @@ DTYPES = [np.uint8, np.int8, np.uint16, np.int16, np.int32, np.int64, np.float32
 
 @st.composite
 def arrays(draw: st.DrawFn, max_side: int = 48) -> np.ndarray:
-    """Arrays of any small ndim / dtype, often a strided or reversed view of a larger one."""
+    """Arrays of any small ndim / dtype, often a strided, reversed or Fortran-ordered view."""
     dtype = draw(st.sampled_from(DTYPES)) if draw(st.integers(0, 3)) == 0 else np.uint8
     ndim = draw(st.sampled_from([0, 1, 2, 2, 2, 3, 3, 3, 4]))
-    shape = []
-    for d in range(ndim):
-        if d == 2 and ndim == 3 and draw(st.booleans()):
-            shape.append(draw(st.sampled_from([1, 2, 3, 3, 4])))
-        else:
-            shape.append(draw(st.integers(0, max_side)))
+    shape = [draw(st.integers(0, max_side)) for _ in range(min(ndim, 2))]
+    shape += [draw(st.sampled_from([0, 1, 2, 3, 3, 3, 4])) for _ in range(ndim - 2)]
+    steps = [draw(st.sampled_from([1, 1, 2, 3, -1, -2])) for _ in shape]
+    starts = [draw(st.integers(0, 2)) for _ in shape]
     seed = draw(st.integers(0, 2**31))
-    base = np.random.default_rng(seed).integers(0, 256, size=[s * 3 + 1 for s in shape]).astype(dtype)
-    index = []
-    for s in shape:
-        step = draw(st.sampled_from([1, 1, 2, 3, -1, -2]))
-        start = draw(st.integers(0, 2)) if step > 0 else -1 - draw(st.integers(0, 2))
-        index.append(slice(start, None, step))
-    a = base[tuple(index)] if ndim else base
-    a = a[tuple(slice(0, s) for s in shape)] if ndim else a
-    if draw(st.booleans()):
+    base_shape = [n * abs(k) + o + 1 for n, k, o in zip(shape, steps, starts)]
+    base = np.random.default_rng(seed).integers(0, 256, size=base_shape, dtype=np.int64).astype(dtype)
+    index = tuple(slice(o, None, k) if k > 0 else slice(-1 - o, None, k) for k, o in zip(steps, starts))
+    a = base[index][tuple(slice(0, n) for n in shape)] if ndim else base
+    assert a.shape == tuple(shape)
+    if ndim and draw(st.booleans()):
         a = np.asfortranarray(a)
     if draw(st.booleans()):
         a.flags.writeable = False
@@ -343,7 +341,7 @@ SIZES = st.one_of(
 )
 
 
-@settings(FUZZ_SETTINGS, max_examples=600)
+@settings(FUZZ_SETTINGS, max_examples=RANDOM_CASES)
 @given(
     img=arrays(),
     scale=FLOATS,
@@ -351,7 +349,7 @@ SIZES = st.one_of(
     min_size=SIZES,
     max_size=SIZES,
     use_mask=st.integers(0, 3),
-    threads=st.one_of(st.integers(-2, 4), st.just(2**40)),
+    threads=st.one_of(st.integers(-2, 4), st.sampled_from([64, 2**31 - 1, 2**31, 2**40])),
     name=st.sampled_from(["lbpcascade_frontalface.xml", "haarcascade_russian_plate_number.xml"]),
 )
 def test_random_detect_arguments(
@@ -410,7 +408,7 @@ def _classifier(module: str, name: str) -> Any:
     return importlib.import_module(module).CascadeClassifier(cascade(name))
 
 
-@settings(FUZZ_SETTINGS, max_examples=600)
+@settings(FUZZ_SETTINGS, max_examples=RANDOM_CASES)
 @given(img=arrays(max_side=64))
 def test_random_integral_arguments(impl: ModuleType, img: np.ndarray) -> None:
     if IMPL_NAME == "loader":
@@ -464,7 +462,7 @@ def rect_arrays(draw: st.DrawFn) -> Any:
     return draw(st.sampled_from([None, [], [[1, 2, 3, 4]], "abc", np.zeros((0, 4), np.int32), np.zeros((3, 4, 1), np.int32)]))
 
 
-@settings(FUZZ_SETTINGS, max_examples=600)
+@settings(FUZZ_SETTINGS, max_examples=RANDOM_CASES)
 @given(rects=rect_arrays(), neighbors=INTS, eps=FLOATS)
 def test_random_group_rectangles_arguments(impl: ModuleType, rects: Any, neighbors: int, eps: float) -> None:
     if IMPL_NAME == "loader":
@@ -476,7 +474,7 @@ def test_random_group_rectangles_arguments(impl: ModuleType, rects: Any, neighbo
         and rects.shape[1] == 4
         and 0 <= neighbors < 2**31
         and np.isfinite(eps)
-        and 0 <= eps < 1e6
+        and 0 < eps < 1e6
     )
     try:
         out = impl.group_rectangles(rects, neighbors, eps)

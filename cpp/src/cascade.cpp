@@ -201,8 +201,8 @@ struct Planes {
 
 struct Scratch {
     Planes main, ext;            // the task's region; regions left of it for scan-state walks
-    std::vector<int8_t> res;
-    std::vector<float> vnf;
+    std::vector<int8_t> res, ext_res;
+    std::vector<float> vnf, ext_vnf;
     std::vector<uint8_t> flags;  // windows to take through the later stages; all zero between rows
     std::vector<int> centre;     // clipped centre column of each window of a row
 };
@@ -212,6 +212,7 @@ struct Job {
     const cv::Mat* gray;
     const cv::Mat* mask;         // may be empty
     const std::vector<Level>* levels;
+    const std::vector<std::unique_ptr<LinearExactResize>>* resizers;  // per level, null when unused
     const Evaluator* eval;
     int stride;
     detail::FirstStageFn first_stage;
@@ -231,7 +232,7 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
     const auto t0 = std::chrono::steady_clock::now();
     const size_t pstride = static_cast<size_t>(roi.width);
     p.pixels.resize(pstride * static_cast<size_t>(roi.height));
-    resize_linear_exact_roi(*job.gray, L.size, roi, p.pixels.data(), pstride);
+    (*job.resizers)[static_cast<size_t>(&L - job.levels->data())]->run(*job.gray, roi, p.pixels.data(), pstride);
     const size_t istride = static_cast<size_t>(job.stride);
     // vector kernels read up to 16 elements past the last window of a row (lanes that are discarded)
     const size_t isize = istride * static_cast<size_t>(roi.height + 1) + 64;
@@ -247,6 +248,21 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
     return LevelBuffers{p.sum.data(), p.sqsum.data(), m.has_tilted ? p.tilted.data() : nullptr};
 }
 
+// The largest k in [lo, hi) whose first-stage verdict is not "stage-0 reject", or -1; verdicts are
+// computed right to left, eight windows at a time, into res/vnf (indexed like the windows).
+int last_non_reject(const Job& job, const LevelBuffers& buf, long row_base, int step, int lo, int hi, int8_t* res, float* vnf,
+                    TaskResult& out) {
+    while (hi > lo) {
+        const int from = std::max(lo, hi - 8);
+        job.first_stage(*job.eval, buf, row_base + static_cast<long>(from) * step, step, hi - from, res + from, vnf + from);
+        out.windows += hi - from;
+        for (int k = hi - 1; k >= from; --k)
+            if (res[k] != 0) return k;
+        hi = from;
+    }
+    return -1;
+}
+
 // Whether OpenCV's scan of row y reaches the window at grid position x (> 0), found by walking left
 // through windows of chunks of the row band until a verdict other than "stage-0 reject" (after which
 // the next window is always scanned) or the row start (always scanned).
@@ -254,18 +270,13 @@ bool scanned_at(const Job& job, const Level& L, int y, int x, Scratch& sc, TaskR
     const Model& m = *job.model;
     const int step = L.step;
     int known = 0;  // a grid position known to be scanned
-    for (int right = x, chunk = 8; right > 0; chunk = std::min(2 * chunk, 256)) {
+    for (int right = x, chunk = 16; right > 0; chunk = std::min(2 * chunk, 256)) {
         const int left = std::max(0, right - chunk * step);
         const int n = (right - left) / step;  // windows left, left + step, ..., right - step
         const LevelBuffers buf = build_planes(job, L, cv::Rect(left, y, right - step + m.W - left, m.H), sc.ext, out);
-        int8_t res;
-        float vnf;
-        int k = n - 1;
-        for (; k >= 0; --k) {
-            detail::first_stage_scalar(*job.eval, buf, static_cast<long>(k) * step, step, 1, &res, &vnf);
-            out.windows++;
-            if (res != 0) break;
-        }
+        sc.ext_res.resize(static_cast<size_t>(n));
+        sc.ext_vnf.resize(static_cast<size_t>(n));
+        const int k = last_non_reject(job, buf, 0, step, 0, n, sc.ext_res.data(), sc.ext_vnf.data(), out);
         if (k >= 0) {
             known = left + (k + 1) * step;
             break;
@@ -322,12 +333,7 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
         int start = a;
         bool scanned = true;
         if (a > 0) {
-            int k = a - 1;
-            for (; k >= 0; --k) {
-                detail::first_stage_scalar(*job.eval, buf, row_base + static_cast<long>(k) * step, step, 1, res + k, vnf + k);
-                out.windows++;
-                if (res[k] != 0) break;
-            }
+            const int k = last_non_reject(job, buf, row_base, step, 0, a, res, vnf, out);
             start = k < 0 ? 0 : k + 1;
             // all of [x_start, a) are stage-0 rejects: the scan state there comes from further left
             if (k < 0 && x_start > 0) scanned = scanned_at(job, L, y, x_start, sc, out);
@@ -484,7 +490,8 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         deep = detail::deep_avx2;
     }
 #endif
-    const Job job{&m, &gray, &mask, &levels, &eval, stride, fs, deep, 8};
+    std::vector<std::unique_ptr<LinearExactResize>> resizers(levels.size());
+    const Job job{&m, &gray, &mask, &levels, &resizers, &eval, stride, fs, deep, 32};
 
     const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
     std::vector<Task> tasks;
@@ -506,6 +513,10 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         for (const Box& b : merge_boxes(boxes)) tasks.push_back({static_cast<int>(li), b});
     }
 
+    for (const Task& t : tasks) {
+        auto& r = resizers[static_cast<size_t>(t.level)];
+        if (!r) r = std::make_unique<LinearExactResize>(gray.size(), levels[static_cast<size_t>(t.level)].size);
+    }
     std::vector<TaskResult> results(tasks.size());
     std::atomic<size_t> next{0};
     auto worker = [&]() {

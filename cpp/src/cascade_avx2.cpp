@@ -150,8 +150,8 @@ void run(const Evaluator& e, const LevelBuffers& b, long base, int n, int8_t* re
     }
 }
 
-// Stages 1.. for the flagged windows of a group of eight, all lanes at once while at least two are
-// alive; a last survivor finishes on the scalar path.
+// Stages 1.. for the flagged windows of a group of eight, all lanes at once until none is alive.
+// (Measured: even a single live lane costs less here than the scalar path, step 2 included.)
 template <int STEP>
 void deep(const Evaluator& e, const LevelBuffers& b, long base, int n, uint8_t* flags, const float* vnf) {
     const std::vector<Stage>& stages = e.m->stages;
@@ -166,13 +166,8 @@ void deep(const Evaluator& e, const LevelBuffers& b, long base, int n, uint8_t* 
         alignas(32) float lane_vnf[8] = {1, 1, 1, 1, 1, 1, 1, 1};
         for (int k = 0; k < m; ++k) lane_vnf[k] = vnf[i + k];
         const __m256 v = _mm256_load_ps(lane_vnf);
-        size_t s = 1;
-        for (; s < S && (alive & (alive - 1)); ++s)
+        for (size_t s = 1; s < S && alive; ++s)
             alive &= ~(haar ? haar_stage<STEP>(e, stages[s], b, at, v) : lbp_stage<STEP>(e, stages[s], b, at));
-        if (alive && s < S) {
-            const int k = __builtin_ctz(static_cast<unsigned>(alive));
-            if (!stages_from(e, b, at + static_cast<long>(k) * STEP, lane_vnf[k], s)) alive = 0;
-        }
         for (int k = 0; k < m; ++k) flags[i + k] = static_cast<uint8_t>((alive >> k) & 1);
     }
 }

@@ -5,26 +5,43 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "ahcc/resize.hpp"
+
 namespace ahcc {
 namespace detail {
 
-// out[x] = s[off[x]] * c0[x] + s[off[x] + 1] * c1[x] for x in [lo, hi), with c01[x] = c0 | c1 << 16.
-// The caller guarantees off[x] + 3 < the row's width for x < hi (the gathers read four bytes).
-void h_pass_avx2(const uint8_t* s, const int* off, const uint32_t* c01, int lo, int hi, uint16_t* out) {
-    int x = lo;
+namespace {
+
+inline void store8(uint16_t* out, __m256i v) {  // eight int32 (< 2^16) as uint16
+    const __m256i p = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0xD8);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(p));
+}
+
+}  // namespace
+
+// out[d] = s[off[d]] * c0[d] + s[off[d] + 1] * c1[d] for whole blocks of eight d from x (a multiple of
+// 8) while d + 8 <= hi; returns where it stopped. A block whose sources fit in 16 bytes takes one
+// byte shuffle; another takes four-byte gathers, allowed only below gather_end.
+int h_pass_avx2(const uint8_t* s, const ResizeAxis& ax, int x, int hi, int gather_end, uint16_t* out) {
     const __m256i byte = _mm256_set1_epi32(0xFF);
+    const int* off = ax.offset.data();
+    const uint32_t* c01 = ax.c01.data();
     for (; x + 8 <= hi; x += 8) {
-        const __m256i o = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + x));
-        const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(s), o, 1);
-        const __m256i pair = _mm256_or_si256(_mm256_and_si256(g, byte), _mm256_slli_epi32(_mm256_and_si256(_mm256_srli_epi32(g, 8), byte), 16));
-        const __m256i v = _mm256_madd_epi16(pair, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c01 + x)));
-        const __m256i p = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0xD8);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), _mm256_castsi256_si128(p));
+        const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c01 + x));
+        const int base = ax.block_base[static_cast<size_t>(x / 8)];
+        __m256i pair;
+        if (base >= 0) {
+            const __m256i src16 = _mm256_broadcastsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(s + base)));
+            pair = _mm256_shuffle_epi8(src16, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&ax.block_shuffle[static_cast<size_t>(x / 8) * 32])));
+        } else if (x + 8 <= gather_end) {
+            const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(s), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(off + x)), 1);
+            pair = _mm256_or_si256(_mm256_and_si256(g, byte), _mm256_slli_epi32(_mm256_and_si256(_mm256_srli_epi32(g, 8), byte), 16));
+        } else {
+            break;
+        }
+        store8(out + x, _mm256_madd_epi16(pair, c));
     }
-    for (; x < hi; ++x) {
-        const uint32_t c = c01[x];
-        out[x] = static_cast<uint16_t>(s[off[x]] * (c & 0xFFFF) + s[off[x] + 1] * (c >> 16));
-    }
+    return x;
 }
 
 // d[x] = (l0[x] * c0 + l1[x] * c1 + 2^15) >> 16

@@ -13,7 +13,8 @@ def rows_contiguous(arr: np.ndarray) -> np.ndarray:
     """
     item = arr.itemsize
     ch = arr.shape[2] if arr.ndim == 3 else 1
-    ok = arr.strides[0] >= arr.shape[1] * ch * item and arr.strides[1] == ch * item
+    # a length-1 dimension's stride is never used
+    ok = (arr.shape[0] == 1 or arr.strides[0] >= arr.shape[1] * ch * item) and (arr.shape[1] == 1 or arr.strides[1] == ch * item)
     if arr.ndim == 3:
         ok = ok and arr.strides[2] == item
-    return arr if ok else np.ascontiguousarray(arr)
+    return arr if ok else np.array(arr, order="C", copy=True)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Optional, Sequence, Tuple
+from typing import Optional, Sequence, SupportsInt, Tuple, cast
 
 import numpy as np
 
@@ -123,7 +123,7 @@ def check_int(name: str, value: object, minimum: Optional[int] = None) -> int:
     """
     if not _is_int(value):
         raise TypeError(f"{name} must be an int, got {type(value).__name__}")
-    v = int(value)  # type: ignore[call-overload]
+    v = int(cast(SupportsInt, value))
     if minimum is not None and v < minimum:
         raise ValueError(f"{name} must be >= {minimum}, got {v}")
     if not _INT32_MIN <= v <= _INT32_MAX:

@@ -19,10 +19,13 @@ inline cv::Mat mat_u8(const py::array& a, const char* name, int channels) {
     if ((channels == 1 && nd != 2) || (channels > 1 && (nd != 3 || a.shape(2) != channels)))
         throw py::value_error(std::string(name) + " has the wrong shape");
     if (a.shape(0) < 1 || a.shape(1) < 1) throw py::value_error(std::string(name) + " is empty");
-    if (a.strides(1) != channels || (nd == 3 && a.strides(2) != 1) || a.strides(0) < a.shape(1) * channels)
-        throw py::value_error(std::string(name) + " must have contiguous rows (the Python wrapper copies other layouts)");
-    return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC(channels), const_cast<void*>(a.data()),
-                   static_cast<size_t>(a.strides(0)));
+    // strides of length-1 dimensions are meaningless (numpy calls such arrays contiguous whatever they say)
+    const py::ssize_t row = a.shape(1) * channels;
+    const bool ok = (a.shape(1) == 1 || a.strides(1) == channels) && (nd != 3 || a.strides(2) == 1) &&
+                    (a.shape(0) == 1 || a.strides(0) >= row);
+    if (!ok) throw py::value_error(std::string(name) + " must have contiguous rows (the Python wrapper copies other layouts)");
+    const size_t step = static_cast<size_t>(a.shape(0) == 1 ? row : a.strides(0));
+    return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC(channels), const_cast<void*>(a.data()), step);
 }
 
 inline py::array_t<int32_t> rects_to_array(const std::vector<cv::Rect>& rects) {

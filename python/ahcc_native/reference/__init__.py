@@ -4,8 +4,9 @@ Each function reproduces OpenCV 4.x bit for bit (see ``tests/test_reference.py``
 its rounding and border rules in its docstring. They favour clarity over speed.
 """
 
+from .cascade import CascadeClassifier
 from .group_rectangles import group_rectangles
 from .integral import integral
 from .resize import bgr_to_gray, resize_linear_exact
 
-__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]

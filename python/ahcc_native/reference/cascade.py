@@ -17,15 +17,19 @@ The detector, as OpenCV 4.x runs it on the CPU (every rule below is checked agai
    :func:`~.resize.resize_linear_exact` to ``(round(Wimg / s), round(Himg / s))`` (float32
    division, rounded half to even); same size means a copy. Features are never scaled.
 4. **Integrals** of each level (:func:`~.integral.integral_int64`): sum, squared sum and, when
-   some feature is tilted, the tilted sum. OpenCV stores them as int32; a rectangle sum read
-   from int32 tables equals the exact sum as long as it fits in int32, which holds for every
-   window of at most 1024 x 1024 pixels (the loader's limit). The squared sum of a window is
-   read as *unsigned* 32 bits, i.e. modulo 2**32 (exact for windows up to about 257 x 257).
+   some feature is tilted, the tilted sum. OpenCV stores them as int32 tables that wrap modulo
+   2**32 (the squared-sum table wraps on any image above ~33,000 bright pixels); a rectangle sum
+   read from them equals the exact sum as long as it fits in int32, which holds for every window
+   of at most 1024 x 1024 pixels (the loader's limit). The squared sum of a window is read as
+   *unsigned* 32 bits, i.e. exact modulo 2**32 (so exact for windows up to about 257 x 257, and
+   wrapped beyond, which OpenCV then mostly rejects in rule 6).
 5. **Scan.** ``step = 1 if s >= 2 else 2`` (float32 compare). Window origins ``x`` run over
-   ``0, step, ...`` below ``w + 1 - W`` and ``y`` likewise below ``h + 1 - H`` (w, h: level
-   size; W, H: cascade window). Rows are independent; within a row, a window *rejected by
-   stage 0* makes the scan skip the next origin (``x += 2 * step``); a window refused by the
-   variance test, or rejected by a later stage, does not.
+   ``0, step, ...`` below ``w + 1 - W`` (w, h: level size; W, H: cascade window) and ``y`` over
+   ``0, step, ...`` below :func:`scanned_rows` ``(h, H, step, nstripes)``, which is ``h + 1 - H``
+   except that OpenCV's row stripes can drop the last row of a level (``nstripes`` =
+   :func:`stripe_count` of the first level). Rows are independent; within a row, a window
+   *rejected by stage 0* makes the scan skip the next origin (``x += 2 * step``); a window
+   refused by the variance test, or rejected by a later stage, does not.
 6. **Variance (HAAR only).** On the window shrunk by one pixel on every side, ``area =
    (W - 2) * (H - 2)``; ``S`` its int sum, ``Q`` its squared sum (unsigned 32-bit). In double:
    ``nf = area * Q - S * S``; ``nf <= 0`` refuses the window; else ``vnf = float32(1.0 /
@@ -62,7 +66,8 @@ filtering happens before grouping. Without a mask the result is OpenCV's.
 
 The set of detections does not depend on threads; OpenCV's *order* does (its raw list is
 filled by parallel stripes). This reference emits raw rectangles level by level, row by row,
-left to right, i.e. OpenCV's order with one thread.
+left to right, which is exactly OpenCV's order with ``cv2.setNumThreads(1)``; the grouped
+result then has the same order too.
 """
 
 from __future__ import annotations
@@ -82,6 +87,8 @@ __all__ = [
     "CascadeClassifier",
     "scale_factors",
     "level_size",
+    "stripe_count",
+    "scanned_rows",
     "clip_rects",
     "filter_by_mask",
     "GROUP_EPS",
@@ -154,6 +161,31 @@ def level_size(image_size: Tuple[int, int], s: np.float32) -> Tuple[int, int]:
     return int(_round_f32(np.float32(iw) / s)), int(_round_f32(np.float32(ih) / s))
 
 
+def stripe_count(level0_width: int, window_width: int) -> int:
+    """OpenCV's number of row stripes: ``ceil((w0 + 1 - W) / 32)`` from the *first* scanned level.
+
+    ``w0`` is the width of the first level in :func:`scale_factors` order, ``W`` the cascade
+    window width. It is the same for every level of one call.
+    """
+    return int(np.ceil(max(level0_width + 1 - window_width, 0) / 32.0))
+
+
+def scanned_rows(level_height: int, window_height: int, step: int, nstripes: int) -> int:
+    """How many rows ``y`` of a level are scanned: ``y`` runs over ``0, step, ...`` below this.
+
+    OpenCV splits the ``hw = h + 1 - H`` window rows of a level into ``nstripes`` stripes of
+    ``stripe = max((hw // step + nstripes - 1) // nstripes, 1) * step`` rows each and scans
+    ``y < min(nstripes * stripe, hw)``. When ``hw`` is odd and ``step`` is 2, the stripes can
+    stop one row short, so the last row ``hw - 1`` is then *not* scanned (reproduced here).
+    With ``nstripes == 0`` nothing is scanned.
+    """
+    hw = max(level_height + 1 - window_height, 0)
+    if nstripes <= 0:
+        return 0
+    stripe = max((hw // step + nstripes - 1) // nstripes, 1) * step
+    return min(nstripes * stripe, hw)
+
+
 def clip_rects(rects: np.ndarray, image_shape: Sequence[int]) -> np.ndarray:
     """Intersect every rectangle with the image ``(0, 0, W, H)``; drop empty intersections."""
     h_img, w_img = int(image_shape[0]), int(image_shape[1])
@@ -177,7 +209,8 @@ def filter_by_mask(rects: np.ndarray, mask: np.ndarray) -> np.ndarray:
     h_img, w_img = mask.shape
     cx = np.clip(r[:, 0] + r[:, 2] // 2, 0, w_img - 1)
     cy = np.clip(r[:, 1] + r[:, 3] // 2, 0, h_img - 1)
-    return r[mask[cy, cx] != 0].astype(np.int32)
+    kept: np.ndarray = r[mask[cy, cx] != 0].astype(np.int32)
+    return kept
 
 
 class _Level:
@@ -271,34 +304,60 @@ class CascadeClassifier:
 
         ``_accumulate`` (testing only) selects the dtype stage sums are accumulated in.
         """
+        return self.raw_windows_and_sums(gray, scale_factor, min_size, max_size, _accumulate)[0]
+
+    def raw_windows_and_sums(
+        self,
+        gray: np.ndarray,
+        scale_factor: float = 1.1,
+        min_size: Tuple[int, int] = (0, 0),
+        max_size: Tuple[int, int] = (0, 0),
+        _accumulate: type = np.float64,
+    ) -> Tuple[np.ndarray, np.ndarray]:
+        """:meth:`raw_windows` and, per window, the sum of the last stage (float64 (N,)).
+
+        The sums are what ``cv2.CascadeClassifier.detectMultiScale3(...,
+        outputRejectLevels=True)`` reports as ``levelWeights``.
+        """
         check_image("gray", gray, allow_color=False)
         ih, iw = gray.shape
         W, H = self._m.window_size
-        out = []
-        for s in scale_factors((iw, ih), (W, H), scale_factor, min_size, max_size):
+        out, sums = [], []
+        scales = scale_factors((iw, ih), (W, H), scale_factor, min_size, max_size)
+        nstripes = 0
+        for i, s in enumerate(scales):
             lw, lh = level_size((iw, ih), s)
+            step = 1 if float(s) >= 2.0 else 2
+            if i == 0:
+                nstripes = stripe_count(lw, W)
+            rows = scanned_rows(lh, H, step, nstripes)
             level_img = resize_linear_exact(gray, (lw, lh))
-            xs, ys = self._scan_level(level_img, float(s) >= 2.0, _accumulate)
+            xs, ys, last = self._scan_level(level_img, step, rows, _accumulate)
             sx = _round_f32(xs.astype(np.float32) * s)
             sy = _round_f32(ys.astype(np.float32) * s)
             win = _round_f32(np.float32(W) * s), _round_f32(np.float32(H) * s)
             rects = np.stack([sx, sy, np.full_like(sx, win[0]), np.full_like(sx, win[1])], axis=1)
             out.append(rects)
+            sums.append(last)
         if not out:
-            return np.zeros((0, 4), np.int32)
-        return np.concatenate(out).astype(np.int32)
+            return np.zeros((0, 4), np.int32), np.zeros(0, np.float64)
+        return np.concatenate(out).astype(np.int32), np.concatenate(sums).astype(np.float64)
 
     # ---- one pyramid level ---------------------------------------------------------------
-    def _scan_level(self, img: np.ndarray, fine: bool, acc: type) -> Tuple[np.ndarray, np.ndarray]:
-        """Origins ``(x, y)`` of the windows of one level that pass every stage, in scan order."""
+    def _scan_level(self, img: np.ndarray, step: int, rows: int, acc: type) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Origins ``(x, y)`` of the windows of one level that pass every stage, in scan order,
+        and their last stage sums.
+
+        ``x`` runs over ``0, step, ...`` below ``w + 1 - W``, ``y`` over ``0, step, ...`` below
+        ``rows`` (see :func:`scanned_rows`).
+        """
         m = self._m
         W, H = m.window_size
         lh, lw = img.shape
-        step = 1 if fine else 2
         xs = np.arange(0, max(lw + 1 - W, 0), step)
-        ys = np.arange(0, max(lh + 1 - H, 0), step)
+        ys = np.arange(0, rows, step)
         if xs.size == 0 or ys.size == 0:
-            return np.zeros(0, np.int64), np.zeros(0, np.int64)
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.float64)
         lev = _Level(img, m.has_tilted)
         gy, gx = np.meshgrid(ys, xs, indexing="ij")  # grid (rows, cols)
         base = (gy * lev.step + gx).ravel()
@@ -311,7 +370,10 @@ class CascadeClassifier:
         # stage 0 for every window that passed the variance test
         rej0 = np.zeros(base.size, bool)
         idx = np.nonzero(ok)[0]
-        rej0[idx] = ~self._stage_passes(0, lev, base[idx], vnf[idx], acc)
+        sum0 = self._stage_sums(0, lev, base[idx], vnf[idx], acc)
+        rej0[idx] = ~self._passes(0, sum0)
+        last = np.zeros(base.size, np.float64)
+        last[idx] = sum0
 
         # the scan visits a window unless the previous visited one in its row failed stage 0
         rej0 = rej0.reshape(gy.shape)
@@ -323,8 +385,11 @@ class CascadeClassifier:
         for stage in range(1, m.num_stages):
             if alive.size == 0:
                 break
-            alive = alive[self._stage_passes(stage, lev, base[alive], vnf[alive], acc)]
-        return gx.ravel()[alive], gy.ravel()[alive]
+            total = self._stage_sums(stage, lev, base[alive], vnf[alive], acc)
+            passed = self._passes(stage, total)
+            alive = alive[passed]
+            last[alive] = total[passed]
+        return gx.ravel()[alive], gy.ravel()[alive], last[alive]
 
     def _variance(self, lev: _Level, base: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         """Rule 6: (window accepted, float32 vnf) for windows at flat origins ``base``."""
@@ -375,7 +440,8 @@ class CascadeClassifier:
         wt = m.weights[feat]  # float32 (P, 3)
         val = wt[:, 0] * sums[:, 0] + wt[:, 1] * sums[:, 1]
         val = np.where(wt[:, 2] != 0, val + wt[:, 2] * sums[:, 2], val)
-        return (val * vnf).astype(np.float32)
+        values: np.ndarray = (val * vnf).astype(np.float32)
+        return values
 
     def _lbp_codes(self, lev: _Level, base: np.ndarray, feat: np.ndarray) -> np.ndarray:
         """Rule 8: the 8-bit LBP code of feature ``feat[k]`` in the window at ``base[k]``."""
@@ -384,7 +450,8 @@ class CascadeClassifier:
 
         def cell(col: int, row: int) -> np.ndarray:
             k = 4 * row + col
-            return v[:, k] - v[:, k + 1] - v[:, k + 4] + v[:, k + 5]
+            s: np.ndarray = v[:, k] - v[:, k + 1] - v[:, k + 4] + v[:, k + 5]
+            return s
 
         centre = cell(1, 1)
         code = np.zeros(len(base), np.int64)
@@ -396,14 +463,21 @@ class CascadeClassifier:
         m = self._m
         feat = m.node_feature[node]
         if m.feature_type == "HAAR":
-            return self._haar_values(lev, base, feat, vnf) < m.node_threshold[node]
+            left: np.ndarray = self._haar_values(lev, base, feat, vnf) < m.node_threshold[node]
+            return left
         code = self._lbp_codes(lev, base, feat)
         words = m.node_subset[node, code >> 5].view(np.uint32).astype(np.int64)
-        return ((words >> (code & 31)) & 1) == 1
+        bit_set: np.ndarray = ((words >> (code & 31)) & 1) == 1
+        return bit_set
 
     # ---- stages --------------------------------------------------------------------------
-    def _stage_passes(self, stage: int, lev: _Level, base: np.ndarray, vnf: np.ndarray, acc: type) -> np.ndarray:
-        """Rule 9 for one stage: which of the windows at ``base`` pass it."""
+    def _passes(self, stage: int, total: np.ndarray) -> np.ndarray:
+        """Rule 9: a stage passes unless its sum is below ``float32(threshold - 1e-5f)``."""
+        passed: np.ndarray = ~(total < total.dtype.type(self._stage_thr[stage]))
+        return passed
+
+    def _stage_sums(self, stage: int, lev: _Level, base: np.ndarray, vnf: np.ndarray, acc: type) -> np.ndarray:
+        """Rule 9 for one stage: the sum of its trees' leaves for each window at ``base``."""
         m = self._m
         first = int(self._stage_first_tree[stage])
         trees = np.arange(first, first + int(m.stage_tree_counts[stage]))
@@ -423,7 +497,7 @@ class CascadeClassifier:
             node[wi[~is_leaf], ti[~is_leaf]] = self._tree_first_node[tree[~is_leaf]] + child[~is_leaf]
             walking[wi[is_leaf], ti[is_leaf]] = False
         values = m.leaf_values[leaf]  # float32 (n, t)
-        total = np.zeros(n, acc)
+        total: np.ndarray = np.zeros(n, acc)
         for k in range(t):  # in tree order: the rounding of the sum depends on it
             total = (total + values[:, k].astype(acc)).astype(acc)
-        return ~(total < acc(self._stage_thr[stage]))
+        return total

@@ -9,55 +9,60 @@ from .._validate import check_int, check_rects
 __all__ = ["group_rectangles", "partition_rects"]
 
 
-def _similar_matrix(r: np.ndarray, eps: float) -> np.ndarray:
-    """``SimilarRects(eps)`` for every pair: all four edges within ``delta`` of each other.
+def _similar(r: np.ndarray, i: int, cand: np.ndarray, eps: float) -> np.ndarray:
+    """``SimilarRects(eps)(r[i], r[j])`` for every j in ``cand``.
 
-    ``delta = eps * (min(w1, w2) + min(h1, h2)) * 0.5`` in double, evaluated left to right;
-    the edge differences are exact integers.
+    Two rectangles are similar when all four edges are within ``delta`` of each other, with
+    ``delta = eps * (min(w_i, w_j) + min(h_i, h_j)) * 0.5`` in double, evaluated left to right;
+    the edge differences are exact integers. The relation is symmetric.
     """
-    x, y, w, h = (r[:, k].astype(np.int64) for k in range(4))
-    minw = np.minimum(w[:, None], w[None, :])
-    minh = np.minimum(h[:, None], h[None, :])
-    delta = eps * (minw + minh).astype(np.float64) * 0.5
-    return (
-        (np.abs(x[:, None] - x[None, :]) <= delta)
-        & (np.abs(y[:, None] - y[None, :]) <= delta)
-        & (np.abs((x + w)[:, None] - (x + w)[None, :]) <= delta)
-        & (np.abs((y + h)[:, None] - (y + h)[None, :]) <= delta)
+    x, y, w, h = (r[cand, k] for k in range(4))
+    xi, yi, wi, hi = (int(v) for v in r[i])
+    delta = eps * (np.minimum(w, wi) + np.minimum(h, hi)).astype(np.float64) * 0.5
+    similar: np.ndarray = (
+        (np.abs(x - xi) <= delta)
+        & (np.abs(y - yi) <= delta)
+        & (np.abs(x + w - (xi + wi)) <= delta)
+        & (np.abs(y + h - (yi + hi)) <= delta)
     )
+    return similar
 
 
 def partition_rects(rects: np.ndarray, eps: float) -> np.ndarray:
     """Class label of every rectangle: connected components of the similarity graph.
 
     Labels are numbered by first appearance: the class of ``rects[0]`` is 0, the next
-    rectangle not in class 0 opens class 1, and so on (what ``cv::partition``'s final pass
-    produces). The similarity relation is symmetric, so the components do not depend on the
-    order in which a union-find merges them.
+    rectangle not in class 0 opens class 1, and so on (what ``cv::partition``'s union-find and
+    final numbering pass produce). The similarity relation is symmetric, so the components do
+    not depend on the order in which they are discovered; here each is collected by a
+    depth-first search started from its first member.
+
+    Speed-up only: ``delta <= eps * (w_i + h_i) * 0.5``, so the partners of ``r[i]`` are looked
+    for among the rectangles whose ``x`` lies within that bound (found in ``x``-sorted order).
     """
-    n = len(rects)
-    sim = _similar_matrix(rects, eps)
-    parent = list(range(n))
+    r = np.asarray(rects, np.int64).reshape(-1, 4)
+    n = len(r)
+    order = np.argsort(r[:, 0], kind="stable")
+    xs = r[order, 0]
+    reach = np.ceil(np.maximum(eps * (r[:, 2] + r[:, 3]) * 0.5, 0.0)).astype(np.int64) + 1
 
-    def find(a: int) -> int:
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-
-    ii, jj = np.nonzero(np.triu(sim, 1))
-    for i, j in zip(ii.tolist(), jj.tolist()):
-        ri, rj = find(i), find(j)
-        if ri != rj:
-            parent[max(ri, rj)] = min(ri, rj)
-
-    labels = np.empty(n, np.int64)
-    label_of_root: dict = {}
-    for i in range(n):
-        root = find(i)
-        if root not in label_of_root:
-            label_of_root[root] = len(label_of_root)
-        labels[i] = label_of_root[root]
+    labels = np.full(n, -1, np.int64)
+    nclasses = 0
+    for first in range(n):
+        if labels[first] >= 0:
+            continue
+        labels[first] = nclasses
+        stack = [first]
+        while stack:
+            i = stack.pop()
+            lo = np.searchsorted(xs, r[i, 0] - reach[i], side="left")
+            hi = np.searchsorted(xs, r[i, 0] + reach[i], side="right")
+            cand = order[lo:hi]
+            cand = cand[labels[cand] < 0]
+            new = cand[_similar(r, i, cand, eps)]
+            labels[new] = nclasses
+            stack.extend(new.tolist())
+        nclasses += 1
     return labels
 
 

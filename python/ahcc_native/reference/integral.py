@@ -18,10 +18,11 @@ def tilted_integral_int64(gray: np.ndarray) -> np.ndarray:
 
         T[Y, X] = sum of I[y, x] over y < Y and |x - (X - 1)| <= Y - 1 - y
 
-    i.e. the triangle whose apex is the pixel (X - 1, Y - 1) and which widens by one pixel on each
-    side for every row upwards. Row 0 and, for every row, the values are defined for all X in
-    [0, W]; X = 0 has its apex in column -1, so ``T[Y, 0]`` is generally not 0 (only ``T[0, :]``
-    is).
+    i.e. the triangle whose apex is the pixel (x, y) = (X - 1, Y - 1) and which widens by one
+    pixel on each side for every row upwards. ``T[0, :]`` is 0, but column 0 is not: the apex of
+    ``T[Y, 0]`` lies in column -1 and its rows y <= Y - 2 reach into the image
+    (``T[Y, 0] = sum over y <= Y - 2 of I[y, 0 .. Y - 2 - y]``); likewise ``T[Y, W]`` sums the
+    triangle left of the right border.
 
     Computed by the recurrence (exact, by inclusion-exclusion of the triangles)::
 

@@ -147,4 +147,5 @@ def resize_linear_exact(src: np.ndarray, dsize: Tuple[int, int]) -> np.ndarray:
     out = ((ONE - cy)[:, None] * h[y0] + cy[:, None] * h[y1] + (1 << 15)) >> 16
     out[top] = (h[0] + (1 << 7)) >> 8
     out[bottom] = (h[H - 1] + (1 << 7)) >> 8
-    return out.astype(np.uint8)
+    result: np.ndarray = out.astype(np.uint8)
+    return result

@@ -1,0 +1,64 @@
+# ahcc_native — the two commands are `make demo` and `make test`; each sets up from nothing.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV ?= .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip
+# The tests compare against OpenCV 4.x, the last series with cv2.CascadeClassifier.
+CV4 ?= opencv-python-headless>=4.8,<5
+APT_PACKAGES := make g++ cmake python3 python3-venv python3-dev libopencv-dev opencv-data
+SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' \) 2>/dev/null)
+
+.PHONY: all setup system demo test test-cv5 bench typecheck clean
+
+all: test
+
+# System packages: installed when run as root, otherwise the exact command is printed.
+system:
+	@if pkg-config --exists opencv4 2>/dev/null && [ -d /usr/share/opencv4/haarcascades ]; then :; \
+	elif [ "$$(id -u)" = 0 ]; then \
+	  echo "installing system packages: $(APT_PACKAGES)"; \
+	  DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $(APT_PACKAGES) >/dev/null; \
+	else \
+	  echo "missing system packages; run:  sudo apt-get install -y $(APT_PACKAGES)"; exit 1; \
+	fi
+
+$(VENV)/.deps: | system
+	$(PYTHON) -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
+	  pytest pytest-benchmark hypothesis scikit-image mypy
+	touch $@
+
+# Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
+$(VENV)/.installed: $(VENV)/.deps $(SOURCES)
+	rm -rf build/wheels
+	$(PIP) wheel -q --no-build-isolation --no-deps -w build/wheels .
+	$(PIP) install -q --force-reinstall --no-deps build/wheels/*.whl
+	touch $@
+
+setup: $(VENV)/.installed
+
+demo: setup
+	$(VENV)/bin/ahcc demo --out out/demo
+
+test: setup
+	$(PY) -m pytest tests -q
+	$(PY) -m pytest bench -q --benchmark-disable -m "not ratio"
+
+# The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
+test-cv5: setup
+	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
+	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image
+	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
+	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
+
+bench: setup
+	$(PY) -m pytest bench -q
+
+typecheck: setup
+	$(PY) -m mypy
+
+clean:
+	rm -rf build $(VENV) $(VENV)-cv5 out .pytest_cache .benchmarks

@@ -1,0 +1,321 @@
+"""The native cascade engine against OpenCV 4.x and against the NumPy reference."""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+from typing import Dict, List
+
+import cv2
+import numpy as np
+import pytest
+
+import ahcc_native as an
+from ahcc_native import reference as ref
+from support import CASCADES, cascade, needs_cv2_cascade, photos, rect_set, to_gray
+
+ALL = sorted(CASCADES)
+TREES = "haarcascade_eye_tree_eyeglasses.xml"  # deeper trees and tilted features
+LBP = "lbpcascade_frontalface_improved.xml"
+FACE = "haarcascade_frontalface_default.xml"
+
+
+def scaled(img: np.ndarray, width: int) -> np.ndarray:
+    h, w = img.shape[:2]
+    return cv2.resize(img, (width, max(1, round(h * width / w))), interpolation=cv2.INTER_AREA)
+
+
+def equivalence_images() -> Dict[str, np.ndarray]:
+    """Real photographs: two at full size, the rest at half size to keep the sweep affordable."""
+    ph = photos()
+    out: Dict[str, np.ndarray] = {}
+    for name in ("astronaut", "soccer_posneg/file0DruCB.jpg"):
+        out[name] = to_gray(ph[name])
+    for name in ("coffee", "camera", "chelsea", "orange_ball/68.jpg", "robocup_msl/20190606_r2_cam0_20190606_204236.jpg",
+                 "soccer_posneg/1.jpg"):
+        out[name + "@half"] = scaled(to_gray(ph[name]), ph[name].shape[1] // 2)
+    return out
+
+
+_cv: Dict[str, object] = {}
+_ours: Dict[str, an.CascadeClassifier] = {}
+
+
+def classifiers(name: str):
+    if name not in _ours:
+        _ours[name] = an.CascadeClassifier(cascade(name))
+        _cv[name] = cv2.CascadeClassifier(cascade(name))
+        assert not _cv[name].empty()
+    return _ours[name], _cv[name]
+
+
+PARAMS = [  # scale_factor, min_neighbors, min_size, max_size
+    (1.1, 0, (0, 0), (0, 0)),
+    (1.1, 3, (0, 0), (0, 0)),
+    (1.25, 3, (40, 40), (0, 0)),
+    (1.3, 0, (0, 0), (120, 120)),
+]
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", ALL)
+def test_equals_opencv_on_real_photos(name: str) -> None:
+    cv2.setNumThreads(1)
+    ours, cv = classifiers(name)
+    checked = 0
+    for img_name, img in equivalence_images().items():
+        for sf, mn, mins, maxs in PARAMS:
+            a = ours.detect_multi_scale(img, sf, mn, mins, maxs)
+            b = cv.detectMultiScale(img, scaleFactor=sf, minNeighbors=mn, minSize=mins, maxSize=maxs)
+            assert a.dtype == np.int32 and a.shape[1:] == (4,)
+            assert rect_set(a) == rect_set(b), f"{name} on {img_name} with {sf, mn, mins, maxs}"
+            checked += len(b)
+    assert checked >= 0
+
+
+@needs_cv2_cascade
+def test_equivalence_sweep_is_not_vacuous() -> None:
+    """The sweep above must compare real detections, not only empty lists."""
+    ours, cv = classifiers(FACE)
+    img = equivalence_images()["astronaut"]
+    raw = cv.detectMultiScale(img, 1.1, 0)
+    assert len(raw) > 10
+    assert rect_set(ours.detect_multi_scale(img, 1.1, 0)) == rect_set(raw)
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", [FACE, LBP, TREES, "haarcascade_licence_plate_rus_16stages.xml"])
+def test_bgr_input_and_min_size_fallback(name: str) -> None:
+    ours, cv = classifiers(name)
+    bgr = photos()["astronaut"]
+    assert rect_set(ours.detect_multi_scale(bgr, 1.1, 2)) == rect_set(cv.detectMultiScale(bgr, 1.1, 2))
+    g = to_gray(bgr)
+    # no window is as large as min_size: OpenCV falls back to the closest single scale
+    for mins, maxs in (((900, 900), (0, 0)), ((60, 60), (60, 60)), ((61, 47), (61, 47))):
+        a = ours.detect_multi_scale(g, 1.1, 0, mins, maxs)
+        b = cv.detectMultiScale(g, 1.1, 0, minSize=mins, maxSize=maxs)
+        assert rect_set(a) == rect_set(b), (mins, maxs)
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("shape", [(23, 23), (24, 31), (25, 24), (47, 61), (97, 129)])
+def test_small_and_odd_images(shape) -> None:
+    rng = np.random.default_rng(shape[0])
+    base = to_gray(photos()["astronaut"])
+    for name in (FACE, LBP, TREES):
+        ours, cv = classifiers(name)
+        img = cv2.resize(base, shape[::-1], interpolation=cv2.INTER_AREA)
+        noisy = np.clip(img.astype(int) + rng.integers(-20, 21, img.shape), 0, 255).astype(np.uint8)
+        for im in (img, noisy):
+            assert rect_set(ours.detect_multi_scale(im, 1.05, 0)) == rect_set(cv.detectMultiScale(im, 1.05, 0))
+
+
+def centre_filter(rects: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    keep = [r for r in np.asarray(rects).reshape(-1, 4) if mask[r[1] + r[3] // 2, r[0] + r[2] // 2]]
+    return np.asarray(keep, np.int32).reshape(-1, 4)
+
+
+def blob_mask(shape, fraction: float, n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    h, w = shape
+    m = np.zeros(shape, np.uint8)
+    r = max(2, int(np.sqrt(fraction * h * w / n / np.pi)))
+    for _ in range(n):
+        cv2.circle(m, (int(rng.integers(0, w)), int(rng.integers(0, h))), r, 255, -1)
+    return m
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", [FACE, LBP, TREES, "haarcascade_russian_plate_number.xml"])
+def test_mask_keeps_exactly_the_raw_windows_centred_on_it(name: str) -> None:
+    ours, cv = classifiers(name)
+    for img_name in ("astronaut", "soccer_posneg/file0DruCB.jpg"):
+        g = to_gray(photos()[img_name])
+        raw = cv.detectMultiScale(g, 1.1, 0)
+        for seed, (frac, n) in enumerate([(0.1, 3), (0.05, 1), (0.3, 12), (0.02, 60)]):
+            m = blob_mask(g.shape, frac, n, seed)
+            expected = rect_set(centre_filter(raw, m))
+            assert rect_set(ours.detect_multi_scale(g, 1.1, 0, mask=m)) == expected, (img_name, seed)
+        # grouping the filtered raw windows is the grouped result
+        m = blob_mask(g.shape, 0.2, 4, 7)
+        ungrouped = ours.detect_multi_scale(g, 1.1, 0, mask=m)
+        assert rect_set(ours.detect_multi_scale(g, 1.1, 3, mask=m)) == rect_set(an.group_rectangles(ungrouped, 3))
+
+
+@needs_cv2_cascade
+def test_full_and_empty_masks() -> None:
+    ours, cv = classifiers(FACE)
+    g = to_gray(photos()["astronaut"])
+    full = np.full(g.shape, 1, np.uint8)
+    assert rect_set(ours.detect_multi_scale(g, mask=full)) == rect_set(cv.detectMultiScale(g, 1.1, 3))
+    empty = np.zeros(g.shape, np.uint8)
+    rects, stats = ours.detect_with_stats(g, mask=empty)
+    assert len(rects) == 0 and stats["windows"] == 0 and stats["pixels"] == 0
+
+
+def test_masked_work_falls_with_the_masked_area() -> None:
+    ours = an.CascadeClassifier(cascade(FACE))
+    g = to_gray(photos()["soccer_posneg/1.jpg"])
+    _, full = ours.detect_with_stats(g)
+    _, part = ours.detect_with_stats(g, mask=blob_mask(g.shape, 0.1, 3, 1))
+    assert part["windows"] < 0.2 * full["windows"]
+    assert part["deep_windows"] < 0.2 * full["deep_windows"]
+    assert part["pixels"] < 0.5 * full["pixels"]
+
+
+@pytest.mark.parametrize("name", [FACE, LBP, TREES])
+def test_scalar_and_vector_kernels_agree(name: str) -> None:
+    ours = an.CascadeClassifier(cascade(name))
+    g = to_gray(photos()["astronaut"])
+    m = blob_mask(g.shape, 0.2, 3, 3)
+    best = an.simd_level()
+    try:
+        results = []
+        for level in ("scalar", best):
+            an.set_simd_level(level)
+            results.append((rect_set(ours.detect_multi_scale(g, 1.1, 0)), rect_set(ours.detect_multi_scale(g, 1.1, 0, mask=m)),
+                            an.integral(g)[0].sum()))
+        assert results[0] == results[1]
+        assert len(results[0][0]) > 0
+    finally:
+        an.set_simd_level(best)
+
+
+@pytest.mark.parametrize("name", [FACE, LBP])
+def test_results_do_not_depend_on_threads(name: str) -> None:
+    ours = an.CascadeClassifier(cascade(name))
+    g = to_gray(photos()["astronaut"])
+    one = rect_set(ours.detect_multi_scale(g, 1.1, 0, num_threads=1))
+    assert len(one) > 0
+    for n in (2, 4):
+        assert rect_set(ours.detect_multi_scale(g, 1.1, 0, num_threads=n)) == one
+    grouped = ours.detect_multi_scale(g, 1.1, 3)
+    for n in (2, 4):
+        np.testing.assert_array_equal(ours.detect_multi_scale(g, 1.1, 3, num_threads=n), grouped)
+
+
+def test_one_classifier_shared_by_eight_threads() -> None:
+    ours = an.CascadeClassifier(cascade(FACE))
+    imgs = [to_gray(photos()[k]) for k in ("astronaut", "coffee", "soccer_posneg/file0DruCB.jpg", "camera")]
+    expected = [ours.detect_multi_scale(im, 1.1, 3) for im in imgs]
+    errors: List[str] = []
+
+    def work(k: int) -> None:
+        for j in range(6):
+            i = (k + j) % len(imgs)
+            got = ours.detect_multi_scale(imgs[i], 1.1, 3)
+            if not np.array_equal(got, expected[i]):
+                errors.append(f"thread {k}, image {i}")
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+
+
+def test_strided_and_read_only_inputs() -> None:
+    ours = an.CascadeClassifier(cascade(LBP))
+    bgr = photos()["astronaut"]
+    view = bgr[::2, 1::2]          # column-strided: copied by the wrapper
+    crop = bgr[40:400, 30:470]     # row-strided: used in place
+    ro = np.array(bgr)
+    ro.flags.writeable = False
+    for im in (view, crop, ro, to_gray(bgr)[::-1], to_gray(bgr)[10:300, 7:301]):
+        assert rect_set(ours.detect_multi_scale(im, 1.1, 0)) == rect_set(ours.detect_multi_scale(np.ascontiguousarray(im), 1.1, 0))
+
+
+# --- native == reference, every feature kind, on small images -----------------------------------
+
+REF_CASES = [
+    FACE,                                   # upright Haar stumps
+    "haarcascade_russian_plate_number.xml", # tilted features
+    TREES,                                  # deeper trees + tilted
+    "haarcascade_frontalface_alt2.xml",     # two-node trees
+    LBP,
+    "lbpcascade_frontalface.xml",
+    "haarcascade_licence_plate_rus_16stages.xml",  # old haartraining layout
+]
+
+
+@pytest.mark.parametrize("name", REF_CASES)
+def test_native_equals_reference(name: str) -> None:
+    ours = an.CascadeClassifier(cascade(name))
+    theirs = ref.CascadeClassifier(cascade(name))
+    assert (ours.window_size, ours.feature_type, ours.num_stages) == (theirs.window_size, theirs.feature_type, theirs.num_stages)
+    rng = np.random.default_rng(5)
+    base = to_gray(photos()["astronaut"])
+    for width in (96, 131):
+        img = scaled(base, width)
+        m = blob_mask(img.shape, 0.3, 2, width)
+        for mn in (0, 3):
+            for mask in (None, m):
+                a = ours.detect_multi_scale(img, 1.1, mn, mask=mask)
+                b = theirs.detect_multi_scale(img, 1.1, mn, mask=mask)
+                assert rect_set(a) == rect_set(b), (name, width, mn, mask is None)
+    noise = rng.integers(0, 256, (60, 83), dtype=np.uint8)
+    assert rect_set(ours.detect_multi_scale(noise, 1.07, 0)) == rect_set(theirs.detect_multi_scale(noise, 1.07, 0))
+
+
+# --- the old haartraining layout ----------------------------------------------------------------
+
+def write_old_layout(model: an.CascadeModel, path: Path) -> None:
+    """Write a HAAR model in the old (haartraining) layout, trees and tilted features included."""
+    f32 = lambda v: repr(float(np.float32(v)))  # noqa: E731 - round-trips the float32 value
+    W, H = model.window_size
+    out = ['<?xml version="1.0"?>', "<opencv_storage>", '<converted type_id="opencv-haar-classifier">', f"<size>{W} {H}</size>", "<stages>"]
+    tree = node = leaf = 0
+    for s in range(model.num_stages):
+        out.append("<_><trees>")
+        for _ in range(int(model.stage_tree_counts[s])):
+            n = int(model.tree_node_counts[tree])
+            out.append("<_>")
+            for k in range(n):
+                i = node + k
+                fi = int(model.node_feature[i])
+                rects = "".join(
+                    f"<_>{' '.join(str(int(v)) for v in model.rects[fi, r])} {f32(model.weights[fi, r])}</_>"
+                    for r in range(3) if model.weights[fi, r] != 0
+                )
+                out.append(f"<_><feature><rects>{rects}</rects><tilted>{int(model.tilted[fi])}</tilted></feature>")
+                out.append(f"<threshold>{f32(model.node_threshold[i])}</threshold>")
+                for side, child in (("left", int(model.node_left[i])), ("right", int(model.node_right[i]))):
+                    if child > 0:
+                        out.append(f"<{side}_node>{child}</{side}_node>")
+                    else:
+                        out.append(f"<{side}_val>{f32(model.leaf_values[leaf - child])}</{side}_val>")
+                out.append("</_>")
+            out.append("</_>")
+            node += n
+            leaf += n + 1
+            tree += 1
+        out.append(f"</trees><stage_threshold>{f32(model.stage_thresholds[s])}</stage_threshold><parent>{s - 1}</parent><next>-1</next></_>")
+    out.append("</stages></converted></opencv_storage>")
+    path.write_text("\n".join(out))
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", ["haarcascade_lefteye_2splits.xml", "haarcascade_russian_plate_number.xml", "haarcascade_frontalface_alt2.xml"])
+def test_old_layout_with_trees_and_tilted_features(name: str, tmp_path: Path) -> None:
+    new = an.CascadeClassifier(cascade(name))
+    old_path = tmp_path / "old.xml"
+    write_old_layout(new.model, old_path)
+    old = an.CascadeClassifier(old_path)
+    assert old.model.old_format and (old.window_size, old.num_stages) == (new.window_size, new.num_stages)
+    cv_old = cv2.CascadeClassifier(str(old_path))
+    assert not cv_old.empty()
+    for img_name in ("astronaut", "robocup_msl/20190606_r2_cam0_20190606_204236.jpg"):
+        g = to_gray(photos()[img_name])
+        for mn in (0, 3):
+            a = old.detect_multi_scale(g, 1.1, mn)
+            assert rect_set(a) == rect_set(cv_old.detectMultiScale(g, 1.1, mn))
+            assert rect_set(a) == rect_set(new.detect_multi_scale(g, 1.1, mn))
+
+
+def test_properties() -> None:
+    c = an.CascadeClassifier(cascade(FACE))
+    assert (c.window_size, c.feature_type, c.num_stages) == ((24, 24), "HAAR", 25)
+    lbp = an.CascadeClassifier(cascade(LBP))
+    assert (lbp.window_size, lbp.feature_type, lbp.num_stages) == ((45, 45), "LBP", 19)
+    assert "LBP" in repr(lbp)
