@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import glob
 import os
+import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Tuple
 
 import cv2
 import numpy as np
@@ -97,3 +98,92 @@ def rect_set(rects: np.ndarray) -> List[tuple]:
     """Rectangles as a sorted list of tuples (order depends on threading, the set does not)."""
     a = np.asarray(rects).reshape(-1, 4)
     return sorted(map(tuple, a.tolist()))
+
+
+# --- cascade files derived from the installed ones --------------------------------------------
+
+def _top(tree: ET.ElementTree) -> ET.Element:
+    return [k for k in tree.getroot() if isinstance(k.tag, str)][0]
+
+
+def _write(tree: ET.ElementTree, dst: Path) -> str:
+    tree.write(dst, xml_declaration=True, encoding="utf-8")
+    return str(dst)
+
+
+def truncate_cascade(src: str, dst: Path, nstages: int) -> str:
+    """``src`` with only its first ``nstages`` stages (either XML layout)."""
+    tree = ET.parse(src)
+    top = _top(tree)
+    stages = top.find("stages")
+    assert stages is not None
+    for item in [k for k in stages if k.tag == "_"][nstages:]:
+        stages.remove(item)
+    num = top.find("stageNum")
+    if num is not None:
+        num.text = str(nstages)
+    return _write(tree, dst)
+
+
+def lbp_tree_cascade(src: str, dst: Path, nstages: int) -> str:
+    """The first stages of an LBP stump cascade, consecutive stumps merged into 2-node trees.
+
+    Tree from stumps A, B: node 0 tests A (left -> node 1, right -> leaf 0 = A's right value),
+    node 1 tests B (left -> leaf 1, right -> leaf 2). OpenCV then takes its non-stump path.
+    """
+    tree = ET.parse(src)
+    top = _top(tree)
+    stages = top.find("stages")
+    assert stages is not None
+    items = [k for k in stages if k.tag == "_"]
+    for item in items[nstages:]:
+        stages.remove(item)
+    top.find("stageNum").text = str(nstages)  # type: ignore[union-attr]
+    for st in items[:nstages]:
+        weaks = st.find("weakClassifiers")
+        assert weaks is not None
+        ws = [k for k in weaks if k.tag == "_"]
+        for a, b in zip(ws[0::2], ws[1::2]):
+            na = a.find("internalNodes").text.split()  # type: ignore[union-attr]
+            nb = b.find("internalNodes").text.split()  # type: ignore[union-attr]
+            la = a.find("leafValues").text.split()  # type: ignore[union-attr]
+            lb = b.find("leafValues").text.split()  # type: ignore[union-attr]
+            a.find("internalNodes").text = " ".join(["1", "0"] + na[2:] + ["-1", "-2"] + nb[2:])  # type: ignore[union-attr]
+            a.find("leafValues").text = " ".join([la[1], lb[0], lb[1]])  # type: ignore[union-attr]
+            weaks.remove(b)
+        n = len([k for k in weaks if k.tag == "_"])
+        mwc = st.find("maxWeakCount")
+        if mwc is not None:
+            mwc.text = str(n)
+    return _write(tree, dst)
+
+
+def haar_cascade_xml(dst: Path, window: Tuple[int, int], stages: list, features: list) -> str:
+    """A new-layout HAAR cascade from ``stages = [(threshold, [(nodes, leaves), ...]), ...]``
+    and ``features = [(rects, tilted), ...]`` with ``rects = [(x, y, w, h, weight), ...]``."""
+    W, H = window
+    parts = [
+        '<?xml version="1.0"?>',
+        "<opencv_storage>",
+        '<cascade type_id="opencv-cascade-classifier">',
+        "<stageType>BOOST</stageType><featureType>HAAR</featureType>",
+        f"<height>{H}</height><width>{W}</width>",
+        "<stageParams><maxWeakCount>10</maxWeakCount></stageParams>",
+        "<featureParams><maxCatCount>0</maxCatCount></featureParams>",
+        f"<stageNum>{len(stages)}</stageNum><stages>",
+    ]
+    for thr, weaks in stages:
+        parts.append(f"<_><maxWeakCount>{len(weaks)}</maxWeakCount><stageThreshold>{thr!r}</stageThreshold><weakClassifiers>")
+        for nodes, leaves in weaks:
+            parts.append(
+                "<_><internalNodes>" + " ".join(map(repr, nodes)) + "</internalNodes>"
+                "<leafValues>" + " ".join(map(repr, leaves)) + "</leafValues></_>"
+            )
+        parts.append("</weakClassifiers></_>")
+    parts.append("</stages><features>")
+    for rects, tilted in features:
+        body = "".join("<_>" + " ".join(map(repr, r)) + "</_>" for r in rects)
+        parts.append(f"<_><rects>{body}</rects><tilted>{int(tilted)}</tilted></_>")
+    parts.append("</features></cascade></opencv_storage>")
+    dst.write_text("\n".join(parts))
+    return str(dst)

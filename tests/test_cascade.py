@@ -12,7 +12,7 @@ import pytest
 
 import ahcc_native as an
 from ahcc_native import reference as ref
-from support import CASCADES, cascade, needs_cv2_cascade, photos, rect_set, to_gray
+from support import CASCADES, cascade, lbp_tree_cascade, needs_cv2_cascade, photos, rect_set, to_gray, truncate_cascade
 
 ALL = sorted(CASCADES)
 TREES = "haarcascade_eye_tree_eyeglasses.xml"  # deeper trees and tilted features
@@ -71,6 +71,36 @@ def test_equals_opencv_on_real_photos(name: str) -> None:
             assert rect_set(a) == rect_set(b), f"{name} on {img_name} with {sf, mn, mins, maxs}"
             checked += len(b)
     assert checked >= 0
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", ALL)
+def test_truncated_cascades_equal_opencv(name: str, tmp_path: Path) -> None:
+    """The first 1-3 stages accept thousands of windows: every scan rule is exercised."""
+    cv2.setNumThreads(1)
+    imgs = equivalence_images()
+    total = 0
+    for n in (1, 3):
+        path = truncate_cascade(cascade(name), tmp_path / f"t{n}.xml", n)
+        ours, cv = an.CascadeClassifier(path), cv2.CascadeClassifier(path)
+        for img_name in ("astronaut", "coffee@half", "robocup_msl/20190606_r2_cam0_20190606_204236.jpg@half"):
+            img = imgs[img_name]
+            # grouping is quadratic in the raw windows (here up to 10^5): grouped on a small image only
+            for sf, mn in ((1.1, 0), (1.3, 2 if img_name == "coffee@half" and n == 3 else 0)):
+                b = cv.detectMultiScale(img, scaleFactor=sf, minNeighbors=mn)
+                assert rect_set(ours.detect_multi_scale(img, sf, mn)) == rect_set(b), (name, n, img_name, sf, mn)
+                total += len(b)
+    assert total > 100
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("name", ["lbpcascade_frontalface.xml", "lbpcascade_profileface.xml"])
+def test_lbp_trees_equal_opencv(name: str, tmp_path: Path) -> None:
+    path = lbp_tree_cascade(cascade(name), tmp_path / "trees.xml", 4)
+    ours, cv = an.CascadeClassifier(path), cv2.CascadeClassifier(path)
+    assert ours.model.max_nodes_per_tree == 2
+    for img in equivalence_images().values():
+        assert rect_set(ours.detect_multi_scale(img, 1.1, 0)) == rect_set(cv.detectMultiScale(img, 1.1, 0))
 
 
 @needs_cv2_cascade

@@ -166,13 +166,20 @@ std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p
         }
         scales.push_back(all[best]);
     }
+    // OpenCV scans a level's rows in stripes: nstripes = ceil((w0 + 1 - W) / 32) from the first level,
+    // each stripe a whole number of steps; rows past nstripes * stripe are never scanned (with step 2
+    // and an odd row count that drops the last row).
+    const int w0 = scales.empty() ? 0 : static_cast<int>(std::lrint(static_cast<float>(img.width) / scales[0]));
+    const int nstripes = std::max(w0 + 1 - W, 0) == 0 ? 0 : (w0 + 1 - W + 31) / 32;
     for (float s : scales) {
         Level L;
         L.scale = s;
         L.size = cv::Size(static_cast<int>(std::lrint(static_cast<float>(img.width) / s)), static_cast<int>(std::lrint(static_cast<float>(img.height) / s)));
         L.step = s >= 2.0f ? 1 : 2;
         L.grid_w = std::max(L.size.width + 1 - W, 0);
-        L.grid_h = std::max(L.size.height + 1 - H, 0);
+        const int hw = std::max(L.size.height + 1 - H, 0);
+        const int stripe = std::max((hw / L.step + nstripes - 1) / std::max(nstripes, 1), 1) * L.step;
+        L.grid_h = nstripes == 0 ? 0 : std::min(nstripes * stripe, hw);
         L.win_w = static_cast<int>(std::lrint(static_cast<float>(W) * s));
         L.win_h = static_cast<int>(std::lrint(static_cast<float>(H) * s));
         if (L.grid_w > 0 && L.grid_h > 0) out.push_back(L);
@@ -252,6 +259,12 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
 // computed right to left, eight windows at a time, into res/vnf (indexed like the windows).
 int last_non_reject(const Job& job, const LevelBuffers& buf, long row_base, int step, int lo, int hi, int8_t* res, float* vnf,
                     TaskResult& out) {
+    if (hi > lo) {  // the nearest window often settles it: try it alone first
+        detail::first_stage_scalar(*job.eval, buf, row_base + static_cast<long>(hi - 1) * step, step, 1, res + hi - 1, vnf + hi - 1);
+        out.windows++;
+        if (res[hi - 1] != 0) return hi - 1;
+        --hi;
+    }
     while (hi > lo) {
         const int from = std::max(lo, hi - 8);
         job.first_stage(*job.eval, buf, row_base + static_cast<long>(from) * step, step, hi - from, res + from, vnf + from);
@@ -329,14 +342,29 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
         job.first_stage(*job.eval, buf, row_base + static_cast<long>(a) * step, step, b - a + 1, res + a, vnf + a);
         out.windows += b - a + 1;
         // The scan state: a window is scanned unless the previous one was scanned and rejected by
-        // stage 0, so the window after any other verdict is scanned. Walk left to such a verdict.
-        int start = a;
+        // stage 0, so the window after any other verdict is scanned. Only when the row's first such
+        // verdict is a pass does its own state matter; it then follows from the state at a, by
+        // parity through the rejects between, and that from a walk to the left.
+        int f = a;
+        while (f <= b && res[f] == 0) ++f;
+        if (f > b) continue;  // only stage-0 rejects: nothing in this row
+        int start = f + 1;
         bool scanned = true;
-        if (a > 0) {
-            const int k = last_non_reject(job, buf, row_base, step, 0, a, res, vnf, out);
-            start = k < 0 ? 0 : k + 1;
-            // all of [x_start, a) are stage-0 rejects: the scan state there comes from further left
-            if (k < 0 && x_start > 0) scanned = scanned_at(job, L, y, x_start, sc, out);
+        if (res[f] == 1) {
+            bool at_a;
+            if (a == 0) {
+                at_a = x_start == 0 || scanned_at(job, L, y, x_start, sc, out);
+            } else {
+                const int k = last_non_reject(job, buf, row_base, step, 0, a, res, vnf, out);
+                if (k >= 0) {
+                    at_a = (a - k - 1) % 2 == 0;
+                } else {
+                    const bool at_0 = x_start == 0 || scanned_at(job, L, y, x_start, sc, out);
+                    at_a = a % 2 == 0 ? at_0 : !at_0;
+                }
+            }
+            start = f;
+            scanned = (f - a) % 2 == 0 ? at_a : !at_a;
         }
         for (int i = start; i <= b; ++i) {
             if (!scanned) {
@@ -374,7 +402,13 @@ bool centre_range(int c0, int c1, int grid, int step, float s, int win, int img,
     return g0 >= 0;
 }
 
-std::vector<Box> merge_boxes(std::vector<Box> boxes) {
+// Boxes whose windows overlap must merge (a window is scanned once); boxes whose pixel regions
+// overlap merge too when the merged region is no larger than the two apart (pixels are the cost
+// there, and the windows between them only get their first stage).
+std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_margin) {
+    const auto area = [&](const Box& b) {
+        return static_cast<long long>(b.x1 + W - std::max(0, b.x0 - left_margin)) * (b.y1 + H - b.y0);
+    };
     bool changed = true;
     while (changed) {
         changed = false;
@@ -382,8 +416,9 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes) {
             for (size_t j = i + 1; j < boxes.size(); ++j) {
                 const Box& a = boxes[i];
                 const Box& b = boxes[j];
-                if (a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1) {
-                    boxes[i] = {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+                const Box u{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+                if ((a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1) || area(u) <= area(a) + area(b)) {
+                    boxes[i] = u;
                     boxes.erase(boxes.begin() + static_cast<long>(j));
                     changed = true;
                     break;
@@ -510,7 +545,7 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
             if (!centre_range(r.y, r.y + r.height - 1, L.grid_h, L.step, L.scale, L.win_h, gray.rows, b.y0, b.y1)) continue;
             boxes.push_back(b);
         }
-        for (const Box& b : merge_boxes(boxes)) tasks.push_back({static_cast<int>(li), b});
+        for (const Box& b : merge_boxes(boxes, m.W, m.H, job.margin * L.step)) tasks.push_back({static_cast<int>(li), b});
     }
 
     for (const Task& t : tasks) {

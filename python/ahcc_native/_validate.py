@@ -26,6 +26,7 @@ __all__ = [
     "check_size",
     "check_scale_factor",
     "check_int",
+    "check_positive_real",
     "check_rects",
 ]
 
@@ -111,6 +112,21 @@ def check_scale_factor(name: str, value: object) -> float:
     v = float(value)
     if not math.isfinite(v) or v <= 1.0:
         raise ValueError(f"{name} must be a finite number > 1, got {v!r}")
+    return v
+
+
+def check_positive_real(name: str, value: object) -> float:
+    """A finite real number > 0.
+
+    Raises:
+        TypeError: not a real number (bool included).
+        ValueError: not finite, or <= 0.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v) or v <= 0.0:
+        raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
     return v
 
 

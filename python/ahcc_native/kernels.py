@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import math
 from typing import Sequence, Tuple
 
 import numpy as np
 
 from . import _core
 from ._layout import rows_contiguous
-from ._validate import check_image, check_int, check_rects, check_size
+from ._validate import check_image, check_int, check_positive_real, check_rects, check_size
 
 __all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
 
@@ -47,12 +46,11 @@ def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.
 
     Returns one averaged rectangle per cluster of more than ``min_neighbors`` members, in the order
     of each cluster's first member; ``min_neighbors == 0`` returns ``rects`` unchanged (as int32).
+
+    Unlike OpenCV, which returns the input for any ``min_neighbors <= 0`` and takes any ``eps``, a
+    negative ``min_neighbors`` or an ``eps`` that is not a finite number > 0 raises ValueError.
     """
     r = check_rects("rects", rects)
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
-    if isinstance(eps, (bool, np.bool_)) or not isinstance(eps, (int, float, np.floating, np.integer)):
-        raise TypeError(f"eps must be a real number, got {type(eps).__name__}")
-    e = float(eps)
-    if not math.isfinite(e) or e <= 0:
-        raise ValueError(f"eps must be a finite number > 0, got {e!r}")
+    e = check_positive_real("eps", eps)
     return _core.group_rectangles(np.ascontiguousarray(r), mn, e)  # type: ignore[no-any-return]

@@ -280,11 +280,11 @@ class CascadeClassifier:
         """
         check_image("image", image, allow_color=True)
         sf = check_scale_factor("scale_factor", scale_factor)
-        mn = check_int("min_neighbors", min_neighbors)
+        mn = check_int("min_neighbors", min_neighbors, minimum=0)
         mins = check_size("min_size", min_size)
         maxs = check_size("max_size", max_size)
         msk = check_mask("mask", mask, image.shape)
-        check_int("num_threads", num_threads, minimum=0)
+        check_int("num_threads", num_threads, minimum=1)
 
         gray = bgr_to_gray(image) if image.ndim == 3 else image
         raw = self.raw_windows(gray, sf, mins, maxs)

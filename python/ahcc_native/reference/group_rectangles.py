@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import check_int, check_rects
+from .._validate import check_int, check_positive_real, check_rects
 
 __all__ = ["group_rectangles", "partition_rects"]
 
@@ -92,8 +92,8 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
     6. Output order = class number.
     """
     r = check_rects("rects", rects)
-    thr = check_int("min_neighbors", min_neighbors)
-    eps = float(eps)
+    thr = check_int("min_neighbors", min_neighbors, minimum=0)
+    eps = check_positive_real("eps", eps)
     if thr <= 0 or len(r) == 0:
         return r.copy()
 
