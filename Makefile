@@ -44,6 +44,7 @@ demo: setup
 	$(VENV)/bin/ahcc demo --out out/demo
 
 test: setup
+	$(PY) -m mypy
 	$(PY) -m pytest tests -q
 	$(PY) -m pytest bench -q --benchmark-disable -m "not ratio"
 

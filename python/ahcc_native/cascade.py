@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -111,7 +111,8 @@ class CascadeClassifier:
         Returns:
             int32 array (N, 4) of ``x, y, w, h``.
         """
-        return self._run(image, scale_factor, min_neighbors, min_size, max_size, mask, num_threads, False)  # type: ignore[no-any-return]
+        rects: np.ndarray = self._run(image, scale_factor, min_neighbors, min_size, max_size, mask, num_threads, False)
+        return rects
 
     def detect_with_stats(
         self,
@@ -138,7 +139,7 @@ class CascadeClassifier:
         mask: object,
         num_threads: object,
         with_stats: bool,
-    ) -> object:
+    ) -> Any:
         img = check_image("image", image)
         sf = check_scale_factor("scale_factor", scale_factor)
         mn = check_int("min_neighbors", min_neighbors, minimum=0)

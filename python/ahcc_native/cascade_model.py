@@ -245,7 +245,11 @@ class _Builder:
             if not 0 <= f < nfeat:
                 raise self.ctx.fail("features", f"a tree node uses feature {f}, but the file defines {nfeat} features")
         nnodes = len(self.left)
-        subset = np.asarray(self.subset, dtype=np.int64).reshape(nnodes, -1) if self.feature_type == "LBP" else np.zeros((nnodes, 0))
+        if self.feature_type == "LBP":
+            words = np.asarray(self.subset, dtype=np.int64).reshape(nnodes, LBP_SUBSET_WORDS)
+            subset = (words & 0xFFFFFFFF).astype(np.uint32).view(np.int32)  # the bits as int32, as OpenCV reads them
+        else:
+            subset = np.zeros((nnodes, 0), np.int32)
         return CascadeModel(
             path=path,
             feature_type=self.feature_type,
@@ -257,7 +261,7 @@ class _Builder:
             node_right=np.asarray(self.right, dtype=np.int32),
             node_feature=np.asarray(self.feature, dtype=np.int32),
             node_threshold=np.asarray(self.threshold, dtype=np.float32),
-            node_subset=(subset & 0xFFFFFFFF).astype(np.uint32).view(np.int32) if subset.size else subset.astype(np.int32),
+            node_subset=subset,
             leaf_values=np.asarray(self.leaves, dtype=np.float32),
             rects=rects,
             weights=weights,
@@ -401,7 +405,7 @@ def _parse_old(ctx: _Ctx, root: ET.Element, where: str) -> CascadeModel:
             tw = f"{sw}/trees/_[{ti}]"
             node_els = _items(ctx, tr, tw)
             n = len(node_els)
-            nodes = []
+            nodes: List[Tuple[int, int, int, float, List[int]]] = []
             leaves: List[float] = []
             for ni, ne in enumerate(node_els):
                 nw = f"{tw}/_[{ni}]"

@@ -7,7 +7,7 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import List, Optional, Sequence
+from typing import Callable, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -23,7 +23,7 @@ def _read(path: str) -> np.ndarray:
     return img
 
 
-def _draw(img: np.ndarray, rects: np.ndarray, colour=(0, 255, 0)) -> np.ndarray:
+def _draw(img: np.ndarray, rects: np.ndarray, colour: Tuple[int, int, int] = (0, 255, 0)) -> np.ndarray:
     import cv2
 
     out = img.copy()
@@ -32,7 +32,7 @@ def _draw(img: np.ndarray, rects: np.ndarray, colour=(0, 255, 0)) -> np.ndarray:
     return out
 
 
-def _median_ms(fn, repeat: int) -> float:
+def _median_ms(fn: Callable[[], object], repeat: int) -> float:
     ts = []
     for _ in range(repeat):
         t = time.perf_counter()

@@ -30,7 +30,7 @@ def resize_linear_exact(gray: np.ndarray, dsize: Sequence[int]) -> np.ndarray:
     w, h = check_size("dsize", dsize)
     if w < 1 or h < 1:
         raise ValueError(f"dsize must be positive, got ({w}, {h})")
-    return _core.resize_linear_exact(rows_contiguous(g), w, h)  # type: ignore[no-any-return]
+    return _core.resize_linear_exact(rows_contiguous(g), w, h)
 
 
 def bgr_to_gray(image: np.ndarray) -> np.ndarray:
@@ -38,7 +38,7 @@ def bgr_to_gray(image: np.ndarray) -> np.ndarray:
     img = check_image("image", image)
     if img.ndim == 2:
         return img
-    return _core.bgr_to_gray(rows_contiguous(img))  # type: ignore[no-any-return]
+    return _core.bgr_to_gray(rows_contiguous(img))
 
 
 def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.ndarray:
@@ -53,4 +53,4 @@ def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.
     r = check_rects("rects", rects)
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
     e = check_positive_real("eps", eps)
-    return _core.group_rectangles(np.ascontiguousarray(r), mn, e)  # type: ignore[no-any-return]
+    return _core.group_rectangles(np.ascontiguousarray(r), mn, e)
