@@ -79,19 +79,25 @@ def test_speed_ratio_against_opencv(kind: str) -> None:
 
 @pytest.mark.ratio
 def test_masked_cost_against_unmasked() -> None:
+    """Five random placements of three discs covering 10 % of each frame, against the full call."""
     name = CASES["haar"][0]
     ours = an.CascadeClassifier(cascade(name))
     rows = {}
     total = {"masked": 0.0, "full": 0.0}
+    placements = 5
     for i, f in enumerate(FRAME_NAMES):
         g = grey(f)
-        mask = blob_mask(g.shape, 0.10, 3, seed=i)
-        med = alternate_medians({"full": lambda: ours.detect_multi_scale(g, 1.1, 3), "masked": lambda: ours.detect_multi_scale(g, 1.1, 3, mask=mask)})
-        rows[f] = {"full_ms": round(1000 * med["full"], 2), "masked_ms": round(1000 * med["masked"], 2),
-                   "ratio": round(med["masked"] / med["full"], 3)}
-        for k in total:
-            total[k] += med[k]
+        masks = [blob_mask(g.shape, 0.10, 3, seed=100 * i + k) for k in range(placements)]
+        fns = {"full": lambda: ours.detect_multi_scale(g, 1.1, 3)}
+        for k, mask in enumerate(masks):
+            fns[f"mask{k}"] = lambda mask=mask: ours.detect_multi_scale(g, 1.1, 3, mask=mask)
+        med = alternate_medians(fns, rounds=9)
+        masked = sum(med[f"mask{k}"] for k in range(placements)) / placements
+        rows[f] = {"full_ms": round(1000 * med["full"], 2), "masked_ms_mean": round(1000 * masked, 2),
+                   "ratio": round(masked / med["full"], 3)}
+        total["full"] += med["full"]
+        total["masked"] += masked
     ratio = total["masked"] / total["full"]
-    record("cascade_masked", {"cascade": name, "mask": "3 discs covering 10 % of the frame", "frames": rows,
-                              "ratio_total": round(ratio, 3), "target": 0.15})
+    record("cascade_masked", {"cascade": name, "mask": f"3 discs covering 10 % of the frame, {placements} placements per frame",
+                              "frames": rows, "ratio_total": round(ratio, 3), "target": 0.15})
     assert ratio <= 0.15, f"masked call costs {ratio:.3f} of the unmasked one, target 0.15"

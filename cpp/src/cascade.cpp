@@ -13,6 +13,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -31,8 +33,16 @@ using detail::Evaluator;
 using detail::LevelBuffers;
 using detail::Model;
 
+namespace {
+struct Plan;
+}
+
 struct Cascade::Impl {
     Model model;
+    // Scale lists, resize coefficients and feature offsets for the last few image sizes and
+    // parameters: a camera's frames all share one.
+    std::mutex mutex;
+    std::vector<std::shared_ptr<const Plan>> plans;
 };
 
 namespace {
@@ -187,6 +197,25 @@ std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p
     return out;
 }
 
+// Everything about a call that depends only on the image size and the parameters.
+struct Plan {
+    cv::Size image;
+    double scale_factor;
+    cv::Size min_size, max_size;
+    std::vector<Level> levels;
+    std::vector<std::unique_ptr<LinearExactResize>> resizers;  // per level
+    std::unique_ptr<Evaluator> eval;
+
+    Plan(const Model& m, cv::Size img, const DetectParams& p)
+        : image(img), scale_factor(p.scale_factor), min_size(p.min_size), max_size(p.max_size), levels(make_levels(img, m.W, m.H, p)),
+          eval(new Evaluator(m, img.width + 1)) {
+        for (const Level& L : levels) resizers.push_back(std::make_unique<LinearExactResize>(img, L.size));
+    }
+    bool fits(cv::Size img, const DetectParams& p) const {
+        return img == image && p.scale_factor == scale_factor && p.min_size == min_size && p.max_size == max_size;
+    }
+};
+
 inline int img_coord(int v, float s) { return static_cast<int>(std::lrint(static_cast<float>(v) * s)); }
 
 // A rectangle of grid positions (multiples of the level's step), inclusive bounds.
@@ -219,7 +248,7 @@ struct Job {
     const cv::Mat* gray;
     const cv::Mat* mask;         // may be empty
     const std::vector<Level>* levels;
-    const std::vector<std::unique_ptr<LinearExactResize>>* resizers;  // per level, null when unused
+    const std::vector<std::unique_ptr<LinearExactResize>>* resizers;  // per level
     const Evaluator* eval;
     int stride;
     detail::FirstStageFn first_stage;
@@ -276,92 +305,107 @@ int last_non_reject(const Job& job, const LevelBuffers& buf, long row_base, int 
     return -1;
 }
 
-// Whether OpenCV's scan of row y reaches the window at grid position x (> 0), found by walking left
-// through windows of chunks of the row band until a verdict other than "stage-0 reject" (after which
-// the next window is always scanned) or the row start (always scanned).
-bool scanned_at(const Job& job, const Level& L, int y, int x, Scratch& sc, TaskResult& out) {
+// Whether OpenCV's scan reaches the window at grid position x (> 0) in each of `rows`, found by
+// walking left through chunks of the rows' band until a verdict other than "stage-0 reject" (after
+// which the next window is always scanned) or the row start (always scanned). One band serves all
+// the rows, so a walk costs little more than one row's.
+std::vector<bool> scanned_at(const Job& job, const Level& L, const std::vector<int>& rows, int x, Scratch& sc, TaskResult& out) {
     const Model& m = *job.model;
     const int step = L.step;
-    int known = 0;  // a grid position known to be scanned
-    for (int right = x, chunk = 16; right > 0; chunk = std::min(2 * chunk, 256)) {
+    std::vector<int> known(rows.size(), -1);  // a grid position known to be scanned, per row
+    size_t open = rows.size();
+    for (int right = x, chunk = 16; right > 0 && open > 0; chunk = std::min(2 * chunk, 256)) {
         const int left = std::max(0, right - chunk * step);
         const int n = (right - left) / step;  // windows left, left + step, ..., right - step
-        const LevelBuffers buf = build_planes(job, L, cv::Rect(left, y, right - step + m.W - left, m.H), sc.ext, out);
+        int y0 = -1, y1 = -1;
+        for (size_t r = 0; r < rows.size(); ++r) {
+            if (known[r] >= 0) continue;
+            y0 = y0 < 0 ? rows[r] : std::min(y0, rows[r]);
+            y1 = std::max(y1, rows[r]);
+        }
+        const LevelBuffers buf = build_planes(job, L, cv::Rect(left, y0, right - step + m.W - left, y1 + m.H - y0), sc.ext, out);
         sc.ext_res.resize(static_cast<size_t>(n));
         sc.ext_vnf.resize(static_cast<size_t>(n));
-        const int k = last_non_reject(job, buf, 0, step, 0, n, sc.ext_res.data(), sc.ext_vnf.data(), out);
-        if (k >= 0) {
-            known = left + (k + 1) * step;
-            break;
+        for (size_t r = 0; r < rows.size(); ++r) {
+            if (known[r] >= 0) continue;
+            const long base = static_cast<long>(rows[r] - y0) * job.stride;
+            const int k = last_non_reject(job, buf, base, step, 0, n, sc.ext_res.data(), sc.ext_vnf.data(), out);
+            if (k >= 0) {
+                known[r] = left + (k + 1) * step;
+                --open;
+            } else if (left == 0) {
+                known[r] = 0;
+                --open;
+            }
         }
         right = left;
     }
     // every window in [known, x) is a stage-0 reject: scanned ones alternate with skipped ones
-    return ((x - known) / step) % 2 == 0;
+    std::vector<bool> out_state(rows.size());
+    for (size_t r = 0; r < rows.size(); ++r) out_state[r] = ((x - std::max(known[r], 0)) / step) % 2 == 0;
+    return out_state;
 }
 
-// Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
-void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
-    const Level& L = (*job.levels)[static_cast<size_t>(task.level)];
-    const Model& m = *job.model;
-    const Box& bx = task.box;
-    const int step = L.step;
-    // level pixels needed: columns [x_start, x1 + W), rows [y0, y1 + H)
-    const LevelBuffers buf =
-        build_planes(job, L, cv::Rect(x_start, bx.y0, bx.x1 + m.W - x_start, bx.y1 + m.H - bx.y0), sc.main, out);
-    const int n = (bx.x1 - x_start) / step + 1;
-    const int first = (bx.x0 - x_start) / step;  // index of the region's first window
-    sc.res.resize(static_cast<size_t>(n));
-    sc.vnf.resize(static_cast<size_t>(n));
-    sc.flags.assign(static_cast<size_t>(n), 0);
-    // clipped centre column of each window of the row
-    sc.centre.resize(static_cast<size_t>(n));
-    const int img_w = job.gray->cols, img_h = job.gray->rows;
-    for (int i = 0; i < n; ++i) {
-        const int rx = img_coord(x_start + i * step, L.scale);
-        sc.centre[static_cast<size_t>(i)] = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
-    }
-    const cv::Mat& mask = *job.mask;
-    int8_t* res = sc.res.data();
-    float* vnf = sc.vnf.data();
-    uint8_t* flags = sc.flags.data();
-    for (int y = bx.y0; y <= bx.y1; y += step) {
+struct RowScan {
+    const Job& job;
+    const Level& L;
+    const Box& bx;
+    int x_start, n, first;
+    LevelBuffers buf;
+    Scratch& sc;
+    TaskResult& out;
+
+    // Scan row y. `at_start` is the scan state at x_start when known (-1: not known). Returns false,
+    // having added nothing, when that state turns out to be needed and is not known.
+    bool operator()(int y, int at_start) {
+        const int step = L.step;
         const long row_base = static_cast<long>(y - bx.y0) * job.stride;
+        const int img_w = job.gray->cols, img_h = job.gray->rows;
         const int ry = img_coord(y, L.scale);
         const int cy = ry + (std::min(ry + L.win_h, img_h) - ry) / 2;
+        const cv::Mat& mask = *job.mask;
+        int8_t* res = sc.res.data();
+        float* vnf = sc.vnf.data();
+        uint8_t* flags = sc.flags.data();
+        const auto in_mask = [&](const uint8_t* mrow, int i) {
+            const int c = sc.centre[static_cast<size_t>(i)];
+            return c < img_w && mrow[c];
+        };
         // the row's windows of interest: [a, b]
         int a = first, b = n - 1;
         const uint8_t* mrow = nullptr;
         if (!mask.empty()) {
-            if (cy >= img_h) continue;
+            if (cy >= img_h) return true;
             mrow = mask.ptr<uint8_t>(cy);
-            while (a <= b && !(sc.centre[static_cast<size_t>(a)] < img_w && mrow[sc.centre[static_cast<size_t>(a)]])) ++a;
-            while (b >= a && !(sc.centre[static_cast<size_t>(b)] < img_w && mrow[sc.centre[static_cast<size_t>(b)]])) --b;
-            if (a > b) continue;
+            while (a <= b && !in_mask(mrow, a)) ++a;
+            while (b >= a && !in_mask(mrow, b)) --b;
+            if (a > b) return true;
         }
-        job.first_stage(*job.eval, buf, row_base + static_cast<long>(a) * step, step, b - a + 1, res + a, vnf + a);
-        out.windows += b - a + 1;
+        // Vector kernels take eight windows at a time: the lanes that would be idle at the span's end
+        // go to its left instead, where their verdicts usually settle the scan state.
+        const int a0 = std::max(0, a - (8 - (b - a + 1) % 8) % 8);
+        job.first_stage(*job.eval, buf, row_base + static_cast<long>(a0) * step, step, b - a0 + 1, res + a0, vnf + a0);
+        out.windows += b - a0 + 1;
         // The scan state: a window is scanned unless the previous one was scanned and rejected by
         // stage 0, so the window after any other verdict is scanned. Only when the row's first such
         // verdict is a pass does its own state matter; it then follows from the state at a, by
         // parity through the rejects between, and that from a walk to the left.
         int f = a;
         while (f <= b && res[f] == 0) ++f;
-        if (f > b) continue;  // only stage-0 rejects: nothing in this row
+        if (f > b) return true;  // only stage-0 rejects: nothing in this row
         int start = f + 1;
         bool scanned = true;
         if (res[f] == 1) {
+            int k = a - 1;
+            while (k >= a0 && res[k] == 0) --k;
+            if (k < a0 && a0 > 0) k = last_non_reject(job, buf, row_base, step, 0, a0, res, vnf, out);
             bool at_a;
-            if (a == 0) {
-                at_a = x_start == 0 || scanned_at(job, L, y, x_start, sc, out);
+            if (k >= 0) {
+                at_a = (a - k - 1) % 2 == 0;
             } else {
-                const int k = last_non_reject(job, buf, row_base, step, 0, a, res, vnf, out);
-                if (k >= 0) {
-                    at_a = (a - k - 1) % 2 == 0;
-                } else {
-                    const bool at_0 = x_start == 0 || scanned_at(job, L, y, x_start, sc, out);
-                    at_a = a % 2 == 0 ? at_0 : !at_0;
-                }
+                if (x_start > 0 && at_start < 0) return false;
+                const bool at_0 = x_start == 0 || at_start == 1;
+                at_a = a % 2 == 0 ? at_0 : !at_0;
             }
             start = f;
             scanned = (f - a) % 2 == 0 ? at_a : !at_a;
@@ -373,8 +417,7 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
             }
             const int8_t r = res[i];
             scanned = r != 0;
-            if (r != 1 || i < a) continue;
-            if (mrow && !(sc.centre[static_cast<size_t>(i)] < img_w && mrow[sc.centre[static_cast<size_t>(i)]])) continue;
+            if (r != 1 || (mrow && !in_mask(mrow, i))) continue;
             out.deep++;
             flags[i] = 1;
         }
@@ -384,7 +427,37 @@ void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskRe
             flags[i] = 0;
             out.rects.emplace_back(img_coord(x_start + i * step, L.scale), ry, L.win_w, L.win_h);
         }
+        return true;
     }
+};
+
+// Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
+void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
+    const Level& L = (*job.levels)[static_cast<size_t>(task.level)];
+    const Model& m = *job.model;
+    const Box& bx = task.box;
+    const int step = L.step;
+    // level pixels needed: columns [x_start, x1 + W), rows [y0, y1 + H)
+    const LevelBuffers buf =
+        build_planes(job, L, cv::Rect(x_start, bx.y0, bx.x1 + m.W - x_start, bx.y1 + m.H - bx.y0), sc.main, out);
+    const int n = (bx.x1 - x_start) / step + 1;
+    sc.res.resize(static_cast<size_t>(n));
+    sc.vnf.resize(static_cast<size_t>(n));
+    sc.flags.assign(static_cast<size_t>(n), 0);
+    // clipped centre column of each window of the row
+    sc.centre.resize(static_cast<size_t>(n));
+    const int img_w = job.gray->cols;
+    for (int i = 0; i < n; ++i) {
+        const int rx = img_coord(x_start + i * step, L.scale);
+        sc.centre[static_cast<size_t>(i)] = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
+    }
+    RowScan scan{job, L, bx, x_start, n, (bx.x0 - x_start) / step, buf, sc, out};
+    std::vector<int> pending;  // rows whose scan state must come from left of the region
+    for (int y = bx.y0; y <= bx.y1; y += step)
+        if (!scan(y, -1)) pending.push_back(y);
+    if (pending.empty()) return;
+    const std::vector<bool> state = scanned_at(job, L, pending, x_start, sc, out);
+    for (size_t r = 0; r < pending.size(); ++r) scan(pending[r], state[r] ? 1 : 0);
 }
 
 // Grid range of windows whose (clipped) centre falls in [c0, c1] along one axis.
@@ -514,9 +587,26 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
                                                   DetectStats* stats) const {
     check_params(gray, params, mask);
     const Model& m = impl_->model;
-    const std::vector<Level> levels = make_levels(gray.size(), m.W, m.H, params);
+    std::shared_ptr<const Plan> plan;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        auto& plans = impl_->plans;
+        for (size_t i = 0; i < plans.size() && !plan; ++i) {
+            if (plans[i]->fits(gray.size(), params)) {
+                plan = plans[i];
+                std::rotate(plans.begin(), plans.begin() + static_cast<long>(i), plans.begin() + static_cast<long>(i) + 1);
+            }
+        }
+    }
+    if (!plan) {
+        plan = std::make_shared<const Plan>(m, gray.size(), params);
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        impl_->plans.insert(impl_->plans.begin(), plan);
+        if (impl_->plans.size() > 4) impl_->plans.pop_back();
+    }
+    const std::vector<Level>& levels = plan->levels;
     const int stride = gray.cols + 1;
-    const Evaluator eval(m, stride);
+    const Evaluator& eval = *plan->eval;
     detail::FirstStageFn fs = detail::first_stage_scalar;
     detail::DeepFn deep = detail::deep_scalar;
 #if defined(AHCC_HAVE_AVX2)
@@ -525,8 +615,7 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         deep = detail::deep_avx2;
     }
 #endif
-    std::vector<std::unique_ptr<LinearExactResize>> resizers(levels.size());
-    const Job job{&m, &gray, &mask, &levels, &resizers, &eval, stride, fs, deep, 32};
+    const Job job{&m, &gray, &mask, &levels, &plan->resizers, &eval, stride, fs, deep, 16};
 
     const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
     std::vector<Task> tasks;
@@ -548,10 +637,6 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         for (const Box& b : merge_boxes(boxes, m.W, m.H, job.margin * L.step)) tasks.push_back({static_cast<int>(li), b});
     }
 
-    for (const Task& t : tasks) {
-        auto& r = resizers[static_cast<size_t>(t.level)];
-        if (!r) r = std::make_unique<LinearExactResize>(gray.size(), levels[static_cast<size_t>(t.level)].size);
-    }
     std::vector<TaskResult> results(tasks.size());
     std::atomic<size_t> next{0};
     auto worker = [&]() {

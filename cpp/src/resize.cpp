@@ -11,6 +11,7 @@ namespace ahcc {
 #if defined(AHCC_HAVE_AVX2)
 namespace detail {
 int h_pass_avx2(const uint8_t* s, const ResizeAxis& ax, int x, int hi, int gather_end, uint16_t* out);
+bool h_block_avx2(const uint8_t* s, const ResizeAxis& ax, int k, uint16_t* out8);
 void v_pass_avx2(const uint16_t* l0, const uint16_t* l1, uint32_t c0, uint32_t c1, size_t n, uint8_t* d);
 }  // namespace detail
 #endif
@@ -28,10 +29,20 @@ void h_pass(const uint8_t* s, const detail::ResizeAxis& ax, int src_w, int x0, i
     int x = lo;
 #if defined(AHCC_HAVE_AVX2)
     if (simd_level() == SimdLevel::avx2) {
+        // a region's ragged ends: the whole block of eight, keeping the part inside
+        uint16_t block[8];
+        const auto part = [&](int from, int to) {
+            const int k = from / 8;
+            if (!detail::h_block_avx2(s, ax, k, block)) return from;
+            std::copy(block + (from - 8 * k), block + (to - 8 * k), o + from);
+            return to;
+        };
+        if (x < hi && (x & 7)) x = part(x, std::min(hi, (x | 7) + 1));
         for (; x < hi && (x & 7); ++x) o[x] = static_cast<uint16_t>(s[off[x]] * c0[x] + s[off[x] + 1] * c1[x]);
         int safe = hi;  // the gathers read four bytes from the offset
         while (safe > x && off[safe - 1] + 3 >= src_w) --safe;
         x = detail::h_pass_avx2(s, ax, x, hi, safe, o);
+        if (x < hi && !(x & 7) && x / 8 < static_cast<int>(ax.block_base.size())) x = part(x, hi);
     }
 #endif
     for (; x < hi; ++x) o[x] = static_cast<uint16_t>(s[off[x]] * c0[x] + s[off[x] + 1] * c1[x]);

@@ -44,6 +44,16 @@ int h_pass_avx2(const uint8_t* s, const ResizeAxis& ax, int x, int hi, int gathe
     return x;
 }
 
+// Block k (destinations 8k..8k+7) into out8, when its sources fit one 16-byte shuffle.
+bool h_block_avx2(const uint8_t* s, const ResizeAxis& ax, int k, uint16_t* out8) {
+    const int base = ax.block_base[static_cast<size_t>(k)];
+    if (base < 0) return false;
+    const __m256i src16 = _mm256_broadcastsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(s + base)));
+    const __m256i pair = _mm256_shuffle_epi8(src16, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&ax.block_shuffle[static_cast<size_t>(k) * 32])));
+    store8(out8, _mm256_madd_epi16(pair, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ax.c01.data() + 8 * k))));
+    return true;
+}
+
 // d[x] = (l0[x] * c0 + l1[x] * c1 + 2^15) >> 16
 void v_pass_avx2(const uint16_t* l0, const uint16_t* l1, uint32_t c0, uint32_t c1, size_t n, uint8_t* d) {
     size_t x = 0;
