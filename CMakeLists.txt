@@ -27,10 +27,15 @@ add_library(ahcc_kernels STATIC
   cpp/src/cascade.cpp
   cpp/src/cascade_scalar.cpp
   cpp/src/cpu_features.cpp
+  cpp/src/hsv_mask.cpp
+  cpp/src/hough.cpp
+  cpp/src/field_mask.cpp
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp)
-  set_source_files_properties(cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
+    cpp/src/hsv_mask_avx2.cpp cpp/src/hough_avx2.cpp)
+  set_source_files_properties(cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
+    cpp/src/hsv_mask_avx2.cpp cpp/src/hough_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
 endif()
 target_include_directories(ahcc_kernels PUBLIC cpp/include ${OpenCV_INCLUDE_DIRS})
@@ -41,6 +46,9 @@ pybind11_add_module(_core MODULE
   cpp/src/bindings/module.cpp
   cpp/src/bindings/bind_cascade.cpp
   cpp/src/bindings/bind_image.cpp
+  cpp/src/bindings/bind_color.cpp
+  cpp/src/bindings/bind_hough.cpp
+  cpp/src/bindings/bind_field.cpp
 )
 target_link_libraries(_core PRIVATE ahcc_kernels)
 target_compile_options(_core PRIVATE ${AHCC_WARN_FLAGS})

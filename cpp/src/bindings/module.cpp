@@ -5,6 +5,9 @@ namespace py = pybind11;
 
 void bind_cascade(py::module_& m);
 void bind_image(py::module_& m);
+void bind_color(py::module_& m);
+void bind_hough(py::module_& m);
+void bind_field(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "ahcc_native's compiled kernels (private: use the ahcc_native package)";
@@ -20,4 +23,7 @@ PYBIND11_MODULE(_core, m) {
     cv::setNumThreads(1);
     bind_cascade(m);
     bind_image(m);
+    bind_color(m);
+    bind_hough(m);
+    bind_field(m);
 }

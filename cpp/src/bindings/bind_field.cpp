@@ -1,0 +1,6 @@
+// Bindings of the field mask (filled in by the AHCC pipeline work).
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+void bind_field(py::module_& m) { (void)m; }

@@ -1,0 +1,1 @@
+// field_mask: the AHCC pipeline kernel (being written).

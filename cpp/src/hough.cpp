@@ -1,0 +1,1 @@
+// hough: the AHCC pipeline kernel (being written).

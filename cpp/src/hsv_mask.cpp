@@ -1,0 +1,1 @@
+// hsv_mask: the AHCC pipeline kernel (being written).

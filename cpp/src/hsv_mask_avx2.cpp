@@ -1,0 +1,1 @@
+// hsv_mask_avx2: run-time-dispatched AVX2 part of the kernel (being written).
