@@ -349,3 +349,11 @@ def test_properties() -> None:
     lbp = an.CascadeClassifier(cascade(LBP))
     assert (lbp.window_size, lbp.feature_type, lbp.num_stages) == ((45, 45), "LBP", 19)
     assert "LBP" in repr(lbp)
+
+
+def test_scale_factor_too_close_to_one_is_refused() -> None:
+    c = an.CascadeClassifier(cascade(FACE))
+    g = to_gray(photos()["astronaut"])
+    with pytest.raises(ValueError, match="scale_factor"):
+        c.detect_multi_scale(g, scale_factor=1.0000001)
+    assert c.detect_multi_scale(g, scale_factor=1.001, min_size=(400, 400)).shape[1] == 4

@@ -145,6 +145,9 @@ struct Level {
     int win_w, win_h;   // window size in image pixels
 };
 
+// A guard against scale factors so close to 1 that the pyramid would not fit in memory or time.
+constexpr size_t kMaxLevels = 4096;
+
 std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p) {
     std::vector<Level> out;
     if (img.width < W || img.height < H) return out;
@@ -154,6 +157,9 @@ std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p
         const int ww = static_cast<int>(std::lrint(W * factor)), wh = static_cast<int>(std::lrint(H * factor));
         if (ww > img.width || wh > img.height) break;
         all.push_back(static_cast<float>(factor));
+        if (all.size() > kMaxLevels)
+            throw std::invalid_argument("scale_factor " + std::to_string(p.scale_factor) + " is too close to 1: more than " +
+                                        std::to_string(kMaxLevels) + " pyramid levels");
     }
     std::vector<float> scales;
     for (float s : all) {

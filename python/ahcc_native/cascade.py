@@ -99,7 +99,8 @@ class CascadeClassifier:
 
         Args:
             image: uint8 grey (H, W) or BGR (H, W, 3); BGR is converted with OpenCV's rounding.
-            scale_factor: pyramid step, > 1.
+            scale_factor: pyramid step, > 1 (a step so small that the pyramid would exceed 4096
+                levels raises ValueError).
             min_neighbors: a detection needs more than this many raw windows; 0 returns the raw windows.
             min_size, max_size: ``(w, h)`` limits of the window; ``(0, 0)`` means none.
             mask: optional uint8 (H, W). A window is evaluated only when the mask is non-zero at the
