@@ -9,8 +9,9 @@ import numpy as np
 from . import _core
 from ._layout import rows_contiguous
 from ._validate import check_image, check_int, check_positive_real, check_rects, check_size
+from ._validate_hsv import check_bounds, check_frame
 
-__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask"]
 
 
 def integral(gray: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -54,3 +55,16 @@ def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
     e = check_positive_real("eps", eps)
     return _core.group_rectangles(np.ascontiguousarray(r), mn, e)
+
+
+def hsv_mask(frame: np.ndarray, lower: Sequence[int], upper: Sequence[int]) -> np.ndarray:
+    """uint8 (H, W) mask, 255 where the 8-bit HSV of the BGR ``frame`` lies in ``[lower, upper]``.
+
+    Bit for bit ``cv2.inRange(cv2.cvtColor(frame, cv2.COLOR_BGR2HSV), lower, upper)`` (H in
+    0..179), computed in one fused pass without an HSV image. When ``lower[0] > upper[0]`` the hue
+    range wraps (``H >= lower[0] or H <= upper[0]``). The rule is in
+    :func:`ahcc_native.reference.hsv_mask`; the errors are the same.
+    """
+    f = check_frame("frame", frame)
+    lo, hi = check_bounds(lower, upper)
+    return _core.hsv_mask(rows_contiguous(f), lo, hi)

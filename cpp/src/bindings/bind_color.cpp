@@ -1,6 +1,44 @@
-// Bindings of the HSV colour mask (filled in by the AHCC pipeline work).
-#include <pybind11/pybind11.h>
+// Bindings of the HSV colour mask.
+#include <array>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "ahcc/hsv_mask.hpp"
+#include "convert.hpp"
 
 namespace py = pybind11;
+using ahcc_py::mat_u8;
 
-void bind_color(py::module_& m) { (void)m; }
+namespace {
+
+ahcc::HsvRange to_range(const std::array<int, 3>& lower, const std::array<int, 3>& upper) {
+    ahcc::HsvRange r{};
+    for (size_t i = 0; i < 3; ++i) {
+        if (lower[i] < 0 || lower[i] > 255) throw py::value_error("lower out of range");
+        if (upper[i] < 0 || upper[i] > 255) throw py::value_error("upper out of range");
+        r.lower[i] = static_cast<uint8_t>(lower[i]);
+        r.upper[i] = static_cast<uint8_t>(upper[i]);
+    }
+    ahcc::check_hsv_range(r);
+    return r;
+}
+
+}  // namespace
+
+void bind_color(py::module_& m) {
+    m.def(
+        "hsv_mask",
+        [](const py::array& frame, const std::array<int, 3>& lower, const std::array<int, 3>& upper) {
+            const cv::Mat c = mat_u8(frame, "frame", 3);
+            const ahcc::HsvRange range = to_range(lower, upper);
+            py::array_t<uint8_t> out({static_cast<py::ssize_t>(c.rows), static_cast<py::ssize_t>(c.cols)});
+            uint8_t* d = out.mutable_data();
+            {
+                py::gil_scoped_release nogil;
+                ahcc::hsv_mask_rows(c.data, c.step[0], c.cols, c.rows, range, d, static_cast<size_t>(c.cols));
+            }
+            return out;
+        },
+        py::arg("frame"), py::arg("lower"), py::arg("upper"));
+}

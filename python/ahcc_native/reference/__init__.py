@@ -10,3 +10,7 @@ from .integral import integral
 from .resize import bgr_to_gray, resize_linear_exact
 
 __all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+
+from .hsv_mask import hsv_mask  # noqa: E402
+
+__all__ += ["hsv_mask"]
