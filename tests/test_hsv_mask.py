@@ -88,11 +88,9 @@ def test_views_and_read_only(simd: str) -> None:
     check(ro, lo, hi)
 
 
-@pytest.mark.parametrize("name", sorted(photos()))
+@pytest.mark.parametrize("name", sorted(k for k, v in photos().items() if v.ndim == 3))  # colour photographs
 def test_real_photos(simd: str, name: str) -> None:
     img = photos()[name]
-    if img.ndim == 2:
-        pytest.skip("grey photograph")
     for lo, hi in BOUNDS[:4] + WRAPS[:1]:
         check(img, lo, hi, reference=img.size < 2_000_000)
 
