@@ -616,7 +616,7 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
     detail::FirstStageFn fs = detail::first_stage_scalar;
     detail::DeepFn deep = detail::deep_scalar;
 #if defined(AHCC_HAVE_AVX2)
-    if (m.stumps && simd_level() == SimdLevel::avx2) {
+    if (m.stumps && simd_at_least(SimdLevel::avx2)) {
         fs = detail::first_stage_avx2;
         deep = detail::deep_avx2;
     }

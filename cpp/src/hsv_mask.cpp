@@ -24,6 +24,10 @@ const int32_t* hsv_div_tables() {
     return tables.data();
 }
 
+#if defined(AHCC_HAVE_AVX512)
+void hsv_mask_rows_avx512(const uint8_t* src, size_t src_step, int cols, int rows, const HsvRange& range, uint8_t* dst,
+                          size_t dst_step);
+#endif
 #if defined(AHCC_HAVE_AVX2)
 void hsv_mask_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, const HsvRange& range, uint8_t* dst,
                         size_t dst_step);
@@ -41,8 +45,14 @@ void check_hsv_range(const HsvRange& r) {
 void hsv_mask_rows(const uint8_t* src, size_t src_step, int cols, int rows, const HsvRange& range, uint8_t* dst,
                    size_t dst_step) {
     check_hsv_range(range);
+#if defined(AHCC_HAVE_AVX512)
+    if (simd_at_least(SimdLevel::avx512)) {
+        detail::hsv_mask_rows_avx512(src, src_step, cols, rows, range, dst, dst_step);
+        return;
+    }
+#endif
 #if defined(AHCC_HAVE_AVX2)
-    if (simd_level() == SimdLevel::avx2) {
+    if (simd_at_least(SimdLevel::avx2)) {
         detail::hsv_mask_rows_avx2(src, src_step, cols, rows, range, dst, dst_step);
         return;
     }

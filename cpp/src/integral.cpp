@@ -45,7 +45,7 @@ void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows,
 void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
                   int32_t* tilted, size_t stride) {
 #if defined(AHCC_HAVE_AVX2)
-    if (simd_level() == SimdLevel::avx2) {
+    if (simd_at_least(SimdLevel::avx2)) {
         detail::integral_rows_avx2(src, src_step, cols, rows, sum, sqsum, stride);
         if (tilted) tilted_rows<int32_t>(src, src_step, cols, rows, tilted, stride);
         return;

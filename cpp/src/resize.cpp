@@ -28,7 +28,7 @@ void h_pass(const uint8_t* s, const detail::ResizeAxis& ax, int src_w, int x0, i
     const uint16_t* c1 = ax.c1.data();
     int x = lo;
 #if defined(AHCC_HAVE_AVX2)
-    if (simd_level() == SimdLevel::avx2) {
+    if (simd_at_least(SimdLevel::avx2)) {
         // a region's ragged ends: the whole block of eight, keeping the part inside
         uint16_t block[8];
         const auto part = [&](int from, int to) {
@@ -130,7 +130,7 @@ void LinearExactResize::run(const cv::Mat& src, cv::Rect roi, uint8_t* dst, size
     uint16_t* line0 = buf.data();
     uint16_t* line1 = buf.data() + n;
     int have0 = -1, have1 = -1;  // source rows currently in line0 / line1
-    const bool vector = simd_level() == SimdLevel::avx2;
+    const bool vector = simd_at_least(SimdLevel::avx2);
     (void)vector;
     auto row = [&](int r, uint16_t* out) { h_pass(src.ptr<uint8_t>(r), ax, sw, roi.x, roi.x + roi.width, out); };
     for (int y = roi.y; y < roi.y + roi.height; ++y) {

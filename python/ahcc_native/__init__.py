@@ -29,22 +29,23 @@ __all__ = [
 
 
 def simd_level() -> str:
-    """The vector kernels in use: ``"avx2"`` or ``"scalar"``."""
+    """The vector kernels in use: ``"avx512"``, ``"avx2"`` or ``"scalar"``."""
     from . import _core
 
     return str(_core.simd_level())
 
 
 def set_simd_level(name: str) -> str:
-    """Select ``"avx2"`` or ``"scalar"`` kernels (lowered to what the CPU has); returns the level set.
+    """Select ``"avx512"``, ``"avx2"`` or ``"scalar"`` kernels (lowered to what the CPU has); returns
+    the level set. Levels are ordered: a kernel without an AVX-512 version uses its AVX2 one there.
 
     Results never depend on it; the scalar path exists for old CPUs and for tests. The environment
-    variable ``AHCC_SIMD=scalar`` selects it at import.
+    variable ``AHCC_SIMD=scalar`` (or ``avx2``) selects a level at import.
     """
     from . import _core
 
-    if name not in ("avx2", "scalar"):
-        raise ValueError(f"name must be 'avx2' or 'scalar', got {name!r}")
+    if name not in ("avx512", "avx2", "scalar"):
+        raise ValueError(f"name must be 'avx512', 'avx2' or 'scalar', got {name!r}")
     return str(_core.set_simd_level(name))
 
 

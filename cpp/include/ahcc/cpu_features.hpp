@@ -6,7 +6,10 @@
 
 namespace ahcc {
 
-enum class SimdLevel { scalar = 0, avx2 = 1 };
+enum class SimdLevel { scalar = 0, avx2 = 1, avx512 = 2 };
+
+/// @brief Whether the kernels in use may use `level`'s instructions (levels are ordered).
+bool simd_at_least(SimdLevel level);
 
 /// @brief The best level this build and this CPU support.
 SimdLevel best_simd_level();

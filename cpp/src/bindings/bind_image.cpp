@@ -59,8 +59,15 @@ void bind_image(py::module_& m) {
     m.def(
         "set_simd_level",
         [](const std::string& name) {
-            if (name != "scalar" && name != "avx2") throw py::value_error("simd level must be 'scalar' or 'avx2'");
-            return ahcc::simd_level_name(ahcc::set_simd_level(name == "avx2" ? ahcc::SimdLevel::avx2 : ahcc::SimdLevel::scalar));
+            ahcc::SimdLevel level = ahcc::SimdLevel::scalar;
+            if (name == "avx2") {
+                level = ahcc::SimdLevel::avx2;
+            } else if (name == "avx512") {
+                level = ahcc::SimdLevel::avx512;
+            } else if (name != "scalar") {
+                throw py::value_error("simd level must be 'scalar', 'avx2' or 'avx512'");
+            }
+            return ahcc::simd_level_name(ahcc::set_simd_level(level));
         },
         py::arg("name"));
 }
