@@ -10,6 +10,7 @@ from __future__ import annotations
 from ._errors import CascadeError
 from .cascade import CascadeClassifier
 from .cascade_model import CascadeModel, load_cascade
+from .hough import hough_circles
 from .kernels import bgr_to_gray, group_rectangles, integral, resize_linear_exact
 
 __version__ = "0.1.0"
@@ -20,6 +21,7 @@ __all__ = [
     "CascadeModel",
     "bgr_to_gray",
     "group_rectangles",
+    "hough_circles",
     "integral",
     "load_cascade",
     "resize_linear_exact",

@@ -6,7 +6,8 @@ its rounding and border rules in its docstring. They favour clarity over speed.
 
 from .cascade import CascadeClassifier
 from .group_rectangles import group_rectangles
+from .hough import hough_circles
 from .integral import integral
 from .resize import bgr_to_gray, resize_linear_exact
 
-__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hough_circles"]

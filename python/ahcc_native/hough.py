@@ -1,0 +1,103 @@
+"""Hough circles (``cv2.HoughCircles`` with ``HOUGH_GRADIENT``), our voting on OpenCV's edges."""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+from ._layout import rows_contiguous
+from ._validate import check_image, check_int, check_positive_real
+
+__all__ = ["hough_circles", "HoughArgs", "check_hough_args", "MAX_EXTENT"]
+
+#: Largest image side and radius accepted (the C++ fixed-point voting stays inside int32).
+MAX_EXTENT = 32767
+_MAX_PARAM = 1e9
+
+
+class HoughArgs(NamedTuple):
+    gray: np.ndarray
+    dp: float
+    min_dist: float
+    param1: float
+    param2: float
+    min_radius: int
+    max_radius: int
+
+
+def _radius_bins(dp: float, min_radius: int, max_radius: int, rows: int, cols: int) -> int:
+    """OpenCV's histogram size ``cvRound((maxR - minR) / dp * 10)`` (float32), conventions applied."""
+    lo = max(0, min_radius)
+    hi = max_radius
+    if hi <= 0:
+        hi = max(rows, cols)
+    elif hi <= lo:
+        hi = lo + 2
+    dr = max(np.float32(dp), np.float32(1))
+    return int(np.rint(np.float32(hi - lo) / dr * np.float32(10)))
+
+
+def check_hough_args(
+    gray: object, dp: object, min_dist: object, param1: object, param2: object, min_radius: object, max_radius: object
+) -> HoughArgs:
+    """The checks that :func:`hough_circles` and its NumPy reference share.
+
+    ``gray`` uint8 (H, W) with H, W <= 32767; ``dp`` a finite real in [1, max(H, W)];
+    ``min_dist``, ``param1``, ``param2`` finite reals > 0 (param1/param2 <= 1e9); ``min_radius``
+    an int in [0, 32767]; ``max_radius`` an int <= 32767 (<= 0: max(H, W)). A ``dp`` so large that
+    OpenCV's radius histogram would have no bin is refused (OpenCV reads out of bounds there).
+
+    Raises:
+        TypeError: a wrong type (ndarray, dtype, real, int).
+        ValueError: a value out of range; the message names the argument.
+    """
+    g = check_image("gray", gray, allow_color=False)
+    h, w = g.shape
+    if h > MAX_EXTENT or w > MAX_EXTENT:
+        raise ValueError(f"gray must be at most {MAX_EXTENT} on each side, got shape {g.shape}")
+    if isinstance(dp, (bool, np.bool_)) or not isinstance(dp, (numbers.Real, np.floating, np.integer)):
+        raise TypeError(f"dp must be a real number, got {type(dp).__name__}")
+    dpf = float(dp)
+    if not math.isfinite(dpf) or dpf < 1.0:
+        raise ValueError(f"dp must be a finite number >= 1, got {dpf!r}")
+    if dpf > max(h, w):
+        raise ValueError(f"dp must be <= max(H, W) = {max(h, w)} (the accumulator would be empty), got {dpf!r}")
+    md = check_positive_real("min_dist", min_dist)
+    p1 = check_positive_real("param1", param1)
+    p2 = check_positive_real("param2", param2)
+    for name, v in (("param1", p1), ("param2", p2)):
+        if v > _MAX_PARAM:
+            raise ValueError(f"{name} must be <= {_MAX_PARAM:g}, got {v!r}")
+    lo = check_int("min_radius", min_radius, minimum=0)
+    if lo > MAX_EXTENT:
+        raise ValueError(f"min_radius must be <= {MAX_EXTENT}, got {lo}")
+    hi = check_int("max_radius", max_radius)
+    if hi > MAX_EXTENT:
+        raise ValueError(f"max_radius must be <= {MAX_EXTENT}, got {hi}")
+    if hi >= 0 and _radius_bins(dpf, lo, hi, h, w) < 1:
+        raise ValueError(f"dp = {dpf!r} is too large for the radius range [{lo}, {hi}]: the radius histogram would be empty")
+    return HoughArgs(g, dpf, md, p1, p2, lo, hi)
+
+
+def hough_circles(
+    gray: np.ndarray, dp: float, min_dist: float, param1: float, param2: float, min_radius: int = 0, max_radius: int = 0
+) -> np.ndarray:
+    """Circles as ``cv2.HoughCircles(gray, cv2.HOUGH_GRADIENT, dp, min_dist, param1=param1,
+    param2=param2, minRadius=min_radius, maxRadius=max_radius)`` finds them.
+
+    Returns float32 (N, 3) rows ``(x, y, r)``, strongest first; (0, 3) where OpenCV returns None.
+    The edges are OpenCV's (Sobel 3x3 + Canny(max(1, p1 // 2), p1), p1 = round(param1)); the
+    voting (10-bit fixed point along both gradient directions, radii min_radius..max_radius),
+    the centres (votes > round(param2), local maxima, at ``(i + 0.5) * dp``) and the radius
+    estimate (10 histogram bins per dp) are ours and reproduce OpenCV's arithmetic.
+    ``max_radius <= 0`` means max(H, W); ``max_radius < 0`` returns centres only with r = 0;
+    ``0 < max_radius <= min_radius`` means ``min_radius + 2`` -- all as in OpenCV. Unlike
+    OpenCV, ``dp < 1`` and ``min_radius < 0`` are refused rather than clamped.
+    Blur first if the image is noisy (OpenCV's advice too).
+    """
+    a = check_hough_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
+    return _core.hough_circles(rows_contiguous(a.gray), a.dp, a.min_dist, a.param1, a.param2, a.min_radius, a.max_radius)
