@@ -50,8 +50,12 @@ PARAMS = [
 @pytest.mark.parametrize("shape", [(1, 1), (7, 5), (33, 47), (48, 48), (61, 90), (97, 64)])
 @pytest.mark.parametrize("params", PARAMS)
 def test_native_equals_reference_synthetic(shape: Tuple[int, int], params: tuple) -> None:
-    if params[0] > max(shape):
-        pytest.skip("dp larger than the image is refused")
+    if params[0] > max(shape):  # an accumulator smaller than one cell: both refuse it
+        g = synthetic(*shape, seed=0)
+        for impl in (an, ref):
+            with pytest.raises(ValueError, match="dp"):
+                impl.hough_circles(g, *params)
+        return
     for seed in range(2):
         g = synthetic(*shape, seed=seed + 7 * shape[0])
         for img in (g, cv2.GaussianBlur(g, (5, 5), 1.5)):
