@@ -220,11 +220,13 @@ void hough_edges(const cv::Mat& gray, int canny_threshold, cv::Mat& edges, cv::M
         const uint8_t* d = gray.ptr<uint8_t>(std::min(y + 1, H - 1));
         int16_t* ox = dx.ptr<int16_t>(y);
         int16_t* oy = dy.ptr<int16_t>(y);
-        for (int x = 0; x < W; ++x) {
-            const int l = std::max(x - 1, 0), r = std::min(x + 1, W - 1);
+        const auto at = [&](int x, int l, int r) {
             ox[x] = static_cast<int16_t>((u[r] - u[l]) + 2 * (c[r] - c[l]) + (d[r] - d[l]));
             oy[x] = static_cast<int16_t>((d[l] + 2 * d[x] + d[r]) - (u[l] + 2 * u[x] + u[r]));
-        }
+        };
+        at(0, 0, std::min(1, W - 1));
+        for (int x = 1; x < W - 1; ++x) at(x, x - 1, x + 1);  // the interior, free of border tests
+        if (W > 1) at(W - 1, W - 2, W - 1);
     }
     // Canny with the L1 magnitude |dx| + |dy| (0 outside the image), OpenCV's fixed-point
     // direction sectors (tan 22.5 deg = 13573 / 2^15) and 8-connected hysteresis: an edge is a
