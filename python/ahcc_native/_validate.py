@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Optional, Sequence, SupportsInt, Tuple, cast
+from typing import Optional, Sequence, SupportsFloat, SupportsInt, Tuple, cast
 
 import numpy as np
 
@@ -35,7 +35,16 @@ _INT32_MAX = 2**31 - 1
 
 
 def _is_int(value: object) -> bool:
+    if type(value) is int:  # the common case, without the slower abstract-class checks
+        return True
     return isinstance(value, (numbers.Integral, np.integer)) and not isinstance(value, (bool, np.bool_))
+
+
+def _is_real(value: object) -> bool:
+    t = type(value)
+    if t is float or t is int:
+        return True
+    return not isinstance(value, (bool, np.bool_)) and isinstance(value, (numbers.Real, np.floating, np.integer))
 
 
 def check_image(name: str, arr: object, allow_color: bool = True) -> np.ndarray:
@@ -107,9 +116,9 @@ def check_scale_factor(name: str, value: object) -> float:
         TypeError: not a real number (bool included).
         ValueError: not finite, or <= 1.
     """
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+    if not _is_real(value):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    v = float(value)
+    v = float(cast(SupportsFloat, value))
     if not math.isfinite(v) or v <= 1.0:
         raise ValueError(f"{name} must be a finite number > 1, got {v!r}")
     return v
@@ -122,9 +131,9 @@ def check_positive_real(name: str, value: object) -> float:
         TypeError: not a real number (bool included).
         ValueError: not finite, or <= 0.
     """
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+    if not _is_real(value):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    v = float(value)
+    v = float(cast(SupportsFloat, value))
     if not math.isfinite(v) or v <= 0.0:
         raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
     return v

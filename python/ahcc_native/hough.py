@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import math
-import numbers
-from typing import NamedTuple
+from typing import NamedTuple, SupportsFloat, cast
 
 import numpy as np
 
 from . import _core
 from ._layout import rows_contiguous
-from ._validate import check_image, check_int, check_positive_real
+from ._validate import _is_real, check_image, check_int, check_positive_real
 
 __all__ = ["hough_circles", "HoughArgs", "check_hough_args", "MAX_EXTENT"]
 
@@ -59,9 +58,9 @@ def check_hough_args(
     h, w = g.shape
     if h > MAX_EXTENT or w > MAX_EXTENT:
         raise ValueError(f"gray must be at most {MAX_EXTENT} on each side, got shape {g.shape}")
-    if isinstance(dp, (bool, np.bool_)) or not isinstance(dp, (numbers.Real, np.floating, np.integer)):
+    if not _is_real(dp):
         raise TypeError(f"dp must be a real number, got {type(dp).__name__}")
-    dpf = float(dp)
+    dpf = float(cast(SupportsFloat, dp))
     if not math.isfinite(dpf) or dpf < 1.0:
         raise ValueError(f"dp must be a finite number >= 1, got {dpf!r}")
     if dpf > max(h, w):
