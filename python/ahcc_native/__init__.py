@@ -11,6 +11,8 @@ from ._errors import CascadeError
 from .cascade import CascadeClassifier
 from .cascade_model import CascadeModel, load_cascade
 from .kernels import bgr_to_gray, group_rectangles, integral, resize_linear_exact
+from .field import field_hull, field_mask
+from .pipeline import DebugInfo, Detection, Detector, detect, draw, panel
 
 __version__ = "0.1.0"
 
@@ -18,6 +20,14 @@ __all__ = [
     "CascadeClassifier",
     "CascadeError",
     "CascadeModel",
+    "DebugInfo",
+    "Detection",
+    "Detector",
+    "detect",
+    "draw",
+    "field_hull",
+    "field_mask",
+    "panel",
     "bgr_to_gray",
     "group_rectangles",
     "integral",

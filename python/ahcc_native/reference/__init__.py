@@ -8,5 +8,10 @@ from .cascade import CascadeClassifier
 from .group_rectangles import group_rectangles
 from .integral import integral
 from .resize import bgr_to_gray, resize_linear_exact
+from .hsv_mask import hsv_mask
+from .hough import hough_circles
+from .field_mask import field_hull, field_mask
+from .pipeline import Detector
 
-__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles"]
+__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask",
+           "hough_circles", "field_hull", "field_mask", "Detector"]

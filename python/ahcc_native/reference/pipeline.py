@@ -1,0 +1,40 @@
+"""Reference AHCC pipeline: ``ahcc_native.pipeline.Detector``'s data flow on the NumPy reference kernels.
+
+The stage logic is shared (``ahcc_native.pipeline``); only the kernels differ: the reference
+cascade (NumPy), ``reference.hsv_mask``, ``reference.field_mask.field_hull``, ``reference.hough_circles``,
+``reference.bgr_to_gray`` and ``reference.group_rectangles``. The tests hold the native detector to
+this one exactly.
+"""
+
+from __future__ import annotations
+
+from typing import Any, List
+
+import numpy as np
+
+from ..pipeline import Detection, Detector as _Detector, Kernels
+from .cascade import CascadeClassifier
+from .field_mask import field_hull
+from .group_rectangles import group_rectangles
+from .hough import hough_circles
+from .hsv_mask import hsv_mask
+from .resize import bgr_to_gray
+
+__all__ = ["Detector", "detect", "reference_kernels"]
+
+
+def reference_kernels() -> Kernels:
+    return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles)
+
+
+class Detector(_Detector):
+    """Same arguments and results as ``ahcc_native.Detector``, reference kernels underneath."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs["_kernels"] = reference_kernels()
+        super().__init__(*args, **kwargs)
+
+
+def detect(frame: np.ndarray, **options: Any) -> List[Detection]:
+    out: List[Detection] = Detector(**options).detect(frame)
+    return out

@@ -1,0 +1,214 @@
+"""The AHCC pipeline: behaviour, ablation subsets, native == reference, bad input, debug/draw/panel."""
+
+from __future__ import annotations
+
+import itertools
+import xml.etree.ElementTree as ET
+
+import cv2
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+import ahcc_native as an
+from ahcc_native import reference as ref
+from ahcc_native.pipeline import DEFAULT_MODEL, STAGES
+from support import SAMPLES, needs_cv2_cascade
+
+ABLATION = [("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES]
+ALL_SUBSETS = [s for n in range(1, 5) for s in itertools.combinations(STAGES, n) if "cascade" in s or "hsv" in s]
+
+
+def synthetic_frame(h: int = 60, w: int = 80, seed: int = 0) -> np.ndarray:
+    """Green turf, a white line, an orange ball with shading."""
+    rng = np.random.default_rng(seed)
+    img = np.zeros((h, w, 3), np.uint8)
+    img[:] = (40, 140, 50)
+    img[: h // 6] = (90, 90, 90)
+    cv2.line(img, (0, h // 2), (w, h // 2 + 3), (230, 230, 230), 2)
+    c, r = (int(w * 0.6), int(h * 0.6)), max(min(h, w) // 5, 4)
+    cv2.circle(img, c, r, (0, 120, 250), -1)
+    cv2.circle(img, (c[0] - r // 3, c[1] - r // 3), max(r // 3, 1), (60, 180, 255), -1)
+    noise = rng.integers(-12, 13, img.shape)
+    return np.clip(img.astype(np.int32) + noise, 0, 255).astype(np.uint8)
+
+
+def sample(name: str) -> np.ndarray:
+    img = cv2.imread(str(SAMPLES / name), cv2.IMREAD_COLOR)
+    assert img is not None
+    return img
+
+
+def test_bundled_model_loads_in_both_engines() -> None:
+    root = ET.parse(DEFAULT_MODEL).getroot()
+    assert root.find("cascade").get("type_id") == "opencv-cascade-classifier"  # type: ignore[union-attr]
+    clf = an.CascadeClassifier(DEFAULT_MODEL)
+    assert clf.window_size == (24, 24) and clf.feature_type == "HAAR" and clf.num_stages >= 5
+
+
+@needs_cv2_cascade
+def test_cv2_loads_bundled_model_and_finds_held_out_balls() -> None:
+    clf = cv2.CascadeClassifier(str(DEFAULT_MODEL))
+    assert not clf.empty()
+    # held-out frames (bundled samples are never trained on): the orange balls at 68 and 144 cm
+    found = 0
+    for name in ("orange_ball/68.jpg", "orange_ball/144.jpg"):
+        img = sample(name)
+        d = an.detect(img)
+        found += bool(d)
+        g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+        ours = an.CascadeClassifier(DEFAULT_MODEL).detect_multi_scale(g, 1.1, 3, (24, 24), (120, 120))
+        theirs = clf.detectMultiScale(g, 1.1, 3, minSize=(24, 24), maxSize=(120, 120))
+        assert sorted(map(tuple, ours.tolist())) == sorted(map(tuple, np.asarray(theirs).reshape(-1, 4).tolist()))
+    assert found == 2
+
+
+def test_detects_orange_ball_on_sample_frames() -> None:
+    img = sample("orange_ball/68.jpg")
+    ball = an.color.PROFILES["indoor"].mask(img)
+    n, lab, stats, cen = cv2.connectedComponentsWithStats(ball)
+    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    bx, by = cen[k]
+    dets = an.detect(img)
+    assert dets, "no detection on a held-out orange-ball frame"
+    assert any(abs(d.cx - bx) < d.w and abs(d.cy - by) < d.h for d in dets[:3])
+    assert all(a.score >= b.score for a, b in zip(dets, dets[1:]))
+
+
+@pytest.mark.parametrize("stages", ALL_SUBSETS, ids=lambda s: "+".join(s))
+@pytest.mark.parametrize("seed", [0, 1])
+def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
+    img = synthetic_frame(48 + 7 * seed, 64 + 5 * seed, seed)
+    kw = dict(stages=stages, min_neighbors=1, min_radius=4, min_blob_area=4)
+    a, ia = an.Detector(**kw).detect(img, debug=True)
+    b, ib = ref.Detector(**kw).detect(img, debug=True)
+    assert a == b
+    for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
+        np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
+
+
+@pytest.mark.slow
+def test_native_equals_reference_crop_of_real_frame() -> None:
+    img = cv2.resize(sample("orange_ball/68.jpg"), (120, 160))
+    for stages in ABLATION:
+        assert an.Detector(stages=stages).detect(img) == ref.Detector(stages=stages).detect(img)
+
+
+@pytest.mark.parametrize("stages", ABLATION, ids=lambda s: "+".join(s))
+def test_ablation_rows_run_and_restrict(stages: tuple) -> None:
+    img = sample("orange_ball/144.jpg")
+    dets, info = an.Detector(stages=stages).detect(img, debug=True)
+    assert all(isinstance(d, an.Detection) for d in dets)
+    if "hsv" in stages:
+        assert info.candidates.mean() < 128          # the cascade ran on a small part of the frame
+        assert len(info.blobs) >= 1
+    else:
+        assert not info.ball_mask.any()
+    if "hough" not in stages:
+        assert [(d.x, d.y, d.w, d.h) for d in dets] == sorted(((d.x, d.y, d.w, d.h) for d in dets),
+                                                              key=lambda r: [(e.x, e.y, e.w, e.h) for e in dets].index(r))
+
+
+def test_hough_only_keeps_confirmed_windows() -> None:
+    img = sample("orange_ball/68.jpg")
+    _, info = an.Detector(stages=("hull", "hsv", "cascade")).detect(img, debug=True)
+    with_h = an.Detector().detect(img)
+    boxes = {tuple(r) for r in info.windows.tolist()}
+    assert all((d.x, d.y, d.w, d.h) in boxes for d in with_h)
+    assert len(with_h) <= len(boxes)
+    for d in with_h:
+        assert d.x <= d.cx < d.x + d.w and d.y <= d.cy < d.y + d.h
+
+
+def test_hsv_without_cascade_uses_blobs() -> None:
+    img = synthetic_frame(90, 120)
+    dets = an.Detector(stages=("hsv",), min_radius=2).detect(img)
+    assert dets and dets[0].w >= 10
+
+
+def test_no_field_means_whole_frame_roi() -> None:
+    img = sample("orange_ball/68.jpg")  # grey carpet: no field colour
+    _, info = an.Detector().detect(img, debug=True)
+    assert info.roi.all()
+
+
+def test_detect_caches_detectors_and_is_deterministic() -> None:
+    img = synthetic_frame(90, 120)
+    a = an.detect(img, stages=("hsv", "cascade"))
+    b = an.detect(img, stages=["hsv", "cascade"])
+    assert a == b
+    assert an.Detector(num_threads=2).detect(img) == an.Detector().detect(img)
+
+
+def test_draw_and_panel_shapes() -> None:
+    img = sample("soccer_posneg/1.jpg")
+    dets, info = an.Detector().detect(img, debug=True)
+    out = an.draw(img, dets)
+    assert out.shape == img.shape and out.dtype == np.uint8 and out is not img
+    p = an.panel(img, info, dets)
+    assert p.shape == (img.shape[0], 5 * img.shape[1], 3)
+    with pytest.raises(TypeError, match="debug"):
+        an.panel(img, "nope")  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="detections"):
+        an.draw(img, [1, 2])  # type: ignore[list-item]
+
+
+@pytest.mark.parametrize("kw, exc, name", [
+    ({"stages": ("cascade", "magic")}, ValueError, "stages"), ({"stages": "cascade"}, TypeError, "stages"),
+    ({"stages": ("hull", "hough")}, ValueError, "stages"), ({"scale_factor": 1.0}, ValueError, "scale_factor"),
+    ({"min_neighbors": -1}, ValueError, "min_neighbors"), ({"min_radius": 0}, ValueError, "min_radius"),
+    ({"min_radius": 10, "max_radius": 5}, ValueError, "max_radius"), ({"tolerance": 2.0}, ValueError, "tolerance"),
+    ({"num_threads": 0}, ValueError, "num_threads"), ({"profile": "lunar"}, ValueError, "profile"),
+    ({"profile": 3}, TypeError, "profile"), ({"cascade": 3}, TypeError, "cascade"),
+    ({"min_neighbors": 1.5}, TypeError, "min_neighbors"),
+])
+def test_bad_options(kw: dict, exc: type, name: str) -> None:
+    with pytest.raises(exc, match=name):
+        an.Detector(**kw)
+
+
+def test_missing_cascade_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(FileNotFoundError):
+        an.Detector(cascade=str(tmp_path / "none.xml"))
+
+
+@pytest.mark.parametrize("frame, exc", [
+    (np.zeros((10, 10), np.uint8), ValueError), (np.zeros((10, 10, 3), np.float32), TypeError),
+    (np.zeros((0, 10, 3), np.uint8), ValueError), ([[1, 2, 3]], TypeError), (np.zeros((10, 10, 4), np.uint8), ValueError),
+])
+def test_bad_frames(frame: object, exc: type) -> None:
+    with pytest.raises(exc, match="frame"):
+        an.detect(frame)  # type: ignore[arg-type]
+
+
+def test_strided_readonly_frame() -> None:
+    big = synthetic_frame(120, 160)
+    view = big[::2, ::2]
+    view.flags.writeable = False
+    assert an.detect(view) == an.detect(np.ascontiguousarray(view))
+
+
+_dtypes = st.sampled_from([np.uint8, np.uint8, np.uint8, np.int16, np.float32, np.bool_])
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=list(HealthCheck))
+@given(h=st.integers(0, 40), w=st.integers(0, 40), c=st.sampled_from([None, 1, 3, 3, 4]), dtype=_dtypes,
+       step=st.integers(1, 3), seed=st.integers(0, 1000),
+       stages=st.lists(st.sampled_from(list(STAGES) + ["bogus"]), max_size=4),
+       mn=st.integers(-1, 4), minr=st.integers(-1, 30), maxr=st.integers(-1, 60), sf=st.floats(0.5, 3.0),
+       tol=st.floats(-0.2, 1.2))
+def test_hypothesis_no_crash(h: int, w: int, c, dtype, step: int, seed: int, stages: list, mn: int, minr: int, maxr: int,
+                             sf: float, tol: float) -> None:  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    shape = (h * step, w * step) if c is None else (h * step, w * step, c)
+    frame = (rng.integers(0, 256, shape) if dtype != np.bool_ else rng.integers(0, 2, shape)).astype(dtype)[::step, ::step]
+    try:
+        det = an.Detector(stages=stages, min_neighbors=mn, min_radius=minr, max_radius=maxr, scale_factor=sf, tolerance=tol)
+        out = det.detect(frame)
+        assert isinstance(out, list)
+    except (TypeError, ValueError):
+        pass
+    try:
+        an.field_mask(frame, margin=minr)
+    except (TypeError, ValueError):
+        pass
