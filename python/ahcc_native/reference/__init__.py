@@ -5,10 +5,13 @@ its rounding and border rules in its docstring. They favour clarity over speed.
 """
 
 from .cascade import CascadeClassifier
+from .field_mask import field_hull, field_mask
 from .group_rectangles import group_rectangles
 from .hough import hough_circles
 from .hsv_mask import hsv_mask
 from .integral import integral
+from .pipeline import Detector
 from .resize import bgr_to_gray, resize_linear_exact
 
-__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hough_circles", "hsv_mask"]
+__all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask",
+           "hough_circles", "field_hull", "field_mask", "Detector"]
