@@ -12,11 +12,9 @@ from ahcc_native import reference as ref
 from support import photos
 
 
-@pytest.mark.parametrize("name", sorted(photos()))
+@pytest.mark.parametrize("name", sorted(k for k, v in photos().items() if v.ndim == 3))  # colour photographs
 def test_real_frames_equal_reference(name: str) -> None:
     img = photos()[name]
-    if img.ndim != 3:
-        pytest.skip("grey photo")
     for margin in (0, 16):
         np.testing.assert_array_equal(an.field_mask(img, margin=margin), ref.field_mask(img, margin=margin))
 

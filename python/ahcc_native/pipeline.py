@@ -99,9 +99,8 @@ class Kernels:
 def native_kernels() -> Kernels:
     from .cascade import CascadeClassifier
     from .field import field_hull
-    from .color import hsv_mask
     from .hough import hough_circles
-    from .kernels import bgr_to_gray, group_rectangles
+    from .kernels import bgr_to_gray, group_rectangles, hsv_mask
 
     return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles)
 
