@@ -65,33 +65,31 @@ def cmd_cascade(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     import cv2
 
-    from . import CascadeClassifier
-    from .data import opencv_cascade, sample_frames
+    from . import Detector
+    from .data import sample_frames
+    from .pipeline import DEFAULT_MODEL
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cv2.setNumThreads(1)
-    name = "haarcascade_frontalface_default.xml"
-    path = opencv_cascade(name)
-    ours = CascadeClassifier(path)
-    theirs = cv2.CascadeClassifier(path) if hasattr(cv2, "CascadeClassifier") else None
-    print(f"cascade engine demo: {name} ({ours.num_stages} stages, {ours.window_size[0]}x{ours.window_size[1]}), "
-          f"OpenCV {cv2.__version__}" + ("" if theirs is not None else " (no cv2.CascadeClassifier: comparison skipped)"))
+    det = Detector()
+    print(f"AHCC pipeline demo: model {DEFAULT_MODEL.name}, stages {'+'.join(det.stages)}, OpenCV {cv2.__version__}")
+    panel_done = False
     for f in sample_frames():
         img = _read(str(f))
-        gray = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
-        rects = ours.detect_multi_scale(gray)
-        ms = _median_ms(lambda: ours.detect_multi_scale(gray), 3)
-        line = f"  {f.relative_to(f.parents[1]) if f.parent.name != 'samples' else f.name}: {img.shape[1]}x{img.shape[0]}, " \
-               f"{len(rects)} detections {rects.tolist()}, {ms:.1f} ms"
-        if theirs is not None:
-            ref = theirs.detectMultiScale(gray, 1.1, 3)
-            same = sorted(map(tuple, np.asarray(ref).reshape(-1, 4).tolist())) == sorted(map(tuple, rects.tolist()))
-            cms = _median_ms(lambda: theirs.detectMultiScale(gray, 1.1, 3), 3)
-            line += f"; cv2 {cms:.1f} ms ({cms / ms:.1f}x), {'identical' if same else 'DIFFERENT'}"
-        print(line)
-        cv2.imwrite(str(out / (f.stem + "_faces.jpg")), _draw(img, rects))
-    print(f"annotated frames written to {out}/")
+        dets, info = det.detect(img, debug=True)
+        ms = _median_ms(lambda: det.detect(img), 3)
+        name = f"{f.parent.name}/{f.name}" if f.parent.name != "samples" else f.name
+        print(f"  {name}: {img.shape[1]}x{img.shape[0]}, profile {info.profile.name}, {len(info.blobs)} blobs, "
+              f"{len(info.windows)} windows, {len(dets)} balls {[(d.x, d.y, d.w, d.h, round(d.score, 1)) for d in dets[:3]]}, "
+              f"{ms:.1f} ms")
+        from .pipeline import draw, panel
+
+        cv2.imwrite(str(out / (f.stem + "_balls.jpg")), draw(img, dets))
+        if not panel_done and dets:
+            cv2.imwrite(str(out / "panel.jpg"), panel(img, info, dets))
+            panel_done = True
+    print(f"annotated frames{' and panel.jpg' if panel_done else ''} written to {out}/")
     return 0
 
 
