@@ -23,6 +23,10 @@ needs_cv2_cascade = pytest.mark.skipif(
 )
 
 
+needs_shared_data = pytest.mark.skipif(
+    not SHARED_DATA.is_dir(), reason=f"needs the project's shared/data beside the checkout ({SHARED_DATA} is absent)"
+)
+
 needs_cv2_group = pytest.mark.skipif(
     not hasattr(cv2, "groupRectangles"),
     reason=f"cv2 {cv2.__version__} has no groupRectangles (OpenCV 5 removed it); equivalence needs a 4.x wheel",

@@ -13,7 +13,7 @@ import ahcc_native as an
 from ahcc_native import _core
 from ahcc_native import reference as ref
 
-from support import SHARED_DATA
+from support import SHARED_DATA, needs_shared_data
 
 cv2.setNumThreads(1)
 
@@ -203,6 +203,7 @@ def _agreement(cases: List[Tuple[np.ndarray, tuple]]) -> Dict[str, float]:
     }
 
 
+@needs_shared_data
 @pytest.mark.parametrize("blur", [False, True])
 @pytest.mark.parametrize("p2", [15, 22, 30])
 def test_agrees_with_cv2_on_ball_crops(blur: bool, p2: int) -> None:
