@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import glob
-import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Dict, List, Tuple
@@ -35,16 +33,9 @@ needs_cv2_group = pytest.mark.skipif(
 
 def cascade_files() -> Dict[str, str]:
     """Every cascade the cv2 wheel and Debian's opencv-data ship, by file name."""
-    dirs: List[str] = []
-    data = getattr(cv2, "data", None)
-    if data is not None and getattr(data, "haarcascades", None):
-        dirs.append(data.haarcascades)
-    dirs += ["/usr/share/opencv4/haarcascades", "/usr/share/opencv4/lbpcascades"]
-    out: Dict[str, str] = {}
-    for d in dirs:
-        for f in sorted(glob.glob(os.path.join(d, "*.xml"))):
-            out.setdefault(os.path.basename(f), f)
-    return out
+    from ahcc_native.data import opencv_cascades
+
+    return opencv_cascades()
 
 
 CASCADES = cascade_files()
