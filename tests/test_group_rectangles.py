@@ -71,3 +71,32 @@ def test_bad_input() -> None:
         an.group_rectangles(np.zeros((3, 4), np.int32), -1)
     with pytest.raises(ValueError, match="eps"):
         an.group_rectangles(np.zeros((3, 4), np.int32), 1, eps=float("nan"))
+
+
+def lattice_windows(rng: np.random.Generator, n_levels: int = 12) -> np.ndarray:
+    """Cascade-like raw windows: per pyramid level a dense patch of a lattice (step 1..3 px), plus
+    strays with odd sizes, degenerate and negative sizes (the pair search groups by size)."""
+    out = []
+    for level in range(n_levels):
+        w = int(round(20 * 1.1**level))
+        step = 1 + level // 5
+        x0, y0 = rng.integers(0, 200, 2)
+        xs, ys = np.meshgrid(np.arange(x0, x0 + 40, step), np.arange(y0, y0 + 30, 2 * step))
+        keep = rng.random(xs.size) < 0.6
+        pts = np.column_stack([xs.ravel()[keep], ys.ravel()[keep]])
+        out.append(np.column_stack([pts, np.full(len(pts), w), np.full(len(pts), w + level % 2)]))
+    strays = np.column_stack([rng.integers(-50, 300, (80, 2)), rng.integers(-5, 60, (80, 2))])
+    r = np.concatenate(out + [strays]).astype(np.int32)
+    return r[rng.permutation(len(r))]
+
+
+@needs_cv2_group
+@pytest.mark.parametrize("seed", range(4))
+def test_dense_lattices_and_strays(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    r = lattice_windows(rng)
+    for eps in (0.05, 0.2, 0.45, 1.5):
+        for threshold in (1, 3):
+            got = an.group_rectangles(r, threshold, eps)
+            np.testing.assert_array_equal(got, cv_group(r, threshold, eps))
+    np.testing.assert_array_equal(an.group_rectangles(r, 2), ref.group_rectangles(r, 2))

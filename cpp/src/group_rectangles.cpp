@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace ahcc {
 namespace {
@@ -16,7 +17,16 @@ bool similar(const cv::Rect& a, const cv::Rect& b, double eps) {
 int round_half_even(float v) { return static_cast<int>(std::lrint(v)); }
 
 // Union-find over the similarity relation. Labels are numbered by the first member of each class
-// in input order; which root survives a union does not change the classes.
+// in input order; which root survives a union, and the order in which similar pairs are found, do not
+// change the classes (the transitive closure), so the pairs may be searched in any order.
+//
+// Pair search: similar rectangles a, b satisfy |a.w - b.w| <= 2 delta and |a.h - b.h| <= 2 delta, where
+// delta = eps * (min(a.w, b.w) + min(a.h, b.h)) / 2 depends only on the two sizes. So the rectangles are
+// grouped by size (w, h); for each pair of size groups that can hold similar rectangles, each member of
+// the first is compared only with the members of the second whose (x, y) lie within delta: the second's
+// members are sorted by (x, y), each run of equal x in [x - delta, x + delta] is entered by binary search
+// on y. Cascade windows (one lattice per pyramid level, a few compatible levels) then cost about
+// O(n log n) instead of O(n^2).
 int partition(const std::vector<cv::Rect>& rects, double eps, std::vector<int>& labels) {
     const size_t n = rects.size();
     std::vector<int> parent(n);
@@ -31,11 +41,55 @@ int partition(const std::vector<cv::Rect>& rects, double eps, std::vector<int>& 
         }
         return r;
     };
-    for (size_t i = 0; i < n; ++i) {
-        for (size_t j = i + 1; j < n; ++j) {
-            if (!similar(rects[i], rects[j], eps)) continue;
-            const int a = find(static_cast<int>(i)), b = find(static_cast<int>(j));
-            if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    auto rect = [&](int i) -> const cv::Rect& { return rects[static_cast<size_t>(i)]; };
+    std::vector<int> order(n);
+    for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const cv::Rect &p = rect(a), &q = rect(b);
+        if (p.width != q.width) return p.width < q.width;
+        if (p.height != q.height) return p.height < q.height;
+        if (p.x != q.x) return p.x < q.x;
+        return p.y < q.y;
+    });
+    // Size groups: [start[g], start[g + 1]) of `order`, ascending (w, h).
+    std::vector<size_t> start;
+    for (size_t k = 0; k < n; ++k)
+        if (k == 0 || rect(order[k]).width != rect(order[k - 1]).width || rect(order[k]).height != rect(order[k - 1]).height)
+            start.push_back(k);
+    start.push_back(n);
+    const size_t groups = start.size() - 1;
+    using It = std::vector<int>::const_iterator;
+    for (size_t ga = 0; ga < groups; ++ga) {
+        const cv::Rect& sa = rect(order[start[ga]]);
+        // Compatible groups gb >= ga have w_b - w_a <= 2 delta <= eps * (w_a + h_a).
+        const double w_reach = eps * (static_cast<double>(sa.width) + static_cast<double>(sa.height));
+        for (size_t gb = ga; gb < groups; ++gb) {
+            const cv::Rect& sb = rect(order[start[gb]]);
+            if (static_cast<double>(sb.width) - static_cast<double>(sa.width) > w_reach) break;
+            const double delta = eps * (std::min(sa.width, sb.width) + std::min(sa.height, sb.height)) * 0.5;
+            if (!(delta >= 0.0) || std::abs(static_cast<double>(sa.width) - sb.width) > 2.0 * delta ||
+                std::abs(static_cast<double>(sa.height) - sb.height) > 2.0 * delta)
+                continue;
+            const It b_begin = order.begin() + static_cast<std::ptrdiff_t>(start[gb]);
+            const It b_end = order.begin() + static_cast<std::ptrdiff_t>(start[gb + 1]);
+            for (size_t ka = start[ga]; ka < start[ga + 1]; ++ka) {
+                const int i = order[ka];
+                const cv::Rect& a = rect(i);
+                const double x_lo = a.x - delta, x_hi = a.x + delta, y_lo = a.y - delta, y_hi = a.y + delta;
+                It run = std::lower_bound(b_begin, b_end, x_lo, [&](int j, double x) { return rect(j).x < x; });
+                while (run != b_end && rect(*run).x <= x_hi) {
+                    const int run_x = rect(*run).x;
+                    const It run_end = std::upper_bound(run, b_end, run_x, [&](int x, int j) { return x < rect(j).x; });
+                    It it = std::lower_bound(run, run_end, y_lo, [&](int j, double y) { return rect(j).y < y; });
+                    for (; it != run_end && rect(*it).y <= y_hi; ++it) {
+                        const int j = *it;
+                        if (j == i || !similar(a, rect(j), eps)) continue;
+                        const int ra = find(i), rb = find(j);
+                        if (ra != rb) parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+                    }
+                    run = run_end;
+                }
+            }
         }
     }
     labels.assign(n, -1);
