@@ -29,6 +29,22 @@ def test_random_masks_equal_reference(shape: tuple, seed: int) -> None:
     np.testing.assert_array_equal(an.field_hull(g, **args), ref.field_hull(g, **args))
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_polygon_fields_every_margin(seed: int) -> None:
+    """Convex fields of every shape (slivers, corners, cut by the border) and margins up to 40 px: the
+    native dilation works on row spans, the reference calls cv2.dilate."""
+    rng = np.random.default_rng(50 + seed)
+    for _ in range(8):
+        h, w = (int(v) for v in rng.integers(20, 200, 2))
+        g = np.zeros((h, w), np.uint8)
+        for _ in range(int(rng.integers(1, 3))):
+            pts = np.column_stack([rng.integers(-w // 3, w + w // 3, 5), rng.integers(-h // 3, h + h // 3, 5)])
+            cv2.fillPoly(g, [pts.astype(np.int32)], 255)
+        for margin in (1, 2, 7, int(rng.integers(3, 41))):
+            args = dict(margin=margin, min_area=0, open_size=0, close_size=0)
+            np.testing.assert_array_equal(an.field_hull(g, **args), ref.field_hull(g, **args))
+
+
 def test_strided_and_readonly_views() -> None:
     rng = np.random.default_rng(1)
     big = (rng.random((90, 120)) < 0.6).astype(np.uint8) * 255

@@ -12,6 +12,59 @@ namespace ahcc {
 
 namespace {
 cv::Mat ellipse(int size) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size)); }
+
+struct Span {
+    int lo, hi;  // inclusive; lo > hi means empty
+};
+
+// The one span of non-zero pixels of each row, or false when some row holds more than one span.
+bool row_spans(const cv::Mat& m, std::vector<Span>& spans) {
+    spans.assign(static_cast<size_t>(m.rows), Span{1, 0});
+    for (int y = 0; y < m.rows; ++y) {
+        const uint8_t* p = m.ptr<uint8_t>(y);
+        int lo = 0;
+        while (lo < m.cols && !p[lo]) ++lo;
+        if (lo == m.cols) continue;
+        int hi = m.cols - 1;
+        while (!p[hi]) --hi;
+        for (int x = lo; x <= hi; ++x)
+            if (!p[x]) return false;
+        spans[static_cast<size_t>(y)] = Span{lo, hi};
+    }
+    return true;
+}
+
+// cv::dilate(img, img, kernel) (anchor at the centre, default border: outside pixels never dilate)
+// for an image whose rows are single spans (a filled convex polygon) and a kernel whose rows are
+// single spans (an ellipse): output row y is the union over kernel rows i of the span of source row
+// y + i - ay widened by that kernel row. The union is merged exactly (it need not be one span).
+// Falls back to cv::dilate when either is not row-convex. Cost O(rows * kernel rows) instead of
+// O(pixels * kernel rows).
+void dilate_row_convex(cv::Mat& img, const cv::Mat& kernel) {
+    std::vector<Span> src, ker;
+    if (!row_spans(img, src) || !row_spans(kernel, ker)) {
+        cv::dilate(img, img, kernel);
+        return;
+    }
+    const int ay = kernel.rows / 2, ax = kernel.cols / 2;
+    std::vector<Span> parts;
+    for (int y = 0; y < img.rows; ++y) {
+        parts.clear();
+        for (int i = 0; i < kernel.rows; ++i) {
+            const int sy = y + i - ay;
+            const Span k = ker[static_cast<size_t>(i)];
+            if (sy < 0 || sy >= img.rows || k.lo > k.hi) continue;
+            const Span s = src[static_cast<size_t>(sy)];
+            if (s.lo > s.hi) continue;
+            const int lo = std::max(s.lo - k.hi + ax, 0), hi = std::min(s.hi - k.lo + ax, img.cols - 1);
+            if (lo <= hi) parts.push_back(Span{lo, hi});
+        }
+        uint8_t* row = img.ptr<uint8_t>(y);
+        std::fill(row, row + img.cols, uint8_t{0});
+        std::sort(parts.begin(), parts.end(), [](const Span& a, const Span& b) { return a.lo < b.lo; });
+        for (const Span& s : parts) std::fill(row + s.lo, row + s.hi + 1, uint8_t{255});
+    }
+}
 }  // namespace
 
 void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
@@ -23,23 +76,32 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     if (p.open_size > 1) cv::morphologyEx(m, m, cv::MORPH_OPEN, ellipse(p.open_size));
     if (p.close_size > 1) cv::morphologyEx(m, m, cv::MORPH_CLOSE, ellipse(p.close_size));
 
-    cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(m, labels, stats, centroids, 8, CV_32S);
+    // Areas counted from the labels: connectedComponentsWithStats computes bounding boxes and centroids
+    // too, which costs several times the labelling itself.
+    cv::Mat labels;
+    const int n = cv::connectedComponents(m, labels, 8, CV_32S);
+    std::vector<int> area(static_cast<size_t>(n), 0);
+    for (int y = 0; y < labels.rows; ++y) {
+        const int* l = labels.ptr<int>(y);
+        for (int x = 0; x < labels.cols; ++x) area[static_cast<size_t>(l[x])]++;
+    }
     int largest = 0;
-    for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+    for (int i = 1; i < n; ++i) largest = std::max(largest, area[static_cast<size_t>(i)]);
     // keep: area >= max(min_area, keep_fraction * largest); compared in double, as the reference does
     const double limit = std::max(static_cast<double>(p.min_area), p.keep_fraction * static_cast<double>(largest));
     std::vector<uint8_t> keep(static_cast<size_t>(n), 0);
     bool any = false;
     for (int i = 1; i < n; ++i) {
-        const int a = stats.at<int>(i, cv::CC_STAT_AREA);
+        const int a = area[static_cast<size_t>(i)];
         if (a > 0 && static_cast<double>(a) >= limit) keep[static_cast<size_t>(i)] = 1, any = true;
     }
     out.create(green.size(), CV_8UC1);
     out.setTo(0);
     if (!any) return;
-    cv::Mat kept(m.size(), CV_8UC1);
-    for (int y = 0; y < m.rows; ++y) {
+    bool all_kept = true;
+    for (int i = 1; i < n; ++i) all_kept = all_kept && keep[static_cast<size_t>(i)];
+    cv::Mat kept = all_kept ? m : cv::Mat(m.size(), CV_8UC1);
+    for (int y = 0; y < m.rows && !all_kept; ++y) {
         const int* l = labels.ptr<int>(y);
         uint8_t* k = kept.ptr<uint8_t>(y);
         for (int x = 0; x < m.cols; ++x) k[x] = keep[static_cast<size_t>(l[x])] ? 255 : 0;
@@ -51,7 +113,7 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     std::vector<cv::Point> hull;
     cv::convexHull(pts, hull);
     cv::fillConvexPoly(out, hull, cv::Scalar(255));
-    if (p.margin > 0) cv::dilate(out, out, ellipse(2 * p.margin + 1));
+    if (p.margin > 0) dilate_row_convex(out, ellipse(2 * p.margin + 1));
 }
 
 }  // namespace ahcc
