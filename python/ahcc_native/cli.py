@@ -109,6 +109,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--threads", type=int, default=1)
     c.add_argument("--out", help="write annotated images here")
     c.set_defaults(func=cmd_cascade)
+    from . import cli_stream
+    cli_stream.add_parsers(sub)
     return p
 
 

@@ -9,7 +9,7 @@ from typing import Dict, List
 
 SAMPLES = Path(__file__).resolve().parent / "samples"
 
-__all__ = ["SAMPLES", "sample_frames", "opencv_cascades", "opencv_cascade"]
+__all__ = ["SAMPLES", "sample_frames", "opencv_cascades", "opencv_cascade", "split_of"]
 
 
 def sample_frames() -> List[Path]:
@@ -50,3 +50,9 @@ def opencv_cascade(name: str) -> str:
     if name not in found:
         raise FileNotFoundError(f"OpenCV cascade {name!r} not found; install Debian's opencv-data package")
     return found[name]
+
+
+def split_of(index: int) -> str:
+    """The project's held-out rule: within a labelled set sorted by file name, the file at ``index`` is
+    ``"heldout"`` (validation/test, never trained or tuned on) when ``index % 5 == 4``, else ``"train"``."""
+    return "heldout" if index % 5 == 4 else "train"
