@@ -7,6 +7,8 @@ PIP := $(PY) -m pip
 # The tests compare against OpenCV 4.x, the last series with cv2.CascadeClassifier.
 CV4 ?= opencv-python-headless>=4.8,<5
 APT_PACKAGES := make g++ cmake pkg-config python3 python3-venv python3-dev libopencv-dev opencv-data
+# ROS 1 (Debian's ros-core, rospy and the message packages) for `ahcc ros` and tests/test_ros.py.
+APT_PACKAGES += ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs
 SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' \) 2>/dev/null)
 
 .PHONY: all setup system demo test test-cv5 bench typecheck clean
@@ -15,7 +17,8 @@ all: test
 
 # System packages: installed when run as root, otherwise the exact command is printed.
 system:
-	@if pkg-config --exists opencv4 2>/dev/null && [ -d /usr/share/opencv4/haarcascades ]; then :; \
+	@if pkg-config --exists opencv4 2>/dev/null && [ -d /usr/share/opencv4/haarcascades ] && command -v rosmaster >/dev/null \
+	  && [ -d /usr/lib/python3/dist-packages/sensor_msgs ] && [ -d /usr/lib/python3/dist-packages/geometry_msgs ]; then :; \
 	elif [ "$$(id -u)" = 0 ]; then \
 	  echo "installing system packages: $(APT_PACKAGES)"; \
 	  DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
@@ -28,7 +31,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
-	  pytest pytest-benchmark hypothesis scikit-image mypy
+	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
@@ -51,7 +54,7 @@ test: setup
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
-	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image
+	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image rosbags
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
 

@@ -23,7 +23,7 @@ def cmd_detect(args: argparse.Namespace) -> int:
         elif args.json is not None:
             json_out = open(args.json, "w")
         run(args.inputs, det, lambda: Tracker(max_coast=args.max_coast), out=args.out, json_out=json_out,
-            show=args.show, topics=args.topic or (), max_frames=args.max_frames)
+            show=args.show, topics=args.topic or (), max_frames=args.max_frames, log=sys.stderr)
     except DisplayUnavailable as e:
         print(f"ahcc detect: {e}", file=sys.stderr)
         return 2

@@ -30,7 +30,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, TextIO, Tuple
+from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Set, TextIO, Tuple
 
 import cv2
 import numpy as np
@@ -106,7 +106,9 @@ def image_from_ros(encoding: str, height: int, width: int, step: int, data: Any)
     if ch == 1:
         return cv2.cvtColor(np.ascontiguousarray(rows), cv2.COLOR_GRAY2BGR)
     img = rows.reshape(height, width, 3)
-    return np.ascontiguousarray(img[..., ::-1] if encoding == "rgb8" else img)
+    if encoding == "rgb8":
+        return cv2.cvtColor(img, cv2.COLOR_RGB2BGR)  # a new array; 10x faster than a NumPy channel flip
+    return np.array(img, order="C", copy=True)
 
 
 def _compressed(data: Any) -> np.ndarray:
@@ -136,7 +138,7 @@ def _bag_frames(path: Path, topics: Sequence[str]) -> Iterator[Frame]:
             raise ValueError(f"bag {path} has no sensor_msgs/Image or CompressedImage topic")
         counts: Dict[str, int] = {}
         for conn, t_ns, raw in reader.messages(connections=conns):
-            msg = reader.deserialize(raw, conn.msgtype)
+            msg: Any = reader.deserialize(raw, conn.msgtype)
             if conn.msgtype.endswith("CompressedImage"):
                 img = _compressed(msg.data)
             else:
@@ -277,14 +279,14 @@ class _Sink:
             (self.path.parent if self.single else self.path).mkdir(parents=True, exist_ok=True)
         self.writers: Dict[str, "cv2.VideoWriter"] = {}
         self.sizes: Dict[str, Tuple[int, int]] = {}
-        self.names: set = set()
+        self.names: Set[str] = set()
         self.written: List[str] = []
 
     def _writer(self, key: str, path: Path, size: Tuple[int, int], fps: float) -> "cv2.VideoWriter":
         w = self.writers.get(key)
         if w is None:
             cc = _FOURCC.get(path.suffix.lower(), "MJPG")
-            w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*cc), fps, size)
+            w = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*cc), fps, size)
             if not w.isOpened():
                 raise ValueError(f"out: cannot write video {path} (codec {cc}); try a .avi file")
             self.writers[key], self.sizes[key] = w, size
@@ -326,11 +328,11 @@ def run(
     show: bool = False,
     topics: Sequence[str] = (),
     max_frames: Optional[int] = None,
-    log: Optional[TextIO] = sys.stderr,
+    log: Optional[TextIO] = None,
     fps_every: float = 1.0,
 ) -> Dict[str, Any]:
     """Detect and track in every frame of ``inputs``; returns a summary (frames, seconds, fps, per-stage
-    median ms, files written). ``json_out`` gets one JSON line per frame; ``log`` gets a frames-per-second
+    median ms, files written). ``json_out`` gets one JSON line per frame; ``log`` (None: silent) gets a frames-per-second
     line every ``fps_every`` seconds and a final one; ``show`` displays each annotated frame (``q`` stops).
 
     Raises:
@@ -389,11 +391,12 @@ def run(
         if show:
             cv2.destroyAllWindows()
     elapsed = time.perf_counter() - t_start
-    summary = {"frames": n, "seconds": round(elapsed, 3), "fps": round(n / elapsed, 2) if elapsed > 0 else None,
-               "median_ms": {k: round(float(np.median(v)), 3) for k, v in times.items() if v},
+    median_ms = {k: round(float(np.median(v)), 3) for k, v in times.items() if v}
+    summary: Dict[str, Any] = {"frames": n, "seconds": round(elapsed, 3), "fps": round(n / elapsed, 2) if elapsed > 0 else None,
+               "median_ms": median_ms,
                "written": sink.written}
     if log is not None:
         log.write(f"ahcc detect: {n} frames in {elapsed:.2f} s, {summary['fps']} fps "
-                  f"(detect median {summary['median_ms'].get('detect', 0)} ms)\n")
+                  f"(detect median {median_ms.get('detect', 0)} ms)\n")
         log.flush()
     return summary
