@@ -161,3 +161,25 @@ def test_bad_parameter_is_a_clear_error() -> None:
 
     p = subprocess.run([sys.executable, "-m", "ahcc_native.ros", "--max-coast", "x"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 2 and "--max-coast" in p.stderr
+
+
+@needs_shared_data
+def test_ahcc_ros_command_takes_ros_parameters(master: RosMaster) -> None:
+    """``ahcc ros`` with private parameters given the ROS way (``_name:=value``) instead of flags."""
+    import subprocess
+    import sys
+
+    f = str(MSL / "images" / f"{FRAMES[3]}.jpg")
+    with open(Path(master.tmp) / "node3.out", "w") as out, open(Path(master.tmp) / "node3.err", "w") as err:
+        node = subprocess.Popen([sys.executable, "-m", "ahcc_native.cli", "ros", "_ball_topic:=/ahcc/ball3",
+                                 "_annotated_topic:=/ahcc/annotated3", "__name:=ahcc3"], env=master.env, stdout=out, stderr=err)
+    try:
+        result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball3", ack_topic="/ahcc/annotated3", mode="lockstep",
+                                        timeout=20.0, frames=[{"path": f, "repeat": 2}]))
+    finally:
+        rc = stop_node(node)
+    assert rc == 0, node_output(master, "node3")
+    assert len(result["acks"]) == 2 and len(result["balls"]) == 2
+    cx, cy, w, h = _label(FRAMES[3])
+    b = result["balls"][-1]
+    assert abs(b["x"] - cx) <= w / 2 and abs(b["y"] - cy) <= h / 2
