@@ -212,3 +212,23 @@ def test_hypothesis_no_crash(h: int, w: int, c, dtype, step: int, seed: int, sta
         an.field_mask(frame, margin=minr)
     except (TypeError, ValueError):
         pass
+
+
+@pytest.mark.parametrize("stages", ALL_SUBSETS, ids=lambda s: "+".join(s))
+def test_native_pipeline_equals_python_orchestration_on_real_frames(stages: tuple) -> None:
+    """The one-call C++ pipeline == the stage-by-stage Python data flow on the same native kernels, on
+    the bundled full-size frames (thousands of raw windows, many Hough patches)."""
+    from ahcc_native.data import sample_frames
+    from ahcc_native.pipeline import native_kernels
+
+    variants = [{}, {"min_neighbors": 1, "margin": 0, "hough_param2": 10.0}] if stages == STAGES else [{}]
+    for path in sample_frames():
+        if path.name == "astronaut.jpg":  # no field, no ball: 150k raw windows make the Python path slow
+            continue
+        img = cv2.imread(str(path))
+        for kw in variants:
+            a, ia = an.Detector(stages=stages, **kw).detect(img, debug=True)
+            b, ib = an.Detector(stages=stages, _kernels=native_kernels(), **kw).detect(img, debug=True)
+            assert a == b, path.name
+            for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
+                np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f"{path.name} {f}")

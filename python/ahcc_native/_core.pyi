@@ -1,6 +1,6 @@
 """Type stubs of the compiled module (private: use the ahcc_native package)."""
 
-from typing import Optional, Tuple, Union
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -60,3 +60,25 @@ def hough_radius_bins(dp: float, min_radius: int, max_radius: int, rows: int, co
 def field_hull(
     green: npt.NDArray[np.uint8], margin: int, min_area: int, keep_fraction: float, open_size: int, close_size: int
 ) -> npt.NDArray[np.uint8]: ...
+def detect_balls(
+    frame: npt.NDArray[np.uint8],
+    cascade: Optional[Cascade],
+    use_hull: bool,
+    use_hsv: bool,
+    use_cascade: bool,
+    use_hough: bool,
+    ball_lower: Tuple[int, int, int],
+    ball_upper: Tuple[int, int, int],
+    field_lower: Tuple[int, int, int],
+    field_upper: Tuple[int, int, int],
+    margin: int,
+    min_radius: int,
+    max_radius: int,
+    min_blob_area: int,
+    scale_factor: float,
+    min_neighbors: int,
+    num_threads: int,
+    hough_param1: float,
+    hough_param2: float,
+    debug: bool,
+) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...

@@ -30,6 +30,7 @@ half its width.
 
 from __future__ import annotations
 
+import math
 import numbers
 import threading
 from dataclasses import dataclass
@@ -150,22 +151,27 @@ def _clip(rects: np.ndarray, shape: Tuple[int, int]) -> np.ndarray:
     return out[(out[:, 2] > 0) & (out[:, 3] > 0)].astype(np.int32)
 
 
+# Angles and their cos/sin from the C library (math.cos), exactly as the native pipeline computes them.
+_CIRCLE_COS_SIN = [(math.cos(k * (2.0 * math.pi / 64.0)), math.sin(k * (2.0 * math.pi / 64.0))) for k in range(64)]
+
+
 def _circle_support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
     edges = cv2.Canny(np.ascontiguousarray(patch), max(param1 / 2.0, 1.0), param1)
     edges = cv2.dilate(edges, np.ones((3, 3), np.uint8))
-    t = np.arange(64) * (2.0 * np.pi / 64.0)
-    xs = np.round(cx + r * np.cos(t)).astype(np.int64)
-    ys = np.round(cy + r * np.sin(t)).astype(np.int64)
-    inside = (xs >= 0) & (ys >= 0) & (xs < patch.shape[1]) & (ys < patch.shape[0])
-    hits = np.zeros(64, bool)
-    hits[inside] = edges[ys[inside], xs[inside]] != 0
-    return float(hits.mean())
+    hits = 0
+    for c, s in _CIRCLE_COS_SIN:
+        x, y = round(cx + r * c), round(cy + r * s)  # half to even
+        hits += bool(0 <= x < patch.shape[1] and 0 <= y < patch.shape[0] and edges[y, x])
+    return hits / 64.0
 
 
 def _blobs(cand: np.ndarray, min_area: int) -> np.ndarray:
+    """8-connected blobs of at least ``min_area`` pixels as (x, y, w, h), sorted by (y, x, w, h)
+    (label numbering differs between labelling algorithms; this order does not)."""
     n, _, stats, _ = cv2.connectedComponentsWithStats(cand, connectivity=8, ltype=cv2.CV_32S)
-    keep = [i for i in range(1, n) if stats[i, cv2.CC_STAT_AREA] >= min_area]
-    return np.asarray([stats[i, :4] for i in keep], np.int32).reshape(-1, 4)
+    boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n) if stats[i, cv2.CC_STAT_AREA] >= min_area]
+    boxes.sort(key=lambda b: (b[1], b[0], b[2], b[3]))
+    return np.asarray(boxes, np.int32).reshape(-1, 4)
 
 
 class Detector:
@@ -201,6 +207,7 @@ class Detector:
         hough_param2: float = 15.0,
         _kernels: Optional[Kernels] = None,
     ) -> None:
+        self._native = _kernels is None
         self._k = _kernels if _kernels is not None else native_kernels()
         if cascade is not None and not isinstance(cascade, (str, Path)):
             raise TypeError(f"cascade must be None or a path, got {type(cascade).__name__}")
@@ -249,12 +256,42 @@ class Detector:
             raise ValueError(f"frame must have shape (H, W, 3) (BGR), got {img.shape}")
         if not isinstance(debug, (bool, np.bool_)):
             raise TypeError(f"debug must be a bool, got {type(debug).__name__}")
+        prof = self.ball_profile(img)
+        if self._native:
+            return self._detect_native(img, prof, bool(debug))
+        return self._detect_python(img, prof, bool(debug))
+
+    def _detect_native(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
+        from . import _core
+        from ._layout import rows_contiguous
+
+        fp = PROFILES["field"]
+        st = self.stages
+        arr, info = _core.detect_balls(
+            rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
+            "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
+            self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
+            self.hough_param1, self.hough_param2, debug)
+        dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
+        if not debug:
+            return dets
+        assert info is not None
+        H, W = img.shape[:2]
+
+        def mask(m: Optional[np.ndarray], fill: int) -> np.ndarray:
+            return np.full((H, W), fill, np.uint8) if m is None else m
+
+        return dets, DebugInfo(prof, mask(info["ball_mask"], 0), mask(info["field_mask"], 0), mask(info["roi"], 255),
+                               mask(info["candidates"], 255), info["blobs"], info["raw_windows"], info["windows"])
+
+    def _detect_python(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
+        """The same data flow, stage by stage in Python on ``self._k`` (the reference pipeline runs this
+        on the NumPy kernels; the native path must give exactly its results)."""
         k = self._k
         H, W = img.shape[:2]
         full = np.full((H, W), 255, np.uint8)
         zeros = np.zeros((H, W), np.uint8)
         empty = np.zeros((0, 4), np.int32)
-        prof = self.ball_profile(img)
         gray = k.bgr_to_gray(img)
         green, roi = zeros, full
         if "hull" in self.stages:

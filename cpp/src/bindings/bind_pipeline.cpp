@@ -1,0 +1,87 @@
+// Bindings of the AHCC pipeline: one call per frame, the GIL released for all of it.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+
+#include "ahcc/pipeline.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using ahcc_py::mat_u8;
+using ahcc_py::rects_to_array;
+
+namespace {
+
+using Bound = std::array<int, 3>;
+
+ahcc::HsvRange hsv_range(const Bound& lo, const Bound& hi) {
+    ahcc::HsvRange r{};
+    for (int c = 0; c < 3; ++c) {
+        if (lo[static_cast<size_t>(c)] < 0 || lo[static_cast<size_t>(c)] > 255 || hi[static_cast<size_t>(c)] < 0 ||
+            hi[static_cast<size_t>(c)] > 255)
+            throw py::value_error("HSV bounds must be in 0..255");
+        r.lower[c] = static_cast<uint8_t>(lo[static_cast<size_t>(c)]);
+        r.upper[c] = static_cast<uint8_t>(hi[static_cast<size_t>(c)]);
+    }
+    ahcc::check_hsv_range(r);
+    return r;
+}
+
+py::object mask_or_none(const cv::Mat& m) {
+    if (m.empty()) return py::none();
+    py::array_t<uint8_t> out({static_cast<py::ssize_t>(m.rows), static_cast<py::ssize_t>(m.cols)});
+    cv::Mat dst(m.rows, m.cols, CV_8UC1, out.mutable_data());
+    m.copyTo(dst);
+    return std::move(out);
+}
+
+}  // namespace
+
+void bind_pipeline(py::module_& m) {
+    m.def(
+        "detect_balls",
+        [](const py::array& frame, const ahcc::Cascade* cascade, bool use_hull, bool use_hsv, bool use_cascade, bool use_hough,
+           const Bound& ball_lo, const Bound& ball_hi, const Bound& field_lo, const Bound& field_hi, int margin, int min_radius,
+           int max_radius, int min_blob_area, double scale_factor, int min_neighbors, int num_threads, double hough_param1,
+           double hough_param2, bool debug) -> py::tuple {
+            const cv::Mat img = mat_u8(frame, "frame", 3);
+            ahcc::PipelineParams p;
+            p.use_hull = use_hull, p.use_hsv = use_hsv, p.use_cascade = use_cascade, p.use_hough = use_hough;
+            p.ball = hsv_range(ball_lo, ball_hi);
+            p.field = hsv_range(field_lo, field_hi);
+            p.field_params.margin = margin;
+            p.min_radius = min_radius, p.max_radius = max_radius, p.min_blob_area = min_blob_area;
+            p.scale_factor = scale_factor, p.min_neighbors = min_neighbors, p.num_threads = num_threads;
+            p.hough_param1 = hough_param1, p.hough_param2 = hough_param2;
+            std::vector<ahcc::BallDetection> dets;
+            ahcc::PipelineDebug info;
+            {
+                py::gil_scoped_release nogil;
+                dets = ahcc::detect_balls(img, cascade, p, debug ? &info : nullptr);
+            }
+            py::array_t<double> out({static_cast<py::ssize_t>(dets.size()), static_cast<py::ssize_t>(8)});
+            auto v = out.mutable_unchecked<2>();
+            for (size_t i = 0; i < dets.size(); ++i) {
+                const auto k = static_cast<py::ssize_t>(i);
+                const ahcc::BallDetection& d = dets[i];
+                v(k, 0) = d.x, v(k, 1) = d.y, v(k, 2) = d.w, v(k, 3) = d.h;
+                v(k, 4) = d.cx, v(k, 5) = d.cy, v(k, 6) = d.r, v(k, 7) = d.score;
+            }
+            if (!debug) return py::make_tuple(out, py::none()).cast<py::tuple>();
+            py::dict d;
+            d["ball_mask"] = mask_or_none(info.ball_mask);
+            d["field_mask"] = mask_or_none(info.field_mask);
+            d["roi"] = info.roi_is_full ? py::none() : mask_or_none(info.roi);
+            d["candidates"] = info.candidates_is_full ? py::none() : mask_or_none(info.candidates);
+            d["blobs"] = rects_to_array(info.blobs);
+            d["raw_windows"] = rects_to_array(info.raw_windows);
+            d["windows"] = rects_to_array(info.windows);
+            return py::make_tuple(out, d).cast<py::tuple>();
+        },
+        py::arg("frame"), py::arg("cascade").none(true), py::arg("use_hull"), py::arg("use_hsv"), py::arg("use_cascade"),
+        py::arg("use_hough"), py::arg("ball_lower"), py::arg("ball_upper"), py::arg("field_lower"), py::arg("field_upper"),
+        py::arg("margin"), py::arg("min_radius"), py::arg("max_radius"), py::arg("min_blob_area"), py::arg("scale_factor"),
+        py::arg("min_neighbors"), py::arg("num_threads"), py::arg("hough_param1"), py::arg("hough_param2"), py::arg("debug"));
+}
