@@ -28,18 +28,6 @@ class HoughArgs(NamedTuple):
     max_radius: int
 
 
-def _radius_bins(dp: float, min_radius: int, max_radius: int, rows: int, cols: int) -> int:
-    """OpenCV's histogram size ``cvRound((maxR - minR) / dp * 10)`` (float32), conventions applied."""
-    lo = max(0, min_radius)
-    hi = max_radius
-    if hi <= 0:
-        hi = max(rows, cols)
-    elif hi <= lo:
-        hi = lo + 2
-    dr = max(np.float32(dp), np.float32(1))
-    return int(np.rint(np.float32(hi - lo) / dr * np.float32(10)))
-
-
 def check_hough_args(
     gray: object, dp: object, min_dist: object, param1: object, param2: object, min_radius: object, max_radius: object
 ) -> HoughArgs:
@@ -77,7 +65,8 @@ def check_hough_args(
     hi = check_int("max_radius", max_radius)
     if hi > MAX_EXTENT:
         raise ValueError(f"max_radius must be <= {MAX_EXTENT}, got {hi}")
-    if hi >= 0 and _radius_bins(dpf, lo, hi, h, w) < 1:
+    # OpenCV's radius histogram size, float32 cvRound((maxR - minR) / dp * 10), from the kernel itself
+    if hi >= 0 and _core.hough_radius_bins(dpf, lo, hi, h, w) < 1:
         raise ValueError(f"dp = {dpf!r} is too large for the radius range [{lo}, {hi}]: the radius histogram would be empty")
     return HoughArgs(g, dpf, md, p1, p2, lo, hi)
 
