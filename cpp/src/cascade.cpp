@@ -95,7 +95,8 @@ Model prepare(CascadeData d) {
             if (nn < 1 || nn > 1024 || node + static_cast<size_t>(nn) > nnodes) bad("tree " + std::to_string(tree) + " node count");
             if (leaf + static_cast<size_t>(nn) + 1 > d.leaf_values.size()) bad("tree " + std::to_string(tree) + " leaves");
             if (nn != 1) m.stumps = false;
-            m.trees.push_back({static_cast<int>(node), static_cast<int>(leaf)});
+            m.trees.push_back({static_cast<int>(node), static_cast<int>(leaf), nn});
+            m.max_tree_nodes = std::max(m.max_tree_nodes, nn);
             for (int k = 0; k < nn; ++k) {
                 const size_t i = node + static_cast<size_t>(k);
                 detail::Node nd{};
@@ -616,7 +617,8 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
     detail::FirstStageFn fs = detail::first_stage_scalar;
     detail::DeepFn deep = detail::deep_scalar;
 #if defined(AHCC_HAVE_AVX2)
-    if (m.stumps && simd_at_least(SimdLevel::avx2)) {
+    const bool vector_trees = m.type == FeatureType::haar && m.max_tree_nodes <= detail::kMaxVectorTreeNodes;
+    if ((m.stumps || vector_trees) && simd_at_least(SimdLevel::avx2)) {
         fs = detail::first_stage_avx2;
         deep = detail::deep_avx2;
     }

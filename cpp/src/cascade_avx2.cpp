@@ -1,4 +1,5 @@
-// AVX2 first-stage kernel for stump cascades: eight neighbouring windows of one row per iteration.
+// AVX2 window kernels (Haar stumps and small trees, LBP stumps): eight neighbouring windows of one row per
+// iteration.
 //
 // Compiled with -mavx2 -mno-fma and -ffp-contract=off; called only when the CPU has AVX2. Every lane
 // performs the scalar kernel's operations in the same order and precision (int32 rectangle sums,
@@ -77,20 +78,57 @@ inline int below(const __m256d& acc_lo, const __m256d& acc_hi, float threshold) 
 }
 
 template <int STEP>
-int haar_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
+inline __m256 haar_value8(const HaarFeature& f, const LevelBuffers& b, long at, __m256 vnf) {
+    const int32_t* p = (f.tilted ? b.tilted : b.sum) + at;
+    __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
+                             _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
+    if (f.third) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
+    return _mm256_mul_ps(v, vnf);
+}
+
+template <int STEP>
+int haar_stump_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
     const Stump* sp = &e.m->stump[static_cast<size_t>(st.first_tree)];
     __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
     for (int t = 0; t < st.ntrees; ++t) {
-        const HaarFeature& f = e.haar[static_cast<size_t>(sp[t].feature)];
-        const int32_t* p = (f.tilted ? b.tilted : b.sum) + at;
-        __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
-                                 _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
-        if (f.third) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
-        v = _mm256_mul_ps(v, vnf);
+        const __m256 v = haar_value8<STEP>(e.haar[static_cast<size_t>(sp[t].feature)], b, at, vnf);
         const __m256 lt = _mm256_cmp_ps(v, _mm256_set1_ps(sp[t].threshold), _CMP_LT_OQ);
         accumulate(_mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), lt), acc_lo, acc_hi);
     }
     return below(acc_lo, acc_hi, st.threshold);
+}
+
+// Trees: every node's feature is computed for the eight windows (dense loads, as for stumps), then
+// each lane walks its own path through the per-node "go left" bits. A lane's visited nodes get the
+// scalar kernel's values, so its leaf, and the order in which leaves are summed, are the scalar ones.
+template <int STEP>
+int haar_tree_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
+    const Model& m = *e.m;
+    __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
+    int left_bits[kMaxVectorTreeNodes];
+    alignas(32) float leaf[8];
+    for (int t = st.first_tree; t < st.first_tree + st.ntrees; ++t) {
+        const Tree& tr = m.trees[static_cast<size_t>(t)];
+        const Node* nodes = &m.nodes[static_cast<size_t>(tr.first_node)];
+        for (int k = 0; k < tr.num_nodes; ++k) {
+            const __m256 v = haar_value8<STEP>(e.haar[static_cast<size_t>(nodes[k].feature)], b, at, vnf);
+            left_bits[k] = _mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_set1_ps(nodes[k].threshold), _CMP_LT_OQ));
+        }
+        for (int lane = 0; lane < 8; ++lane) {
+            int idx = 0;
+            do {
+                idx = (left_bits[idx] >> lane) & 1 ? nodes[idx].left : nodes[idx].right;
+            } while (idx > 0);
+            leaf[lane] = m.leaves[static_cast<size_t>(tr.first_leaf - idx)];
+        }
+        accumulate(_mm256_load_ps(leaf), acc_lo, acc_hi);
+    }
+    return below(acc_lo, acc_hi, st.threshold);
+}
+
+template <int STEP>
+int haar_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
+    return e.m->stumps ? haar_stump_stage<STEP>(e, st, b, at, vnf) : haar_tree_stage<STEP>(e, st, b, at, vnf);
 }
 
 template <int STEP>

@@ -45,7 +45,11 @@ struct Node {
 
 struct Tree {
     int first_node, first_leaf;
+    int num_nodes;
 };
+
+// Trees of at most this many nodes have a vector kernel (all nodes evaluated for eight windows).
+constexpr int kMaxVectorTreeNodes = 32;
 
 struct Stage {
     int first_tree, ntrees;
@@ -56,6 +60,7 @@ struct Model {
     FeatureType type = FeatureType::haar;
     int W = 0, H = 0;
     bool stumps = true;    // every tree has exactly one node
+    int max_tree_nodes = 0;
     bool has_tilted = false;
     std::vector<Stage> stages;
     std::vector<Tree> trees;
