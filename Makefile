@@ -28,7 +28,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
-	  pytest pytest-benchmark hypothesis scikit-image mypy
+	  pytest pytest-benchmark hypothesis scikit-image mypy matplotlib
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
