@@ -7,7 +7,7 @@ PIP := $(PY) -m pip
 # The tests compare against OpenCV 4.x, the last series with cv2.CascadeClassifier.
 CV4 ?= opencv-python-headless>=4.8,<5
 APT_PACKAGES := make g++ cmake pkg-config python3 python3-venv python3-dev libopencv-dev opencv-data
-SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' \) 2>/dev/null)
+SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' -o -name '*.json' \) 2>/dev/null)
 
 .PHONY: all setup system demo test test-cv5 bench typecheck clean
 

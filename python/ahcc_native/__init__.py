@@ -65,3 +65,7 @@ from .kernels import hsv_mask  # noqa: E402
 from .color import PROFILES, HsvProfile, auto_profile, get_profile, median_value  # noqa: E402
 
 __all__ += ["hsv_mask", "HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value"]
+
+from .registry import ModelInfo, model_path, models  # noqa: E402
+
+__all__ += ["ModelInfo", "models", "model_path"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 from dataclasses import dataclass
 from typing import Dict, Tuple, Union
 
@@ -12,7 +13,7 @@ import numpy as np
 from ._validate_hsv import check_bounds, check_frame
 from .kernels import hsv_mask
 
-__all__ = ["HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value", "SWITCH_V"]
+__all__ = ["HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value", "SWITCH_V", "load_profile", "save_profile"]
 
 _MAX = (179, 255, 255)
 
@@ -127,3 +128,31 @@ def auto_profile(frame: np.ndarray, tolerance: float = 0.0, switch_v: int = SWIT
         raise ValueError(f"switch_v must be an int in 0..255, got {switch_v!r}")
     name = "outdoor" if median_value(frame) > int(switch_v) else "indoor"
     return get_profile(name, tolerance)
+
+
+def load_profile(path: Union[str, "os.PathLike[str]"]) -> HsvProfile:
+    """A user-defined profile from a JSON file ``{"name": ..., "lower": [H, S, V], "upper": [H, S, V]}``
+    (what ``ahcc calibrate --json`` writes; other keys are ignored).
+
+    Raises FileNotFoundError for a missing file, ValueError (naming the file) for bad JSON or bounds.
+    """
+    import json
+
+    p = os.fspath(path)
+    if not os.path.isfile(p):
+        raise FileNotFoundError(f"profile file {p} does not exist")
+    try:
+        with open(p) as f:
+            d = json.load(f)
+        return HsvProfile(str(d.get("name", os.path.splitext(os.path.basename(p))[0])), tuple(d["lower"]), tuple(d["upper"]))
+    except (json.JSONDecodeError, KeyError, TypeError, AttributeError, ValueError) as e:
+        raise ValueError(f"profile file {p}: expected JSON with 'lower' and 'upper' [H, S, V] lists ({e})") from None
+
+
+def save_profile(profile: HsvProfile, path: Union[str, "os.PathLike[str]"], **extra: object) -> None:
+    """Write ``profile`` as JSON that :func:`load_profile` reads (``extra`` keys are added, e.g. provenance)."""
+    import json
+
+    with open(path, "w") as f:
+        json.dump({"name": profile.name, "lower": list(profile.lower), "upper": list(profile.upper), **extra}, f, indent=1)
+        f.write("\n")

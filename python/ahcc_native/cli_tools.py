@@ -1,0 +1,289 @@
+"""The tool subcommands of ``ahcc``: ``synth``, ``eval``, ``calibrate``, ``bench``, ``models``.
+
+Registered by ``cli.build_parser()`` through :func:`add_parsers`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import platform
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+__all__ = ["add_parsers", "resolve_model", "resolve_profile", "machine", "ABLATION"]
+
+# The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
+ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"),
+                                         ("hull", "hsv", "cascade", "hough"))
+
+
+def machine() -> str:
+    """CPU model, core count and Python / OpenCV versions, for the record of a measurement."""
+    import os
+
+    import cv2
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, OpenCV {cv2.__version__}"
+
+
+def resolve_model(model: Optional[str]) -> Tuple[Path, Optional[str]]:
+    """``(xml path, registry name or None)``: None is the pipeline's default model; a registry name
+    (``ahcc models``) or a path to an XML file."""
+    from .pipeline import DEFAULT_MODEL
+    from .registry import models
+
+    known = {m.name: m for m in models()}
+    if model is None:
+        for m in known.values():
+            if m.path == DEFAULT_MODEL.resolve():
+                return m.path, m.name
+        return DEFAULT_MODEL, None
+    if model in known:
+        from .registry import model_path
+
+        return model_path(model), model
+    p = Path(model)
+    if not p.is_file():
+        raise FileNotFoundError(f"--model {model}: neither a bundled model ({', '.join(known)}) nor an existing file")
+    return p, None
+
+
+def resolve_profile(profile: Optional[str], registry_name: Optional[str]) -> Any:
+    """``"auto"``, a ``PROFILES`` name, or an ``HsvProfile`` loaded from a JSON file; None means the
+    registry model's profile (or ``"auto"``)."""
+    from .color import PROFILES, load_profile
+
+    if profile is None:
+        if registry_name is not None:
+            from .registry import model_info
+
+            return model_info(registry_name).profile
+        return "auto"
+    if profile == "auto" or profile in PROFILES:
+        return profile
+    if Path(profile).suffix.lower() == ".json" or Path(profile).is_file():
+        return load_profile(profile)
+    raise ValueError(f"--profile {profile!r}: expected 'auto', one of {', '.join(sorted(PROFILES))}, or a JSON file")
+
+
+def _subset(items: List[Any], limit: Optional[int]) -> List[Any]:
+    """``limit`` items spread evenly over ``items`` (keeps their mix of folders), or all of them."""
+    if not limit or limit >= len(items):
+        return items
+    idx = np.unique(np.linspace(0, len(items) - 1, limit).round().astype(int))
+    return [items[i] for i in idx]
+
+
+def _fmt(v: Optional[float]) -> str:
+    return "   -" if v is None else f"{100 * v:5.1f}"
+
+
+def _print_summary(s: Dict[str, Any]) -> None:
+    im, ob = s["image"], s["object"]
+    if im:
+        print(f"  image level ({im['images']} images): TP {im['tp']}  FP {im['fp']}  FN {im['fn']}  TN {im['tn']}  "
+              f"accuracy {_fmt(im['accuracy'])} %  precision {_fmt(im['precision'])} %  recall {_fmt(im['recall'])} %  "
+              f"F1 {_fmt(im['f1'])} %")
+    if ob:
+        b = ob["best_f1"]
+        print(f"  object level (IoU >= {ob['iou_threshold']}, {ob['balls']} balls): TP {ob['tp']}  FP {ob['fp']}  "
+              f"FN {ob['fn']}  precision {_fmt(ob['precision'])} %  recall {_fmt(ob['recall'])} %  F1 {_fmt(ob['f1'])} %  "
+              f"FP/image {ob['fp_per_image']:.2f}  AP {_fmt(ob['ap'])} %")
+        print(f"  best-F1 score threshold {b['threshold']:.2f}: precision {_fmt(b['precision'])} %  recall "
+              f"{_fmt(b['recall'])} %  F1 {_fmt(b['f1'])} %  FP/image {b['fp_per_image']:.2f}")
+    else:
+        print("  object level: not available (the set has image-level labels only)")
+    print(f"  detector time per image: mean {s['ms_per_image']['mean']:.1f} ms, median {s['ms_per_image']['median']:.1f} ms")
+
+
+def cmd_synth(args: argparse.Namespace) -> int:
+    from .synth import generate
+
+    out = generate(args.out, args.n, args.ball, args.seed, (args.width, args.height), args.negatives)
+    print(f"{args.n} {args.ball}-ball scenes (seed {args.seed}) written to {out}/images, YOLO labels in {out}/labels")
+    return 0
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    import cv2
+
+    from . import Detector
+    from .datasets import load
+    from .evaluate import run, summarise
+    from .pipeline import STAGES, check_stages
+
+    cv2.setNumThreads(1)
+    xml, reg = resolve_model(args.model)
+    profile = resolve_profile(args.profile, reg)
+    stage_sets = ABLATION if args.ablation else (check_stages(args.stages) if args.stages else STAGES,)
+    ds = load(args.dataset)
+    part_items = ds.part(args.part)
+    items = _subset(part_items, args.limit)
+    if not items:
+        raise ValueError(f"dataset {args.dataset}: the {args.part!r} part is empty")
+    prof_name = profile if isinstance(profile, str) else f"{profile.name} {profile.lower}..{profile.upper}"
+    header = {"dataset": f"{ds.root} ({ds.kind})",
+              "split": f"{args.part} ({'held out: index % 5 == 4 per folder' if args.part == 'test' else args.part}), "
+                       f"{len(items)} of {len(part_items)} images" + (" (evenly spaced subset)" if len(items) < len(part_items) else ""),
+              "model": f"{reg or 'file'}: {xml}", "profile": prof_name, "iou threshold": args.iou,
+              "date": datetime.date.today().isoformat(), "machine": machine()}
+    print(f"ahcc eval: {header['dataset']}, {header['split']}\n  model {header['model']}, profile {prof_name}")
+    rows: List[Dict[str, Any]] = []
+    records: List[Any] = []
+    for st in stage_sets:
+        det = Detector(str(xml), profile=profile, stages=st)
+        recs = run(items, det.detect, desc=f"  {'+'.join(st):<24}", show_progress=not args.no_progress, jobs=args.jobs)
+        s = summarise(recs, args.iou)
+        rows.append({"stages": st, "summary": s})
+        print(f" stages {' + '.join(st)}")
+        _print_summary(s)
+        records = recs
+    if args.ablation:
+        print("\nAblation (the paper's Table 4; image level):")
+        print(f"  {'stages':<34} accuracy  recall  precision    F1   object F1  FP/image")
+        for r in rows:
+            im, ob = r["summary"]["image"] or {}, r["summary"]["object"]
+            print(f"  {' + '.join(r['stages']):<34} {_fmt(im.get('accuracy'))}   {_fmt(im.get('recall'))}   "
+                  f"{_fmt(im.get('precision'))}    {_fmt(im.get('f1'))}   {_fmt(ob['f1'] if ob else None)}     "
+                  f"{ob['fp_per_image'] if ob else float('nan'):.2f}")
+    if args.report:
+        from .report import write_report
+
+        title = f"ahcc eval: {Path(ds.root).name}, {args.part} split"
+        path = write_report(Path(args.report), title, header, rows[-1]["summary"], records,
+                            rows if args.ablation else None)
+        print(f"report written to {path}")
+    if args.json:
+        doc = {"header": header, "rows": [{"stages": list(r["stages"]),
+                                           **{k: v for k, v in r["summary"].items() if not k.startswith("_")}} for r in rows]}
+        Path(args.json).write_text(json.dumps(doc, indent=1) + "\n")
+    return 0
+
+
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    import cv2
+
+    from .calibrate import calibrate, write_json
+    from .datasets import load
+
+    cv2.setNumThreads(1)
+    if args.part != "train":
+        raise ValueError(f"calibrate tunes on the training split only, got part {args.part!r}")
+    ds = load(args.dataset)
+    train = ds.part("train")
+    items = _subset(train, args.limit or None)
+    print(f"ahcc calibrate: {ds.root} ({ds.kind}), training split, {len(items)} of {len(train)} images, "
+          f"{args.ball} grid, max false positives {args.max_fp}")
+    res = calibrate(items, args.ball, args.max_fp, args.iou, show_progress=not args.no_progress)
+    top = sorted(res.table, key=lambda t: (-t[1], t[2]))[:8]
+    print(f"  {'profile':<28} {'lower':>15} {'upper':>15} recall %  false positives")
+    for p, r, f in top:
+        print(f"  {p.name:<28} {str(p.lower):>15} {str(p.upper):>15} {100 * r:7.1f}  {f:.3f}")
+    p = res.profile
+    state = "meets" if res.met_bound else "NO profile meets"
+    print(f"chosen ({state} the bound {res.max_fp} on {res.fp_unit}): HsvProfile({args.name!r}, {p.lower}, {p.upper})"
+          f"  recall {100 * res.recall:.1f} %, {res.fp_unit} {res.fp:.3f}")
+    if args.json:
+        write_json(res, Path(args.json), args.name, {"dataset": str(ds.root), "kind": ds.kind, "split": "train",
+                                                     "date": datetime.date.today().isoformat()})
+        print(f"profile written to {args.json} (use: ahcc eval DATASET --profile {args.json})")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import format_table, run_bench
+
+    model = None
+    if args.model:
+        model = str(resolve_model(args.model)[0])
+    print(f"ahcc bench: {args.source} frames at 640x480, single thread, {args.warmup} warm-up, "
+          f"{args.frames} frames x {args.trials} trials; {machine()}")
+    doc = run_bench(args.methods, args.source, args.frames, args.trials, args.warmup, args.budget_s or None, model,
+                    out=Path(args.out))
+    doc["machine"] = machine()
+    doc["date"] = datetime.date.today().isoformat()
+    (Path(args.out) / "bench.json").write_text(json.dumps(doc, indent=1) + "\n")
+    print(format_table(doc))
+    print(f"JSON and latency histogram in {args.out}/")
+    return 0
+
+
+def cmd_models(args: argparse.Namespace) -> int:
+    from .registry import models
+
+    for m in models():
+        print(f"{m.name}: {m.path.name} ({m.status}, profile {m.profile})")
+        if args.verbose:
+            print(json.dumps({"training_data": m.training_data, "licences": m.licences, "split": m.split,
+                              "figures": m.figures}, indent=1))
+    return 0
+
+
+def add_parsers(sub: Any) -> None:
+    """Register ``synth``, ``eval``, ``calibrate``, ``bench`` and ``models`` on ``ahcc``'s subparsers."""
+    s = sub.add_parser("synth", help="render synthetic ball scenes with YOLO labels")
+    s.add_argument("--out", required=True, help="output folder (images/, labels/, classes.txt)")
+    s.add_argument("--n", type=int, required=True, help="number of scenes")
+    s.add_argument("--ball", choices=("orange", "white"), default="orange")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--negatives", type=float, default=0.15, help="fraction of scenes without a ball (default 0.15)")
+    s.add_argument("--width", type=int, default=640)
+    s.add_argument("--height", type=int, default=480)
+    s.set_defaults(func=cmd_synth)
+
+    e = sub.add_parser("eval", help="image- and object-level metrics of the detector on a labelled set")
+    e.add_argument("dataset", help="a labelled set (see ahcc_native.datasets: YOLO, VOC, info/bg, positive/negative, masks)")
+    e.add_argument("--model", help="a bundled model name (ahcc models) or a cascade XML file (default: the pipeline's)")
+    e.add_argument("--profile", help="ball colour: auto, a profile name, or a JSON profile (default: the model's)")
+    e.add_argument("--part", choices=("test", "train", "all"), default="test",
+                   help="which split to score (default test = held out: index %% 5 == 4 per folder)")
+    e.add_argument("--ablation", action="store_true", help="the paper's Table 4 rows: cascade; +hsv; +hull; +hough")
+    e.add_argument("--stages", nargs="+", help="stages to run (default all four)")
+    e.add_argument("--report", help="write report.md, PNGs and annotated frames to this folder")
+    e.add_argument("--json", help="write the figures as JSON to this file")
+    e.add_argument("--limit", type=int, help="score an evenly spaced subset of this many images of the part")
+    e.add_argument("--iou", type=float, default=0.5, help="IoU for an object match (default 0.5)")
+    e.add_argument("--jobs", type=int, default=1, help="images processed in parallel threads (default 1)")
+    e.add_argument("--no-progress", action="store_true", help="no progress bar")
+    e.set_defaults(func=cmd_eval)
+
+    m = sub.add_parser("models", help="list the bundled models")
+    m.add_argument("-v", "--verbose", action="store_true", help="with training data, licences, split and figures")
+    m.set_defaults(func=cmd_models)
+
+    c = sub.add_parser("calibrate", help="HSV grid search for the ball-colour profile on a TRAINING split")
+    c.add_argument("dataset", help="a labelled set (see ahcc eval)")
+    c.add_argument("--ball", choices=("orange", "white"), default="orange", help="which grid to search (default orange)")
+    c.add_argument("--max-fp", type=float, default=0.5,
+                   help="bound on false positives after Hough: per image (box sets) or fraction of negative images (default 0.5)")
+    c.add_argument("--limit", type=int, default=40, help="use an evenly spaced subset of this many training images (default 40; 0 = all)")
+    c.add_argument("--iou", type=float, default=0.5, help="IoU for an object match (default 0.5)")
+    c.add_argument("--name", default="calibrated", help="name of the profile (default calibrated)")
+    c.add_argument("--json", help="write the profile as JSON (ahcc_native.color.load_profile reads it; --profile of ahcc eval)")
+    c.add_argument("--part", default="train", help=argparse.SUPPRESS)
+    c.add_argument("--no-progress", action="store_true")
+    c.set_defaults(func=cmd_calibrate)
+
+    b = sub.add_parser("bench", help="the paper's latency protocol: HCC, AHCC and the cv2-composed baseline")
+    b.add_argument("--methods", nargs="+", default=["hcc", "ahcc", "cv2_ahcc"], choices=("hcc", "ahcc", "cv2_ahcc"))
+    b.add_argument("--source", default="samples", help="frames: 'samples' (bundled), an image folder or a labelled set")
+    b.add_argument("--frames", type=int, default=1000, help="timed frames per trial (default 1000)")
+    b.add_argument("--trials", type=int, default=3, help="trials (default 3)")
+    b.add_argument("--warmup", type=int, default=30, help="warm-up frames (default 30)")
+    b.add_argument("--budget-s", type=float, default=300.0, help="stop a method after this many timed seconds (default 300; 0 = none)")
+    b.add_argument("--model", help="a bundled model name or a cascade XML file (default: the pipeline's)")
+    b.add_argument("--out", default="out/bench_latency", help="folder for bench.json and latency_hist.png")
+    b.set_defaults(func=cmd_bench)

@@ -1,0 +1,68 @@
+"""The model registry: the bundled manifest, and clear errors for bad manifests and names."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+import ahcc_native as an
+from ahcc_native import registry
+from ahcc_native.pipeline import DEFAULT_MODEL
+
+
+def test_bundled_manifest() -> None:
+    ms = an.models()
+    names = [m.name for m in ms]
+    assert "proto" in names and len(set(names)) == len(names)
+    proto = registry.model_info("proto")
+    assert proto.status == "prototype" and proto.path.is_file()
+    assert an.model_path("proto") == proto.path == DEFAULT_MODEL.resolve()
+    assert set(proto.licences) == {"orange_ball", "robocup_msl", "soccer_posneg"}
+    assert "index % 5 == 4" in proto.split
+    for m in ms:
+        assert m.path.is_file(), f"model {m.name}: {m.path} missing"
+        for fig in m.figures:  # every figure names its data, split, date and machine
+            assert {"data", "split", "date", "machine"} <= set(fig), fig
+    an.CascadeClassifier(str(an.model_path("proto")))  # loads
+
+
+def test_unknown_and_bad_names() -> None:
+    with pytest.raises(ValueError, match=r"model 'nope' is unknown; bundled models: .*proto"):
+        an.model_path("nope")
+    with pytest.raises(TypeError, match="name must be a str"):
+        an.model_path(3)  # type: ignore[arg-type]
+
+
+def _manifest(tmp_path: Path, doc: object) -> Path:
+    p = tmp_path / "models.json"
+    p.write_text(doc if isinstance(doc, str) else json.dumps(doc))
+    return p
+
+
+def test_bad_manifests(tmp_path: Path) -> None:
+    entry = {"name": "a", "file": "a.xml", "profile": "auto", "status": "prototype", "training_data": [],
+             "licences": {}, "split": "s", "figures": []}
+    with pytest.raises(ValueError, match="not valid JSON"):
+        registry.models(_manifest(tmp_path, "{"))
+    with pytest.raises(ValueError, match="expected an object with a 'models' list"):
+        registry.models(_manifest(tmp_path, {"x": 1}))
+    with pytest.raises(ValueError, match=r"models\[0\] lacks licences, split"):
+        registry.models(_manifest(tmp_path, {"models": [{k: v for k, v in entry.items() if k not in ("licences", "split")}]}))
+    with pytest.raises(ValueError, match=r"models\[1\]: name must be a unique"):
+        registry.models(_manifest(tmp_path, {"models": [entry, entry]}))
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        registry.models(tmp_path / "absent.json")
+    m = _manifest(tmp_path, {"models": [entry]})
+    assert registry.models(m)[0].path == (tmp_path / "a.xml").resolve()
+    with pytest.raises(FileNotFoundError, match=r"model 'a': file .*a\.xml"):
+        registry.model_path("a", m)
+
+
+def test_cli_models(capsys: pytest.CaptureFixture[str]) -> None:
+    from ahcc_native.cli import main
+
+    assert main(["models", "-v"]) == 0
+    out = capsys.readouterr().out
+    assert "proto: ball_proto.xml (prototype" in out and "robocup_msl" in out
