@@ -7,8 +7,6 @@ same frame and parameters, calls alternated, medians compared; results are asser
 from __future__ import annotations
 
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -22,6 +20,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
 from support import cascade, needs_cv2_cascade, rect_set  # noqa: E402,F401
+
+from ahcc_native.bench import machine  # noqa: E402,F401 - one definition, in the package
 
 SAMPLES = ROOT / "python" / "ahcc_native" / "data" / "samples"
 RESULTS = ROOT / "out" / "bench"
@@ -67,19 +67,6 @@ def alternate_medians(fns: Dict[str, Callable[[], object]], rounds: int = 15, wa
             f()
             times[k].append(time.perf_counter() - t)
     return {k: float(np.median(v)) for k, v in times.items()}
-
-
-def machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, cv2 {cv2.__version__}"
 
 
 def record(name: str, data: dict) -> None:

@@ -43,6 +43,8 @@ def test_measure_protocol_bookkeeping() -> None:
     assert r["rss_mb"] > 1 and 0 < r["rss_percent"] < 100 and r["fps"] > 0
     t = bench.measure(lambda f: None, frames, n_frames=10_000_000, trials=3, warmup=0, budget_s=0.05)
     assert t["truncated"] and 0 < t["timed_frames"] < 10_000_000
+    w = bench.measure(lambda f: None, frames, n_frames=5, trials=1, warmup=10_000_000, budget_s=0.05)
+    assert w["truncated"] and 0 < w["warmup"] < 10_000_000
     with pytest.raises(ValueError, match="need frames >= 1"):
         bench.measure(lambda f: None, frames, n_frames=0)
 

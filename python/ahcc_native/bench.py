@@ -25,9 +25,10 @@ Frames: ``samples`` (default) are the bundled sample frames of the ball sets (so
 orange_ball, robocup_msl; portrait frames rotated), resized to 640x480 where needed and cycled; or a folder / labelled set whose images are used the same way
 (at most 200 of them, name order).
 
-``budget_s`` bounds each method's timed phase: a method still running when its budget is spent stops
-after the current frame and its result says ``truncated`` with the frames it measured, so a slow
-method cannot stall the tool. The protocol's figures are the untruncated ones.
+``budget_s`` bounds each method's run (warm-up at most half of it, then the timed frames): a method
+still running when its budget is spent stops after the current frame and its result says
+``truncated`` with the warm-up and timed frames it did, so a slow method cannot stall the tool. Only
+untruncated results follow the protocol; a truncated one is a lower bound on the work, reported as such.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["METHODS", "load_frames", "measure", "run_bench", "main"]
+__all__ = ["METHODS", "load_frames", "machine", "measure", "run_bench", "main"]
 
 METHODS = ("hcc", "ahcc", "cv2_ahcc")
 SIZE = (640, 480)
@@ -79,6 +80,24 @@ def load_frames(source: str = "samples", size: Sequence[int] = SIZE, limit: int 
             img = cv2.resize(img, (W, H), interpolation=cv2.INTER_AREA)
         out.append(np.ascontiguousarray(img))
     return out
+
+
+def machine() -> str:
+    """CPU model, core count, Python and cv2 versions: the record of where a figure was measured."""
+    import platform
+
+    import cv2
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, cv2 {cv2.__version__}"
 
 
 def _rss_bytes() -> int:
@@ -117,13 +136,18 @@ def measure(fn: Callable[[np.ndarray], Any], frames: Sequence[np.ndarray], n_fra
     if n_frames < 1 or trials < 1 or warmup < 0:
         raise ValueError(f"need frames >= 1, trials >= 1, warmup >= 0; got {n_frames}, {trials}, {warmup}")
     nf = len(frames)
+    t_start = time.perf_counter()
+    truncated = False
+    done_warmup = 0
     for i in range(warmup):
         fn(frames[i % nf])
+        done_warmup += 1
+        if budget_s is not None and time.perf_counter() - t_start > budget_s / 2:
+            truncated = True  # warm-up may use half the budget
+            break
     times: List[List[float]] = []
     rss_mid: List[int] = []
     lo, hi = n_frames // 4, n_frames // 4 + max(n_frames // 2, 1)
-    t_start = time.perf_counter()
-    truncated = False
     k = warmup
     for _ in range(trials):
         ts: List[float] = []
@@ -147,7 +171,7 @@ def measure(fn: Callable[[np.ndarray], Any], frames: Sequence[np.ndarray], n_fra
         rss_mid.append(_rss_bytes())
     rss = float(np.mean(rss_mid))
     mean = float(flat.mean())
-    return {"frames_per_trial": n_frames, "trials": trials, "warmup": warmup, "timed_frames": int(flat.size),
+    return {"frames_per_trial": n_frames, "trials": trials, "warmup": done_warmup, "timed_frames": int(flat.size),
             "truncated": truncated, "mean_ms": mean, "std_ms": float(flat.std(ddof=1)) if flat.size > 1 else 0.0,
             "median_ms": float(np.median(flat)), "trial_means_ms": trial_means,
             "trial_std_ms": float(np.std(trial_means, ddof=1)) if len(trial_means) > 1 else 0.0,
@@ -238,7 +262,7 @@ def format_table(doc: Dict[str, Any]) -> str:
         if "skipped" in r:
             lines.append(f"{name:<10} skipped: {r['skipped']}")
             continue
-        tag = " (truncated by budget)" if r["truncated"] else ""
+        tag = f" (TRUNCATED by the budget: {r['warmup']} warm-up frames)" if r["truncated"] else ""
         lines.append(f"{name:<10} {r['timed_frames']:>7} {r['mean_ms']:>12.2f} +- {r['std_ms']:<7.2f} {r['median_ms']:>8.2f} "
                      f"{r['fps']:>8.1f} {r['rss_mb']:>8.1f} {r['rss_percent']:>6.2f}{tag}")
     if "ahcc_over_cv2_ahcc" in doc:

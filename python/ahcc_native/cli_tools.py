@@ -8,35 +8,18 @@ from __future__ import annotations
 import argparse
 import datetime
 import json
-import platform
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
-__all__ = ["add_parsers", "resolve_model", "resolve_profile", "machine", "ABLATION"]
+from .bench import machine
+
+__all__ = ["add_parsers", "resolve_model", "resolve_profile", "ABLATION"]
 
 # The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
 ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"),
                                          ("hull", "hsv", "cascade", "hough"))
-
-
-def machine() -> str:
-    """CPU model, core count and Python / OpenCV versions, for the record of a measurement."""
-    import os
-
-    import cv2
-
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:  # pragma: no cover - not Linux
-        pass
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, OpenCV {cv2.__version__}"
 
 
 def resolve_model(model: Optional[str]) -> Tuple[Path, Optional[str]]:
