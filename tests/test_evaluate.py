@@ -142,3 +142,10 @@ def test_match_centre_rule() -> None:
     assert tp.tolist() == [False, True]
     with pytest.raises(ValueError, match="rule must be"):
         ev.match(gt, dets, [1.0, 2.0, 0.5], rule="area")
+
+
+def test_summarise_centre_diagnostic() -> None:
+    # a window on the ball but twice its size: not a match at IoU 0.5, a hit for the diagnostic
+    r = ev.Record("a", True, np.array([[10, 10, 10, 10]]), np.array([[5, 5, 20, 20]]), np.array([1.0]), 1.0)
+    s = ev.summarise([r])
+    assert s["object"]["tp"] == 0 and s["object"]["centre_rule"]["tp"] == 1

@@ -85,6 +85,9 @@ def _print_summary(s: Dict[str, Any]) -> None:
         print(f"  object level (IoU >= {ob['iou_threshold']}, {ob['balls']} balls): TP {ob['tp']}  FP {ob['fp']}  "
               f"FN {ob['fn']}  precision {_fmt(ob['precision'])} %  recall {_fmt(ob['recall'])} %  F1 {_fmt(ob['f1'])} %  "
               f"FP/image {ob['fp_per_image']:.2f}  AP {_fmt(ob['ap'])} %")
+        c = ob["centre_rule"]
+        print(f"  diagnostic, centre-in-box matching: TP {c['tp']}  FP {c['fp']}  precision {_fmt(c['precision'])} %  "
+              f"recall {_fmt(c['recall'])} %  F1 {_fmt(c['f1'])} %")
         print(f"  best-F1 score threshold {b['threshold']:.2f}: precision {_fmt(b['precision'])} %  recall "
               f"{_fmt(b['recall'])} %  F1 {_fmt(b['f1'])} %  FP/image {b['fp_per_image']:.2f}")
     else:

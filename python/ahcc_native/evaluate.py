@@ -310,7 +310,11 @@ def run(items: Sequence[Any], detect: Callable[[np.ndarray], Sequence[Any]], des
 def summarise(records: Sequence[Record], iou_threshold: float = 0.5) -> Dict[str, Any]:
     """Image-level and (when any image has boxes or is a labelled negative of a box set) object-level
     metrics of ``records``, plus time per image. Object-level needs boxes: it is ``None`` when every
-    positive image lacks them (image-level sets such as ``positive/`` + ``negative/``)."""
+    positive image lacks them (image-level sets such as ``positive/`` + ``negative/``).
+
+    ``object["centre_rule"]`` is a diagnostic beside the metric: the same matching with
+    ``rule="centre"`` (a detection whose centre lies in a ball's box), which tells a detector that
+    finds balls but draws its windows too large or too small (IoU < 0.5) from one that misses them."""
     labels = [r.label for r in records]
     pred = [len(r.boxes) > 0 for r in records]
     out: Dict[str, Any] = {"images": len(records)}
@@ -318,7 +322,11 @@ def summarise(records: Sequence[Record], iou_threshold: float = 0.5) -> Dict[str
     boxed = all(len(r.gt) > 0 for r in records if r.label)
     if boxed and any(len(r.gt) for r in records):
         om = object_metrics([r.gt for r in records], [r.boxes for r in records], [r.scores for r in records], iou_threshold)
-        out["object"] = {**om.at(), "ap": om.average_precision(), "best_f1": om.best_f1(), "iou_threshold": iou_threshold}
+        centre = object_metrics([r.gt for r in records], [r.boxes for r in records], [r.scores for r in records],
+                                iou_threshold, "centre").at()
+        out["object"] = {**om.at(), "ap": om.average_precision(), "best_f1": om.best_f1(), "iou_threshold": iou_threshold,
+                         # a diagnostic, not the metric: matches when a detection's centre lies in the ball's box
+                         "centre_rule": {k: centre[k] for k in ("tp", "fp", "precision", "recall", "f1")}}
         out["_object_metrics"] = om
     else:
         out["object"] = None

@@ -51,7 +51,10 @@ def metrics_table(summary: Dict[str, Any]) -> List[str]:
                   f"| all detections | {ob['balls']} | {ob['detections']} | {ob['tp']} | {ob['fp']} | {ob['fn']} | "
                   f"{_pct(ob['precision'])} | {_pct(ob['recall'])} | {_pct(ob['f1'])} | {ob['fp_per_image']:.2f} | {_pct(ob['ap'])} |",
                   f"| best-F1 threshold {b['threshold']:.2f} | {b['balls']} | {b['detections']} | {b['tp']} | {b['fp']} | {b['fn']} | "
-                  f"{_pct(b['precision'])} | {_pct(b['recall'])} | {_pct(b['f1'])} | {b['fp_per_image']:.2f} | |", ""]
+                  f"{_pct(b['precision'])} | {_pct(b['recall'])} | {_pct(b['f1'])} | {b['fp_per_image']:.2f} | |", "",
+                  f"Diagnostic (not the metric): with centre-in-box matching instead of IoU, precision "
+                  f"{_pct(ob['centre_rule']['precision'])} %, recall {_pct(ob['centre_rule']['recall'])} %, "
+                  f"F1 {_pct(ob['centre_rule']['f1'])} % (windows on the ball but of the wrong size count here).", ""]
     else:
         lines += ["Object level: not available (the set has no boxes).", ""]
     return lines
