@@ -51,7 +51,7 @@ test: setup
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
-	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image
+	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image matplotlib
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
 
