@@ -69,3 +69,7 @@ __all__ += ["hsv_mask", "HsvProfile", "PROFILES", "get_profile", "auto_profile",
 from .tracker import Track, Tracker  # noqa: E402
 
 __all__ += ["Track", "Tracker"]
+
+from .registry import ModelInfo, model_path, models  # noqa: E402
+
+__all__ += ["ModelInfo", "models", "model_path"]

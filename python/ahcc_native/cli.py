@@ -111,6 +111,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=cmd_cascade)
     from . import cli_stream
     cli_stream.add_parsers(sub)
+    from .cli_tools import add_parsers as add_tool_parsers  # synth, eval, calibrate, bench, models
+
+    add_tool_parsers(sub)
     return p
 
 
