@@ -31,6 +31,9 @@ add_library(ahcc_kernels STATIC
   cpp/src/hsv_mask.cpp
   cpp/src/hough.cpp
   cpp/src/field_mask.cpp
+  cpp/src/train_features.cpp
+  cpp/src/train_boost.cpp
+  cpp/src/train_cascade.cpp
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
@@ -55,6 +58,7 @@ pybind11_add_module(_core MODULE
   cpp/src/bindings/bind_color.cpp
   cpp/src/bindings/bind_hough.cpp
   cpp/src/bindings/bind_field.cpp
+  cpp/src/bindings/bind_train.cpp
 )
 target_link_libraries(_core PRIVATE ahcc_kernels)
 target_compile_options(_core PRIVATE ${AHCC_WARN_FLAGS})

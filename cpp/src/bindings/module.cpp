@@ -8,6 +8,7 @@ void bind_image(py::module_& m);
 void bind_color(py::module_& m);
 void bind_hough(py::module_& m);
 void bind_field(py::module_& m);
+void bind_train(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "ahcc_native's compiled kernels (private: use the ahcc_native package)";
@@ -26,4 +27,5 @@ PYBIND11_MODULE(_core, m) {
     bind_color(m);
     bind_hough(m);
     bind_field(m);
+    bind_train(m);
 }
