@@ -109,6 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--threads", type=int, default=1)
     c.add_argument("--out", help="write annotated images here")
     c.set_defaults(func=cmd_cascade)
+    from .cli_train import add_parsers as add_train_parsers
+
+    add_train_parsers(sub)
     return p
 
 
