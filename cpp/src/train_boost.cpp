@@ -57,6 +57,7 @@ void build_cache(const std::vector<TrainFeature>& features, const TrainSamples& 
             for (int shift = 0; shift < 33; shift += 11) {
                 std::fill(hist.begin(), hist.end(), 0u);
                 for (int i = 0; i < n; ++i) ++hist[(key[static_cast<size_t>(i)] >> shift) & 2047u];
+                if (hist[(key[0] >> shift) & 2047u] == static_cast<uint32_t>(n)) continue;  // one digit: order kept
                 uint32_t acc = 0;
                 for (auto& h : hist) {
                     const uint32_t t = h;
@@ -129,15 +130,20 @@ void search_ordered(const SortCache<T>& c, size_t nfeat, const std::vector<int>&
                         const double L = wl[kk], R = tot[kk].w - L;
                         if (L > 0 && R > 0) {
                             const double yl = wyl[kk], yr = tot[kk].wy - yl;
-                            const double score = (yl * yl * R + yr * yr * L) / (L * R);
+                            const double num = yl * yl * R + yr * yr * L, den = L * R;
                             Best& b = mine[kk];
-                            if (score > b.score || (score == b.score && b.feature < 0)) {
-                                b.score = score;
-                                b.feature = f;
-                                b.prev = prev[kk];
-                                b.cur = i;
-                                b.wl = L;
-                                b.wyl = yl;
+                            // pre-test without the division; its margin (1e-12) is far above the rounding
+                            // of b.score * den, so no candidate that wins the exact test is skipped
+                            if (num >= b.score * den * (1.0 - 1e-12)) {
+                                const double score = num / den;
+                                if (score > b.score || (score == b.score && b.feature < 0)) {
+                                    b.score = score;
+                                    b.feature = f;
+                                    b.prev = prev[kk];
+                                    b.cur = i;
+                                    b.wl = L;
+                                    b.wyl = yl;
+                                }
                             }
                         }
                     }

@@ -158,11 +158,30 @@ void TrainSamples::values_range(const TrainFeature& f, int b, int e, float* out)
         return;
     }
     if (f.tilted && tilted_.empty()) throw std::invalid_argument("samples were prepared without the tilted integral");
+    // haar_value's arithmetic, unrolled over contiguous corner rows so that it vectorises
     const Offsets o = haar_offsets(f, stride);
     const int32_t* base = f.tilted ? tilted_.data() : sum_.data();
-    for (int i = b; i < e; ++i) {
-        const int32_t* s = base + i;
-        out[i - b] = haar_value(o, [&](int q) { return s[static_cast<size_t>(q) * n]; }, norm_[static_cast<size_t>(i)]);
+    const int32_t* a[3][4];
+    for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 4; ++c) a[k][c] = base + static_cast<size_t>(k < o.nrect ? o.p[k][c] : 0) * n;
+    const float w0 = o.w[0], w1 = o.w[1], w2 = o.w[2];
+    const float* nf = norm_.data();
+    float* dst = out - b;
+    if (o.nrect == 2) {
+        for (int i = b; i < e; ++i) {
+            const float r = w0 * static_cast<float>(a[0][0][i] - a[0][1][i] - a[0][2][i] + a[0][3][i]) +
+                            w1 * static_cast<float>(a[1][0][i] - a[1][1][i] - a[1][2][i] + a[1][3][i]);
+            const float q = r / (nf[i] == 0.f ? 1.f : nf[i]);
+            dst[i] = nf[i] == 0.f ? 0.f : q;
+        }
+    } else {
+        for (int i = b; i < e; ++i) {
+            float r = w0 * static_cast<float>(a[0][0][i] - a[0][1][i] - a[0][2][i] + a[0][3][i]) +
+                      w1 * static_cast<float>(a[1][0][i] - a[1][1][i] - a[1][2][i] + a[1][3][i]);
+            r += w2 * static_cast<float>(a[2][0][i] - a[2][1][i] - a[2][2][i] + a[2][3][i]);
+            const float q = r / (nf[i] == 0.f ? 1.f : nf[i]);
+            dst[i] = nf[i] == 0.f ? 0.f : q;
+        }
     }
 }
 

@@ -27,7 +27,7 @@ import os
 import struct
 import tempfile
 from pathlib import Path
-from typing import Any, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -115,7 +115,8 @@ def read_vec(path: PathLike, window: Optional[Tuple[int, int]] = None) -> np.nda
         raise ValueError(f"{p}: truncated: the header announces {count} samples of {rec} bytes, the file holds {len(data) // rec}")
     raw = np.frombuffer(data, np.uint8, count * rec).reshape(count, rec)
     px = raw[:, 1:].copy().view("<i2").reshape(count, h, w)
-    return np.clip(px, 0, 255).astype(np.uint8)
+    out: np.ndarray = np.clip(px, 0, 255).astype(np.uint8)
+    return out
 
 
 def write_vec(path: PathLike, samples: np.ndarray) -> None:
@@ -144,7 +145,7 @@ class Augment:
         return Augment(0.0, (1.0, 1.0), 0.0, 0.0, 0.0, 0.0)
 
 
-def crop_sample(grey: np.ndarray, box: Sequence[int], window: Tuple[int, int], angle: float = 0.0, scale: float = 1.0,
+def crop_sample(grey: np.ndarray, box: Union[Sequence[int], np.ndarray], window: Tuple[int, int], angle: float = 0.0, scale: float = 1.0,
                 flip: bool = False) -> np.ndarray:
     """The box grown to the window's aspect ratio, rotated by ``angle`` degrees about its centre, the
     object scaled by ``scale`` in the window, optionally mirrored: uint8 (H, W)."""
@@ -169,7 +170,8 @@ def crop_sample(grey: np.ndarray, box: Sequence[int], window: Tuple[int, int], a
     M[0, 2] += W / 2.0 - cx
     M[1, 2] += H / 2.0 - cy
     out = cv2.warpAffine(src, M, (W, H), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT_101)
-    return np.ascontiguousarray(out[:, ::-1]) if flip else out
+    res: np.ndarray = np.ascontiguousarray(out[:, ::-1]) if flip else out
+    return res
 
 
 def _photometric(c: np.ndarray, rng: np.random.Generator, a: Augment) -> np.ndarray:
@@ -180,7 +182,8 @@ def _photometric(c: np.ndarray, rng: np.random.Generator, a: Augment) -> np.ndar
     v = ((v - m) * ct + m) * br
     if a.noise > 0:
         v = v + rng.normal(0.0, a.noise, v.shape)
-    return np.clip(np.rint(v), 0, 255).astype(np.uint8)
+    out: np.ndarray = np.clip(np.rint(v), 0, 255).astype(np.uint8)
+    return out
 
 
 def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optional[int] = None, seed: int = 0,
@@ -215,7 +218,7 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
     if n < 1:
         raise ValueError(f"count must be >= 1, got {count}")
     rng = np.random.default_rng(seed)
-    greys: dict = {}
+    greys: Dict[int, np.ndarray] = {}
     out = np.empty((n, H, W), np.uint8)
     for j in range(n):
         k, b = boxes[j % len(boxes)]
@@ -237,7 +240,7 @@ def _name(source: Any) -> str:
     return str(source) if isinstance(source, (str, Path)) else "items"
 
 
-def _items(source: Any, part: str) -> Tuple[list, Optional[List[str]]]:
+def _items(source: Any, part: str) -> Tuple[List[Any], Optional[List[str]]]:
     """(items, "file:line" of each item for info/bg files, else None)."""
     from . import datasets
 

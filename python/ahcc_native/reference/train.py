@@ -48,7 +48,7 @@ def integrals(samples: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     sm = inner.sum((1, 2)).astype(np.float64)
     sq = (inner * inner).sum((1, 2)).astype(np.float64)
     nf = np.sqrt(area * sq - sm * sm).astype(np.float32)
-    return ii, t, nf
+    return ii, t, np.asarray(nf, np.float32)
 
 
 def feature_values(samples: np.ndarray, rects: np.ndarray, weights: np.ndarray, tilted: np.ndarray, lbp: bool) -> np.ndarray:
@@ -62,7 +62,8 @@ def feature_values(samples: np.ndarray, rects: np.ndarray, weights: np.ndarray, 
 
             def cell(i: int, j: int) -> np.ndarray:
                 x0, y0 = x + i * w, y + j * h
-                return ii[:, y0, x0] - ii[:, y0, x0 + w] - ii[:, y0 + h, x0] + ii[:, y0 + h, x0 + w]
+                r: np.ndarray = ii[:, y0, x0] - ii[:, y0, x0 + w] - ii[:, y0 + h, x0] + ii[:, y0 + h, x0 + w]
+                return r
 
             c = cell(1, 1)
             code = np.zeros(n, np.int64)
