@@ -114,6 +114,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .cli_tools import add_parsers as add_tool_parsers  # synth, eval, calibrate, bench, models
 
     add_tool_parsers(sub)
+    from .cli_train import add_parsers as add_train_parsers
+
+    add_train_parsers(sub)
     return p
 
 
