@@ -357,3 +357,37 @@ def test_scale_factor_too_close_to_one_is_refused() -> None:
     with pytest.raises(ValueError, match="scale_factor"):
         c.detect_multi_scale(g, scale_factor=1.0000001)
     assert c.detect_multi_scale(g, scale_factor=1.001, min_size=(400, 400)).shape[1] == 4
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_detect_in_regions_equals_filtered_raw_windows(seed: int, tmp_path) -> None:
+    """Sized regions (the pipeline's per-blob crops): exactly the unmasked raw windows that lie inside
+    an admitting region's box, overlapping and frame-edge boxes included."""
+    from ahcc_native import _core
+
+    rng = np.random.default_rng(seed)
+    img = to_gray(photos()["astronaut"])
+    # one or two stages: raw windows nearly everywhere, so every box edge and merge is exercised
+    src = cascade(TREES if seed % 2 else FACE)
+    clf = an.CascadeClassifier(truncate_cascade(src, tmp_path / "cut.xml", 1 + seed % 2))
+    H, W = img.shape
+    raw = clf.detect_multi_scale(img, 1.1, 0)
+    regs = []
+    for _ in range(int(rng.integers(3, 8))):  # boxes around raw windows (some cut them), some overlapping
+        ax, ay, aw, ah = (int(v) for v in raw[int(rng.integers(len(raw)))])
+        x0, y0 = max(0, ax - int(rng.integers(-5, 40))), max(0, ay - int(rng.integers(-5, 40)))
+        x1, y1 = min(W, ax + aw + int(rng.integers(-10, 40))), min(H, ay + ah + int(rng.integers(-10, 40)))
+        lo = int(aw * rng.uniform(0.6, 1.0))
+        regs.append((x0, y0, max(x1 - x0, 0), max(y1 - y0, 0), lo, lo, int(aw * rng.uniform(1.0, 1.6)), 0))
+    regs.append((W - 90, H - 90, 90, 90, 24, 24, 0, 0))  # touching the frame's corner, no upper limit
+    r = np.asarray(regs, np.int32)
+    r[:, 7] = r[:, 6]
+    keep = np.zeros(len(raw), bool)
+    for x, y, w, h, lw, lh, hw, hh in r.tolist():
+        keep |= ((raw[:, 0] >= x) & (raw[:, 1] >= y) & (raw[:, 0] + raw[:, 2] <= x + w) & (raw[:, 1] + raw[:, 3] <= y + h)
+                 & (raw[:, 2] >= lw) & (raw[:, 3] >= lh) & ((hw == 0) | (raw[:, 2] <= hw)) & ((hh == 0) | (raw[:, 3] <= hh)))
+    want = raw[keep]
+    assert len(want) >= 5, "the regions should hold windows"
+    for threads in (1, 2):
+        got = clf._impl.detect_in_regions(img, 1.1, 0, 0, 0, 0, 0, r, threads)
+        assert rect_set(got) == rect_set(want)

@@ -10,6 +10,7 @@
 #include "ahcc/cascade.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -233,6 +234,7 @@ struct Box {
 struct Task {
     int level;
     Box box;
+    const cv::Mat* mask;  // the mask of this task's level (sized regions), or null for the call's mask
 };
 
 // Pixels and integrals of one region of a level.
@@ -482,6 +484,20 @@ bool centre_range(int c0, int c1, int grid, int step, float s, int win, int img,
     return g0 >= 0;
 }
 
+// Grid range of windows that (clipped to the image) lie inside [a0, a1) along one axis.
+bool inside_range(int a0, int a1, int grid, int step, float s, int win, int img, int& g0, int& g1) {
+    g0 = -1;
+    g1 = -1;
+    for (int g = 0; g < grid; g += step) {
+        const int r = img_coord(g, s);
+        if (r < a0) continue;
+        if (std::min(r + win, img) > a1) break;
+        if (g0 < 0) g0 = g;
+        g1 = g;
+    }
+    return g0 >= 0;
+}
+
 // Boxes whose windows overlap must merge (a window is scanned once); boxes whose pixel regions
 // overlap merge too when the merged region is no larger than the two apart (pixels are the cost
 // there, and the windows between them only get their first stage).
@@ -590,9 +606,12 @@ cv::Size Cascade::window_size() const { return {impl_->model.W, impl_->model.H};
 FeatureType Cascade::feature_type() const { return impl_->model.type; }
 int Cascade::num_stages() const { return static_cast<int>(impl_->model.stages.size()); }
 
-std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const DetectParams& params, const cv::Mat& mask,
-                                                  DetectStats* stats) const {
+namespace {
+
+std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const DetectParams& params, const cv::Mat& mask,
+                                 const std::vector<SizedRegion>* sized, DetectStats* stats) {
     check_params(gray, params, mask);
+    Cascade::Impl* impl_ = &impl;
     const Model& m = impl_->model;
     std::shared_ptr<const Plan> plan;
     {
@@ -625,24 +644,61 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
 #endif
     const Job job{&m, &gray, &mask, &levels, &plan->resizers, &eval, stride, fs, deep, 16};
 
+    const bool masked = !mask.empty() || sized;
     const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
+    static const cv::Mat no_mask;
+    std::deque<cv::Mat> level_masks;  // sized regions whose boxes had to merge: the exact window centres
     std::vector<Task> tasks;
     for (size_t li = 0; li < levels.size(); ++li) {
         const Level& L = levels[li];
         const int gw = L.grid_w - 1 - (L.grid_w - 1) % L.step;  // last grid position
         const int gh = L.grid_h - 1 - (L.grid_h - 1) % L.step;
-        if (mask.empty()) {
-            tasks.push_back({static_cast<int>(li), {0, 0, gw, gh}});
+        if (!masked) {
+            tasks.push_back({static_cast<int>(li), {0, 0, gw, gh}, nullptr});
             continue;
         }
         std::vector<Box> boxes;
-        for (const cv::Rect& r : regions) {
-            Box b{};
-            if (!centre_range(r.x, r.x + r.width - 1, L.grid_w, L.step, L.scale, L.win_w, gray.cols, b.x0, b.x1)) continue;
-            if (!centre_range(r.y, r.y + r.height - 1, L.grid_h, L.step, L.scale, L.win_h, gray.rows, b.y0, b.y1)) continue;
-            boxes.push_back(b);
+        if (sized) {
+            // The grid positions of the windows inside each admitting region's box, exactly.
+            for (const SizedRegion& r : *sized) {
+                const bool admits = L.win_w >= r.min_size.width && L.win_h >= r.min_size.height &&
+                                    (r.max_size.width == 0 || L.win_w <= r.max_size.width) &&
+                                    (r.max_size.height == 0 || L.win_h <= r.max_size.height);
+                Box bx{};
+                if (!admits || !inside_range(r.box.x, r.box.x + r.box.width, L.grid_w, L.step, L.scale, L.win_w, gray.cols, bx.x0, bx.x1) ||
+                    !inside_range(r.box.y, r.box.y + r.box.height, L.grid_h, L.step, L.scale, L.win_h, gray.rows, bx.y0, bx.y1))
+                    continue;
+                boxes.push_back(bx);
+            }
+        } else {
+            for (const cv::Rect& r : regions) {
+                Box bx{};
+                if (!centre_range(r.x, r.x + r.width - 1, L.grid_w, L.step, L.scale, L.win_w, gray.cols, bx.x0, bx.x1)) continue;
+                if (!centre_range(r.y, r.y + r.height - 1, L.grid_h, L.step, L.scale, L.win_h, gray.rows, bx.y0, bx.y1)) continue;
+                boxes.push_back(bx);
+            }
         }
-        for (const Box& b : merge_boxes(boxes, m.W, m.H, job.margin * L.step)) tasks.push_back({static_cast<int>(li), b});
+        const std::vector<Box> merged = merge_boxes(boxes, m.W, m.H, job.margin * L.step);
+        const cv::Mat* level_mask = nullptr;
+        if (sized) {
+            level_mask = &no_mask;  // unmerged boxes hold exactly the wanted windows
+            if (merged.size() != boxes.size()) {
+                // a merged box also covers windows of no region: test the centres of the wanted ones
+                cv::Mat lm(gray.size(), CV_8UC1, cv::Scalar(0));
+                const auto centre = [&](int g, int win, int img) {
+                    const int r = img_coord(g, L.scale);
+                    return r + (std::min(r + win, img) - r) / 2;
+                };
+                for (const Box& bx : boxes) {
+                    const int cx0 = centre(bx.x0, L.win_w, gray.cols), cx1 = centre(bx.x1, L.win_w, gray.cols);
+                    const int cy0 = centre(bx.y0, L.win_h, gray.rows), cy1 = centre(bx.y1, L.win_h, gray.rows);
+                    lm(cv::Rect(cx0, cy0, cx1 - cx0 + 1, cy1 - cy0 + 1) & cv::Rect(0, 0, gray.cols, gray.rows)).setTo(255);
+                }
+                level_masks.push_back(lm);
+                level_mask = &level_masks.back();
+            }
+        }
+        for (const Box& bx : merged) tasks.push_back({static_cast<int>(li), bx, level_mask});
     }
 
     std::vector<TaskResult> results(tasks.size());
@@ -653,7 +709,9 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
             const Task& task = tasks[t];
             const Level& L = levels[static_cast<size_t>(task.level)];
             const int x_start = std::max(0, task.box.x0 - job.margin * L.step);
-            run_task(job, task, x_start, sc, results[t]);
+            Job task_job = job;
+            if (task.mask) task_job.mask = task.mask;
+            run_task(task_job, task, x_start, sc, results[t]);
         }
     };
     const int nthreads = std::min<int>(params.num_threads, static_cast<int>(std::max<size_t>(tasks.size(), 1)));
@@ -686,6 +744,23 @@ std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const Det
         if (c.area() > 0) out.push_back(c);
     }
     return out;
+}
+
+}  // namespace
+
+std::vector<cv::Rect> Cascade::detect_multi_scale(const cv::Mat& gray, const DetectParams& params, const cv::Mat& mask,
+                                                  DetectStats* stats) const {
+    return run_detect(*impl_, gray, params, mask, nullptr, stats);
+}
+
+std::vector<cv::Rect> Cascade::detect_in_regions(const cv::Mat& gray, const DetectParams& params,
+                                                 const std::vector<SizedRegion>& regions, DetectStats* stats) const {
+    for (const SizedRegion& r : regions) {
+        if (r.box.width < 0 || r.box.height < 0 || r.min_size.width < 0 || r.min_size.height < 0 || r.max_size.width < 0 ||
+            r.max_size.height < 0)
+            throw std::invalid_argument("regions: negative box or size");
+    }
+    return run_detect(*impl_, gray, params, cv::Mat(), &regions, stats);
 }
 
 }  // namespace ahcc

@@ -110,6 +110,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     const int lo_s = 2 * p.min_radius, hi_s = 2 * p.max_radius;
     cv::Mat ball, cand = roi;  // cand empty = no restriction
     std::vector<cv::Rect> blobs;
+    std::vector<SizedRegion> regions;  // per blob: its grown box and the window sizes it allows
     bool have_sizes = true;
     int lo = lo_s, hi = hi_s;
     if (p.use_hsv) {
@@ -117,22 +118,21 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         cv::Mat cmask = roi.empty() ? ball : (ball & roi);
         blobs = blobs_of(cmask, p.min_blob_area);
         cand = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));  // a new buffer: cand may share roi's
+        int lo_all = INT_MAX, hi_all = 0;
         for (const cv::Rect& b : blobs) {
             const int gx = (b.width + 1) / 2, gy = (b.height + 1) / 2;
             const int x0 = std::max(b.x - gx, 0), y0 = std::max(b.y - gy, 0);
             const int x1 = std::min(b.x + b.width + gx, W), y1 = std::min(b.y + b.height + gy, H);
-            cand(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(255);
+            const cv::Rect box(x0, y0, x1 - x0, y1 - y0);
+            cand(box).setTo(255);
+            const int lo_b = std::max(static_cast<int>(0.75 * std::min(b.width, b.height)), lo_s);
+            const int hi_b = std::min(2 * std::max(b.width, b.height), hi_s);
+            if (lo_b > hi_b) continue;
+            regions.push_back(SizedRegion{box, cv::Size(lo_b, lo_b), cv::Size(hi_b, hi_b)});
+            lo_all = std::min(lo_all, lo_b), hi_all = std::max(hi_all, hi_b);
         }
-        if (!blobs.empty()) {
-            int smallest = INT_MAX, largest = 0;
-            for (const cv::Rect& b : blobs)
-                smallest = std::min(smallest, std::min(b.width, b.height)), largest = std::max(largest, std::max(b.width, b.height));
-            lo = std::max(static_cast<int>(0.75 * smallest), lo_s);
-            hi = std::min(2 * largest, hi_s);
-            have_sizes = lo <= hi;
-        } else {
-            have_sizes = false;
-        }
+        have_sizes = !regions.empty();
+        if (have_sizes) lo = lo_all, hi = hi_all;
     }
     std::vector<cv::Rect> raw, windows;
     std::vector<int> neigh;
@@ -144,7 +144,14 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             dp.min_size = cv::Size(lo, lo);
             dp.max_size = cv::Size(hi, hi);
             dp.num_threads = p.num_threads;
-            raw = cascade->detect_multi_scale(gray, dp, cand);
+            raw = p.use_hsv ? cascade->detect_in_regions(gray, dp, regions) : cascade->detect_multi_scale(gray, dp, cand);
+            // one order for both paths (the engine's raw order depends on how it splits the work)
+            std::sort(raw.begin(), raw.end(), [](const cv::Rect& a, const cv::Rect& b) {
+                if (a.width != b.width) return a.width < b.width;
+                if (a.height != b.height) return a.height < b.height;
+                if (a.y != b.y) return a.y < b.y;
+                return a.x < b.x;
+            });
             if (!raw.empty()) {
                 std::vector<cv::Rect> grouped = raw;
                 group_rectangles(grouped, p.min_neighbors, p.group_eps);

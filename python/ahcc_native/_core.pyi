@@ -28,6 +28,18 @@ class Cascade:
     def window_size(self) -> Tuple[int, int]: ...
     @property
     def num_stages(self) -> int: ...
+    def detect_in_regions(
+        self,
+        gray: npt.NDArray[np.uint8],
+        scale_factor: float,
+        min_neighbors: int,
+        min_w: int,
+        min_h: int,
+        max_w: int,
+        max_h: int,
+        regions: npt.NDArray[np.int32],
+        num_threads: int,
+    ) -> npt.NDArray[np.int32]: ...
     def detect(
         self,
         image: npt.NDArray[np.uint8],

@@ -7,14 +7,16 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
    means no restriction: the whole frame.
 2. ``"hsv"``: ball-colour mask (``profile``; ``"auto"`` picks indoor/outdoor by median V) AND the
    region of interest = candidate pixels; 8-connected blobs of at least ``min_blob_area`` pixels are
-   the candidates. The cascade mask is the union of the blobs' bounding boxes grown by half their
-   size (a ball's colour blob may cover only part of the ball, e.g. a patterned ball); the cascade's
-   ``min_size``/``max_size`` come from the blobs: ``[0.75 * smallest side, 2 * largest side]``, clipped to
-   ``[2 * min_radius, 2 * max_radius]``. No blob: no detection, no cascade call.
+   the candidates. Each blob's box grown by half its size (a ball's colour blob may cover only part
+   of the ball, e.g. a patterned ball) is a region: the cascade scans the windows that lie inside a
+   region (as on a crop of it) with sizes ``[max(int(0.75 * shorter side), 2 * min_radius),
+   min(2 * longer side, 2 * max_radius)]`` of that blob, all regions in one pyramid
+   (``Cascade.detect_in_regions``). The candidate mask (``DebugInfo.candidates``) is the union of the
+   grown boxes. No blob, or none whose sizes allow a window: no detection, no cascade call.
    Without ``"hsv"`` the cascade runs on the region of interest (or the whole frame), sizes
    ``[2 * min_radius, 2 * max_radius]``.
-3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``, mask as above) grouped with
-   ``group_rectangles(raw, min_neighbors, 0.2)`` and clipped to the frame; a window's ``neighbours`` is
+3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``, regions or mask as above), sorted by
+   ``(w, h, y, x)``, grouped with ``group_rectangles(raw, min_neighbors, 0.2)`` and clipped to the frame; a window's ``neighbours`` is
    the number of raw windows similar to it (OpenCV's eps=0.2 rule). Without ``"cascade"`` the windows
    are the candidate blobs' boxes made square (needs ``"hsv"``), neighbours 1.
 4. ``"hough"``: in each window's grey patch (grown by a quarter of the window on each side, clipped),
@@ -46,7 +48,9 @@ from .color import HsvProfile, PROFILES, auto_profile, get_profile
 __all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_MODEL", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
-DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ball_proto.xml"
+#: The bundled model that ``detect(frame)`` and ``Detector()`` run (see ``ahcc_native.models()``).
+DEFAULT_MODEL_NAME = "orange"
+DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ball_haar.xml"
 GROUP_EPS = 0.2
 
 
@@ -165,6 +169,21 @@ def _circle_support(patch: np.ndarray, cx: float, cy: float, r: float, param1: f
     return hits / 64.0
 
 
+def _sized(raw: np.ndarray, regions: Sequence[Tuple[int, int, int, int, int, int]]) -> np.ndarray:
+    """The raw windows (clipped to the frame, as the engine returns them) that lie inside a blob's
+    box ``[x0, x1) x [y0, y1)`` whose sizes ``[lo, hi]`` admit the window (width and height): what
+    ``Cascade.detect_in_regions`` scans."""
+    if len(raw) == 0:
+        return raw
+    r = raw.astype(np.int64)
+    keep = np.zeros(len(raw), bool)
+    for x0, y0, x1, y1, lo, hi in regions:
+        keep |= ((r[:, 0] >= x0) & (r[:, 1] >= y0) & (r[:, 0] + r[:, 2] <= x1) & (r[:, 1] + r[:, 3] <= y1)
+                 & (r[:, 2] >= lo) & (r[:, 2] <= hi) & (r[:, 3] >= lo) & (r[:, 3] <= hi))
+    out: np.ndarray = raw[keep]
+    return out
+
+
 def _blobs(cand: np.ndarray, min_area: int) -> np.ndarray:
     """8-connected blobs of at least ``min_area`` pixels as (x, y, w, h), sorted by (y, x, w, h)
     (label numbering differs between labelling algorithms; this order does not)."""
@@ -178,9 +197,12 @@ class Detector:
     """The AHCC ball detector (see the module docstring for the data flow and the score).
 
     Args:
-        cascade: a cascade XML path, or None for the bundled ``models/ball_proto.xml``.
+        cascade: a cascade XML path, or None for the bundled model ``model``.
+        model: a bundled model's name (``ahcc_native.models()``), or None for the default
+            (``DEFAULT_MODEL_NAME``); not together with ``cascade``.
         profile: ball colour: ``"auto"`` (indoor/outdoor per frame by median V), a name in
-            ``PROFILES`` or an :class:`HsvProfile`.
+            ``PROFILES`` or an :class:`HsvProfile`; None means the bundled model's own profile
+            (``"auto"`` with a ``cascade`` file).
         stages: a subset of ``("hull", "hsv", "cascade", "hough")`` with ``"cascade"`` or ``"hsv"``.
         tolerance: HSV profile widening (``HsvProfile.widened``), in [0, 1].
         scale_factor, min_neighbors: the cascade's.
@@ -193,7 +215,7 @@ class Detector:
     def __init__(
         self,
         cascade: Optional[Union[str, "Path"]] = None,
-        profile: Union[str, HsvProfile] = "auto",
+        profile: Optional[Union[str, HsvProfile]] = None,
         stages: Sequence[str] = STAGES,
         tolerance: float = 0.0,
         scale_factor: float = 1.1,
@@ -205,13 +227,28 @@ class Detector:
         min_blob_area: int = 12,
         hough_param1: float = 100.0,
         hough_param2: float = 15.0,
+        model: Optional[str] = None,
         _kernels: Optional[Kernels] = None,
     ) -> None:
         self._native = _kernels is None
         self._k = _kernels if _kernels is not None else native_kernels()
         if cascade is not None and not isinstance(cascade, (str, Path)):
             raise TypeError(f"cascade must be None or a path, got {type(cascade).__name__}")
-        self.cascade_path = str(DEFAULT_MODEL if cascade is None else cascade)
+        if model is not None and cascade is not None:
+            raise ValueError("pass either cascade (a file) or model (a bundled model's name), not both")
+        if cascade is None:
+            from .registry import model_info
+
+            info = model_info(DEFAULT_MODEL_NAME if model is None else model)
+            self.model: Optional[str] = info.name
+            self.cascade_path = str(info.path)
+            if profile is None:
+                profile = info.profile
+        else:
+            self.model = None
+            self.cascade_path = str(cascade)
+        if profile is None:
+            profile = "auto"
         if isinstance(profile, str) and profile != "auto":
             get_profile(profile)
         elif not isinstance(profile, (str, HsvProfile)):
@@ -302,6 +339,7 @@ class Detector:
                 roi = hull
         lo_s, hi_s = 2 * self.min_radius, 2 * self.max_radius
         ball, blobs = zeros, empty
+        regions: List[Tuple[int, int, int, int, int, int]] = []  # per blob: box x0, y0, x1, y1 and sizes lo, hi
         cand: Optional[np.ndarray] = None if roi is full else roi
         sizes: Optional[Tuple[int, int]] = (lo_s, hi_s)
         if "hsv" in self.stages:
@@ -311,14 +349,12 @@ class Detector:
             cand = np.zeros((H, W), np.uint8)
             for x, y, w, h in blobs.tolist():
                 gx, gy = (w + 1) // 2, (h + 1) // 2
-                cand[max(y - gy, 0):y + h + gy, max(x - gx, 0):x + w + gx] = 255
-            if len(blobs):
-                lo = int(0.75 * int(np.minimum(blobs[:, 2], blobs[:, 3]).min()))
-                hi = 2 * int(np.maximum(blobs[:, 2], blobs[:, 3]).max())
-                lo, hi = max(lo, lo_s), min(hi, hi_s)
-                sizes = (lo, hi) if lo <= hi else None
-            else:
-                sizes = None
+                x0, y0, x1, y1 = max(x - gx, 0), max(y - gy, 0), min(x + w + gx, W), min(y + h + gy, H)
+                cand[y0:y1, x0:x1] = 255
+                lo_b, hi_b = max(int(0.75 * min(w, h)), lo_s), min(2 * max(w, h), hi_s)
+                if lo_b <= hi_b:
+                    regions.append((x0, y0, x1, y1, lo_b, hi_b))
+            sizes = (min(r[4] for r in regions), max(r[5] for r in regions)) if regions else None
         raw = empty
         if "cascade" in self.stages:
             assert self._clf is not None
@@ -328,6 +364,9 @@ class Detector:
                 lo, hi = sizes
                 raw = np.asarray(self._clf.detect_multi_scale(gray, self.scale_factor, 0, (lo, lo), (hi, hi), cand,
                                                               self.num_threads), np.int32).reshape(-1, 4)
+                if "hsv" in self.stages:
+                    raw = _sized(raw, regions)
+                raw = raw[np.lexsort((raw[:, 0], raw[:, 1], raw[:, 3], raw[:, 2]))] if len(raw) else raw
                 windows = _clip(k.group_rectangles(raw, self.min_neighbors, GROUP_EPS), (H, W)) if len(raw) else empty
                 neigh = _similar_counts(windows, raw, GROUP_EPS)
         else:

@@ -40,6 +40,13 @@ struct DetectParams {
     int num_threads = 1;
 };
 
+/// A box that windows must lie in, with the window sizes allowed there (see Cascade::detect_in_regions).
+struct SizedRegion {
+    cv::Rect box;
+    cv::Size min_size{0, 0};
+    cv::Size max_size{0, 0};  ///< 0 = no upper limit
+};
+
 /// Counters of one detection call (what work was done), for tests and benchmarks.
 struct DetectStats {
     long long levels = 0;          ///< pyramid levels scanned
@@ -68,6 +75,15 @@ public:
     /// @throws std::invalid_argument on bad parameters.
     std::vector<cv::Rect> detect_multi_scale(const cv::Mat& gray, const DetectParams& params,
                                              const cv::Mat& mask = cv::Mat(), DetectStats* stats = nullptr) const;
+
+    /// @brief The raw windows of detect_multi_scale (no mask) that, clipped to the image, lie inside a
+    /// region's box and whose size is within that region's limits (max 0 = none), then grouped with
+    /// params.min_neighbors: what running the cascade on each region's crop would scan, in one
+    /// pyramid (each level is built only where its windows are wanted). Levels outside params'
+    /// min/max size are skipped as usual.
+    /// @throws std::invalid_argument as detect_multi_scale, or for negative box or size values.
+    std::vector<cv::Rect> detect_in_regions(const cv::Mat& gray, const DetectParams& params,
+                                            const std::vector<SizedRegion>& regions, DetectStats* stats = nullptr) const;
 
     cv::Size window_size() const;
     FeatureType feature_type() const;

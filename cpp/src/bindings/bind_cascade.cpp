@@ -55,6 +55,31 @@ void bind_cascade(py::module_& m) {
                                [](const ahcc::Cascade& c) { return py::make_tuple(c.window_size().width, c.window_size().height); })
         .def_property_readonly("num_stages", &ahcc::Cascade::num_stages)
         .def(
+            "detect_in_regions",
+            [](const ahcc::Cascade& c, const py::array& gray, double scale_factor, int min_neighbors, int min_w, int min_h, int max_w,
+               int max_h, const py::array& regions, int num_threads) {
+                const cv::Mat g = mat_u8(gray, "gray", 1);
+                const std::vector<int32_t> r = to_vector<int32_t>(regions, "regions");
+                if (r.size() % 8) throw py::value_error("regions must have 8 columns: x, y, w, h, min_w, min_h, max_w, max_h");
+                std::vector<ahcc::SizedRegion> rs;
+                for (size_t i = 0; i < r.size(); i += 8)
+                    rs.push_back({cv::Rect(r[i], r[i + 1], r[i + 2], r[i + 3]), cv::Size(r[i + 4], r[i + 5]), cv::Size(r[i + 6], r[i + 7])});
+                ahcc::DetectParams p;
+                p.scale_factor = scale_factor;
+                p.min_neighbors = min_neighbors;
+                p.min_size = cv::Size(min_w, min_h);
+                p.max_size = cv::Size(max_w, max_h);
+                p.num_threads = num_threads;
+                std::vector<cv::Rect> rects;
+                {
+                    py::gil_scoped_release nogil;
+                    rects = c.detect_in_regions(g, p, rs);
+                }
+                return rects_to_array(rects);
+            },
+            py::arg("gray"), py::arg("scale_factor"), py::arg("min_neighbors"), py::arg("min_w"), py::arg("min_h"), py::arg("max_w"),
+            py::arg("max_h"), py::arg("regions"), py::arg("num_threads"))
+        .def(
             "detect",
             [](const ahcc::Cascade& c, const py::array& image, double scale_factor, int min_neighbors, int min_w, int min_h, int max_w,
                int max_h, const py::object& mask, int num_threads, bool with_stats) {
