@@ -144,7 +144,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
             im, ob = r["summary"]["image"] or {}, r["summary"]["object"]
             print(f"  {' + '.join(r['stages']):<34} {_fmt(im.get('accuracy'))}   {_fmt(im.get('recall'))}   "
                   f"{_fmt(im.get('precision'))}    {_fmt(im.get('f1'))}   {_fmt(ob['f1'] if ob else None)}     "
-                  f"{ob['fp_per_image'] if ob else float('nan'):.2f}")
+                  f"{format(ob['fp_per_image'], '.2f') if ob else '   -'}")
     if args.report:
         from .report import write_report
 

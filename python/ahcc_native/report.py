@@ -69,7 +69,7 @@ def ablation_table(rows: Sequence[Dict[str, Any]]) -> List[str]:
         im, ob = s.get("image") or {}, s.get("object")
         out.append(f"| {' + '.join(r['stages'])} | {_pct(im.get('accuracy'))} | {_pct(im.get('recall'))} | "
                    f"{_pct(im.get('precision'))} | {_pct(im.get('f1'))} | {_pct(ob['f1']) if ob else '-'} | "
-                   f"{ob['fp_per_image'] if ob else 0:.2f} | {s['ms_per_image']['mean']:.1f} |")
+                   f"{format(ob['fp_per_image'], '.2f') if ob else '-'} | {s['ms_per_image']['mean']:.1f} |")
     return out + [""]
 
 
