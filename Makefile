@@ -11,7 +11,7 @@ APT_PACKAGES := make g++ cmake pkg-config python3 python3-venv python3-dev libop
 APT_PACKAGES += ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs
 SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' -o -name '*.json' \) 2>/dev/null)
 
-.PHONY: all setup system demo test test-cv5 bench typecheck clean
+.PHONY: all setup system demo test test-cv5 bench models typecheck clean
 
 all: test
 
@@ -57,6 +57,11 @@ test-cv5: setup
 	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image rosbags matplotlib
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
+
+# Retrain the ball cascade (the paper's preset, seeded, shared/data training split) and remake the
+# bundled orange and white models with their held-out figures (scripts/make_models.py). About an hour here.
+models: setup
+	$(PY) scripts/make_models.py
 
 bench: setup
 	$(PY) -m pytest bench -q

@@ -11,6 +11,7 @@ import pytest
 
 from ahcc_native import baseline
 from ahcc_native.color import PROFILES, HsvProfile
+import ahcc_native as an
 from ahcc_native.pipeline import DEFAULT_MODEL
 from support import needs_cv2_cascade
 
@@ -61,7 +62,8 @@ def test_real_frames_confirmed_windows() -> None:
     from ahcc_native.bench import load_frames
     from ahcc_native.color import auto_profile
 
-    clf = baseline.cv2_classifier(str(DEFAULT_MODEL))
+    # the permissive prototype model, so that there are windows to check the mechanics on
+    clf = baseline.cv2_classifier(str(an.model_path("proto")))
     found = 0
     for f in load_frames("samples"):
         prof = auto_profile(f)

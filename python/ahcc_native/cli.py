@@ -73,7 +73,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cv2.setNumThreads(1)
     det = Detector()
-    print(f"AHCC pipeline demo: model {DEFAULT_MODEL.name}, stages {'+'.join(det.stages)}, OpenCV {cv2.__version__}")
+    print(f"AHCC pipeline demo: model {det.model} ({DEFAULT_MODEL.name}), stages {'+'.join(det.stages)}, OpenCV {cv2.__version__}")
     panel_done = False
     for f in sample_frames():
         img = _read(str(f))

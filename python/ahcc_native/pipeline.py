@@ -50,7 +50,7 @@ __all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_M
 STAGES = ("hull", "hsv", "cascade", "hough")
 #: The bundled model that ``detect(frame)`` and ``Detector()`` run (see ``ahcc_native.models()``).
 DEFAULT_MODEL_NAME = "orange"
-DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ball_haar.xml"
+DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ball_orange.xml"
 GROUP_EPS = 0.2
 
 
