@@ -7,7 +7,8 @@
 2. Per model, the number of stages kept (a cascade cut after stage N is a cascade) is chosen on the
    TRAINING split only: ``orange`` maximises object-level F1 (IoU >= 0.5) of the full pipeline with the
    ``auto`` profile on the orange_ball training frames; ``white`` maximises image-level F1 with the
-   ``white`` profile on every 4th soccer_posneg training image. Ties go to more stages.
+   ``white`` profile on every 4th soccer_posneg training image. Ties go to the better centre-rule F1
+   (object level), then to more stages.
 3. Held-out figures (index % 5 == 4 per folder, never trained or tuned on) are measured and written
    into ``models/models.json``.
 
@@ -84,14 +85,17 @@ def main() -> int:
     chosen: Dict[str, int] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for name, (profile, items, level) in tune.items():
-            best = (-1.0, 0)
+            best = (-1.0, -1.0, 0)
             for n in range(args.min_stages, S + 1):
                 s = evaluate(cut(base, Path(tmp) / f"{name}{n}.xml", n), profile, items)
                 f1 = float(s[level]["f1"]) if s[level] else 0.0
-                print(f"{name}: {n} stages, training-split {level} F1 {f1:.3f}", flush=True)
-                best = max(best, (f1, n))
-            chosen[name] = best[1]
-            cut(base, MODELS / f"ball_{name}.xml", best[1])
+                # the centre rule (a window whose centre is on the ball) breaks ties, e.g. when every
+                # cut finds the balls with windows of the wrong size (IoU F1 0 everywhere)
+                cf1 = float(s[level]["centre_rule"]["f1"]) if level == "object" else 0.0
+                print(f"{name}: {n} stages, training-split {level} F1 {f1:.3f} (centre rule {cf1:.3f})", flush=True)
+                best = max(best, (f1, cf1, n))
+            chosen[name] = best[2]
+            cut(base, MODELS / f"ball_{name}.xml", best[2])
     day, where = time.strftime("%Y-%m-%d"), machine()
     held = {"orange": [("orange_ball", "auto", orange, "object")],
             "white": [("soccer_posneg", "white", posneg, "image"), ("robocup_msl", "white", msl, "object"),
