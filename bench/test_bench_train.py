@@ -70,20 +70,26 @@ def test_split_search(benchmark: pytest.FixtureRequest) -> None:
 def test_thread_scaling() -> None:
     rects, weights, tilted = features(TrainParams())
     s, y, w = _data(2000)
-    times = {}
+    times: Dict[int, float] = {}
+    cpu: Dict[int, float] = {}
     results = {}
     for threads in (1, 2):
-        ts = []
+        ts, cs = [], []
         for _ in range(3):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             results[threads] = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
             ts.append(time.perf_counter() - t0)
+            cs.append(time.process_time() - c0)
         times[threads] = float(np.median(ts))
+        cpu[threads] = float(np.median(cs))
     assert results[1] == results[2]
     speedup = times[1] / times[2]
     thr = len(rects) * len(s) / times[1]
+    thr_cpu = len(rects) * len(s) / cpu[1]
     _record("thread_scaling", {"features": len(rects), "samples": len(s), "t1_s": times[1], "t2_s": times[2],
-                               "speedup": speedup, "feature_samples_per_s_per_thread": thr})
+                               "speedup": speedup, "feature_samples_per_s_per_thread": thr,
+                               "cpu_s_1": cpu[1], "cpu_s_2": cpu[2],
+                               "feature_samples_per_cpu_s": thr_cpu})
     assert speedup >= 1.7, f"1 -> 2 threads: {speedup:.2f}x (target >= 1.7x; the machine's load counts)"
 
 
@@ -97,10 +103,11 @@ def test_wall_time_20_stages(tmp_path: Path) -> None:
     from ahcc_native.train import train_cascade
 
     pos, bgs, info = training_data(SHARED, 1100)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     r = train_cascade(pos, bgs, tmp_path / "run", stages=20, mode="BASIC", max_depth=1, num_pos=1000, num_neg=3000,
                       threads=2, progress=sys.stderr)
     wall = time.perf_counter() - t0
-    _record("wall_20_stages", {"seconds": wall, "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
+    _record("wall_20_stages", {"seconds": wall, "cpu_seconds_all_threads": time.process_time() - c0,
+                               "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
                                "stop": r.stop, "data": info})
     assert wall <= 15 * 60, f"{wall / 60:.1f} min (target <= 15 min)"

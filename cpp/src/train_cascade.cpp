@@ -5,6 +5,7 @@
 // evaluated in parallel but consumed strictly in reader order, so the windows mined and the state
 // after mining do not depend on the thread count.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,18 +31,42 @@ struct WindowView {
     float norm;
 };
 
-bool cascade_accepts(const std::vector<TrainStage>& stages, const std::vector<TrainFeature>& feats, bool lbp,
-                     const WindowView& wv) {
-    auto value = [&](int fi) -> float {
-        const TrainFeature& f = feats[static_cast<size_t>(fi)];
-        if (lbp) {
-            int p[16];
-            lbp_offsets(f, wv.stride, p);
-            return static_cast<float>(lbp_code(p, [&](int q) { return wv.sum[q]; }));
+// Corner offsets, for one integral stride, of the features the cascade uses (computed once per level).
+struct UsedOffsets {
+    std::vector<int> slot;  // feature index -> slot, -1 when unused
+    std::vector<int> used;
+    std::vector<Offsets> haar;
+    std::vector<std::array<int, 16>> lbp;
+
+    UsedOffsets(const std::vector<TrainStage>& stages, size_t nfeat) : slot(nfeat, -1) {
+        for (const auto& st : stages)
+            for (const auto& t : st.trees)
+                for (int f : t.feature)
+                    if (slot[static_cast<size_t>(f)] < 0) {
+                        slot[static_cast<size_t>(f)] = static_cast<int>(used.size());
+                        used.push_back(f);
+                    }
+    }
+    void set_stride(const std::vector<TrainFeature>& feats, bool is_lbp, int stride) {
+        haar.resize(used.size());
+        lbp.resize(used.size());
+        for (size_t k = 0; k < used.size(); ++k) {
+            const TrainFeature& f = feats[static_cast<size_t>(used[k])];
+            if (is_lbp)
+                lbp_offsets(f, stride, lbp[k].data());
+            else
+                haar[k] = haar_offsets(f, stride);
         }
-        const Offsets o = haar_offsets(f, wv.stride);
-        const int32_t* b = f.tilted ? wv.tilted : wv.sum;
-        return haar_value(o, [&](int q) { return b[q]; }, wv.norm);
+    }
+};
+
+bool cascade_accepts(const std::vector<TrainStage>& stages, const std::vector<TrainFeature>& feats, bool lbp,
+                     const UsedOffsets& uo, const WindowView& wv) {
+    auto value = [&](int fi) -> float {
+        const size_t k = static_cast<size_t>(uo.slot[static_cast<size_t>(fi)]);
+        if (lbp) return static_cast<float>(lbp_code(uo.lbp[k].data(), [&](int q) { return wv.sum[q]; }));
+        const int32_t* b = feats[static_cast<size_t>(fi)].tilted ? wv.tilted : wv.sum;
+        return haar_value(uo.haar[k], [&](int q) { return b[q]; }, wv.norm);
     };
     for (const TrainStage& st : stages)
         if (!stage_accepts(stage_sum(st, value), st.threshold)) return false;
@@ -90,6 +115,8 @@ std::vector<uint8_t> CascadeTrainer::passes(const uint8_t* pixels, int count) co
     if (stages_.empty()) return out;
     bool tilted = false;
     for (const auto& f : features_) tilted = tilted || f.tilted;
+    UsedOffsets uo(stages_, features_.size());
+    uo.set_stride(features_, lbp_, w_ + 1);
     parallel_chunks(count, threads_, [&](int b, int e) {
         cv::Mat sum, sq, tl;
         for (int i = b; i < e; ++i) {
@@ -100,7 +127,7 @@ std::vector<uint8_t> CascadeTrainer::passes(const uint8_t* pixels, int count) co
                 cv::integral(img, sum, sq, CV_32S, CV_64F);
             const WindowView wv{sum.ptr<int32_t>(), tilted ? tl.ptr<int32_t>() : nullptr, w_ + 1,
                                 lbp_ ? 0.f : norm_factor(sum, sq, 0, 0, w_, h_)};
-            out[static_cast<size_t>(i)] = cascade_accepts(stages_, features_, lbp_, wv) ? 1 : 0;
+            out[static_cast<size_t>(i)] = cascade_accepts(stages_, features_, lbp_, uo, wv) ? 1 : 0;
         }
     });
     return out;
@@ -177,6 +204,7 @@ int CascadeTrainer::mine(int count, double min_acceptance, std::vector<uint8_t>&
     int got = 0;
     cv::Mat sum, sq, tl;
     std::vector<cv::Point> pts;
+    UsedOffsets uo(stages_, features_.size());
     for (;;) {
         // the remaining windows of this level, in reader order
         pts.clear();
@@ -200,6 +228,7 @@ int CascadeTrainer::mine(int count, double min_acceptance, std::vector<uint8_t>&
         else
             cv::integral(level_, sum, sq, CV_32S, CV_64F);
         std::vector<uint8_t> ok(pts.size(), 0);
+        uo.set_stride(features_, lbp_, static_cast<int>(sum.step1()));
         if (stages_.empty()) {
             std::fill(ok.begin(), ok.end(), uint8_t(1));
         } else {
@@ -208,7 +237,7 @@ int CascadeTrainer::mine(int count, double min_acceptance, std::vector<uint8_t>&
                     const cv::Point p = pts[static_cast<size_t>(k)];
                     const WindowView wv{sum.ptr<int32_t>(p.y) + p.x, tilted ? tl.ptr<int32_t>(p.y) + p.x : nullptr,
                                         static_cast<int>(sum.step1()), lbp_ ? 0.f : norm_factor(sum, sq, p.x, p.y, w_, h_)};
-                    ok[static_cast<size_t>(k)] = cascade_accepts(stages_, features_, lbp_, wv) ? 1 : 0;
+                    ok[static_cast<size_t>(k)] = cascade_accepts(stages_, features_, lbp_, uo, wv) ? 1 : 0;
                 }
             });
         }
