@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Make the bundled ``orange`` and ``white`` models from the trained ball cascade (``make models``).
 
-1. The ball cascade: ``scripts/train_ball_cascade.py`` (the paper's preset, seeded; training split of
-   ``shared/data`` only) writes ``out/ball_haar/cascade.xml``; ``--skip-training`` reuses
-   ``python/ahcc_native/models/ball_haar.xml``.
+1. The cascades: ``scripts/train_ball_cascade.py`` (the paper's preset, seeded; robocup_msl and
+   orange_ball training splits) writes ``models/ball_haar.xml``, the base of ``white``;
+   ``scripts/train_orange_cascade.py`` (orange_ball training frames plus synthetic orange scenes)
+   writes ``models/orange_haar.xml``, the base of ``orange``. ``--skip-training`` reuses both files.
 2. Per model, the number of stages kept (a cascade cut after stage N is a cascade) is chosen on the
    TRAINING split only: ``orange`` maximises object-level F1 (IoU >= 0.5) of the full pipeline with the
    ``auto`` profile on the orange_ball training frames; ``white`` maximises image-level F1 with the
@@ -72,21 +73,23 @@ def main() -> int:
     from ahcc_native import datasets
     from ahcc_native.bench import machine
 
-    base = MODELS / "ball_haar.xml"
+    bases = {"white": MODELS / "ball_haar.xml", "orange": MODELS / "orange_haar.xml"}
     if not args.skip_training:
         subprocess.run([sys.executable, str(ROOT / "scripts" / "train_ball_cascade.py"), "--out", str(ROOT / "out" / "ball_haar"),
-                        "--model", str(base)], check=True)
+                        "--model", str(bases["white"])], check=True)
+        subprocess.run([sys.executable, str(ROOT / "scripts" / "train_orange_cascade.py"), "--out", str(ROOT / "out" / "orange_haar"),
+                        "--model", str(bases["orange"])], check=True)
     orange = datasets.load(DATA / "orange_ball").items
     msl = datasets.load(DATA / "robocup_msl").items
     posneg = datasets.load(DATA / "soccer_posneg").items
     tune = {"orange": ("auto", datasets.split(orange, "train"), "object"),
             "white": ("white", datasets.split(posneg, "train")[::4], "image")}
-    S = num_stages(base)
     chosen: Dict[str, int] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for name, (profile, items, level) in tune.items():
+            base = bases[name]
             best = (-1.0, -1.0, 0)
-            for n in range(args.min_stages, S + 1):
+            for n in range(args.min_stages, num_stages(base) + 1):
                 s = evaluate(cut(base, Path(tmp) / f"{name}{n}.xml", n), profile, items)
                 f1 = float(s[level]["f1"]) if s[level] else 0.0
                 # the centre rule (a window whose centre is on the ball) breaks ties, e.g. when every
@@ -107,6 +110,7 @@ def main() -> int:
         name = entry["name"]
         entry["file"] = f"ball_{name}.xml"
         entry["stages"] = chosen[name]
+        entry["cut_from"] = bases[name].name
         figs = []
         for set_name, profile, items, level in held[name]:
             test = datasets.split(items, "test")
