@@ -104,8 +104,13 @@ def test_wall_time_20_stages(tmp_path: Path) -> None:
 
     pos, bgs, info = training_data(SHARED, 1100)
     t0, c0 = time.perf_counter(), time.process_time()
+
+    def partial(rep: object) -> None:  # a run cut short still leaves its figure so far
+        _record("wall_20_stages_partial", {"seconds": time.perf_counter() - t0, "stages_done": getattr(rep, "stage") + 1,
+                                           "cpu_seconds_all_threads": time.process_time() - c0})
+
     r = train_cascade(pos, bgs, tmp_path / "run", stages=20, mode="BASIC", max_depth=1, num_pos=1000, num_neg=3000,
-                      threads=2, progress=sys.stderr)
+                      threads=2, progress=sys.stderr, on_stage=partial)
     wall = time.perf_counter() - t0
     _record("wall_20_stages", {"seconds": wall, "cpu_seconds_all_threads": time.process_time() - c0,
                                "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
