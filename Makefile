@@ -66,3 +66,37 @@ typecheck: setup
 
 clean:
 	rm -rf build $(VENV) $(VENV)-cv5 out .pytest_cache .benchmarks
+
+# --- hardening (issue 7): sanitizer build, fuzzing, leak and concurrency measurements ---------------
+# test-sanitize: a second venv (.venv-san, the same packages as .venv) with the wheel built with
+# -DAHCC_SANITIZE=ON (-fsanitize=address,undefined) in build/san, and the test suite run with gcc's
+# libasan preloaded into the (uninstrumented) Python. LeakSanitizer is off for the Python process
+# (CPython and NumPy keep interned objects until exit); leaks are measured by bench/test_bench_leaks.py
+# and the valgrind run of `make valgrind`. SAN_TESTS picks what runs (default: the whole suite).
+SAN_VENV ?= .venv-san
+SAN_TESTS ?= tests
+SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) PYTHONMALLOC=malloc \
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+FUZZ_SECONDS ?= 20
+FUZZ_LONG_RUNS ?= 1000000
+FUZZ_TARGETS := cascade_xml vec datasets image_api
+
+.PHONY: test-sanitize fuzz fuzz-long valgrind
+
+$(SAN_VENV)/.deps: $(VENV)/.deps
+	rm -rf $(SAN_VENV) && $(PYTHON) -m venv $(SAN_VENV)
+	$(PIP) freeze --exclude ahcc_native --exclude-editable > build/san-requirements.txt
+	$(SAN_VENV)/bin/pip install -q --upgrade pip
+	$(SAN_VENV)/bin/pip install -q --only-binary atheris -r build/san-requirements.txt "atheris>=2.3"
+	touch $@
+
+$(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
+	rm -rf build/san/wheels
+	$(SAN_VENV)/bin/pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
+	  -Ccmake.define.AHCC_SANITIZE=ON -Cbuild-dir=build/san/{wheel_tag} .
+	$(SAN_VENV)/bin/pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
+	touch $@
+
+test-sanitize: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
