@@ -46,6 +46,8 @@ int h_pass_avx2(const uint8_t* s, const ResizeAxis& ax, int x, int hi, int gathe
 
 // Block k (destinations 8k..8k+7) into out8, when its sources fit one 16-byte shuffle.
 bool h_block_avx2(const uint8_t* s, const ResizeAxis& ax, int k, uint16_t* out8) {
+    // k may name a block past the last whole one (a destination row narrower than 8, or its tail)
+    if (k < 0 || static_cast<size_t>(k) >= ax.block_base.size()) return false;
     const int base = ax.block_base[static_cast<size_t>(k)];
     if (base < 0) return false;
     const __m256i src16 = _mm256_broadcastsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(s + base)));

@@ -45,7 +45,7 @@ import struct
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -65,6 +65,8 @@ __all__ = [
     "read_masks",
     "mask_boxes",
     "image_size",
+    "read_images",
+    "ON_ERROR",
 ]
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp", ".pgm", ".ppm")
@@ -150,6 +152,15 @@ def split(items: Sequence[Item], part: str) -> List[Item]:
 
 # --- images --------------------------------------------------------------------------------------
 
+def _is_file(p: Path) -> bool:
+    """``p.is_file()``, False also for a name the system cannot look up (too long, a NUL byte): such
+    names come from label files and must be reported as missing, not raise OSError."""
+    try:
+        return p.is_file()
+    except (OSError, ValueError):
+        return False
+
+
 def read_image(path: PathLike, grey: bool = False) -> np.ndarray:
     """A BGR uint8 (H, W, 3) image (grey (H, W) with ``grey=True``).
 
@@ -160,12 +171,60 @@ def read_image(path: PathLike, grey: bool = False) -> np.ndarray:
     import cv2
 
     p = Path(path)
-    if not p.is_file():
+    if not _is_file(p):
         raise FileNotFoundError(f"image {p} does not exist")
+    try:
+        with open(p, "rb") as f:
+            head = f.read(8)
+            f.seek(max(0, f.seek(0, 2) - 64))
+            tail = f.read()
+    except OSError as e:
+        raise ValueError(f"image {p} cannot be read ({e.strerror or e})") from None
+    cut = _truncation(head, tail)
+    if cut:
+        raise ValueError(f"image {p} is truncated ({cut})")
     img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE if grey else cv2.IMREAD_COLOR)
     if img is None:
         raise ValueError(f"image {p} cannot be read (not an image, or a format OpenCV cannot decode)")
     return np.asarray(img)
+
+
+def _truncation(head: bytes, tail: bytes) -> str:
+    """Why a JPEG or PNG file (its first 8 and last 64 bytes) is cut short ("" when whole or another
+    format). OpenCV decodes a truncated JPEG without an error (the missing rows come out grey), so
+    the end marker is checked: JPEG must end with EOI (FF D9; trailing padding allowed), PNG with
+    its IEND chunk."""
+    if head[:2] == b"\xff\xd8":
+        return "" if b"\xff\xd9" in tail else "no JPEG end-of-image marker"
+    if head[:8] == b"\x89PNG\r\n\x1a\n":
+        return "" if b"IEND" in tail else "no PNG IEND chunk"
+    return ""
+
+
+ON_ERROR = ("raise", "skip")
+
+
+def read_images(items: Iterable[Item], grey: bool = False, on_error: str = "raise",
+                log: Optional[Any] = None) -> Iterator[Tuple[Item, np.ndarray]]:
+    """``(item, image)`` for each item, decoded with :func:`read_image` (truncated files refused).
+
+    ``on_error="raise"`` (default): an image that is missing, truncated or undecodable raises
+    (FileNotFoundError / ValueError naming the file). ``on_error="skip"``: it is reported, one line
+    ``skipped <file>: <reason>`` on ``log`` (default ``sys.stderr``), and left out; never used.
+    """
+    import sys
+
+    if on_error not in ON_ERROR:
+        raise ValueError(f"on_error must be 'raise' or 'skip', got {on_error!r}")
+    for it in items:
+        try:
+            img = read_image(it.path, grey)
+        except (FileNotFoundError, ValueError) as e:
+            if on_error == "raise":
+                raise
+            print(f"skipped {it.path}: {e}", file=log if log is not None else sys.stderr, flush=True)
+            continue
+        yield it, img
 
 
 def _jpeg_size(data: bytes) -> Optional[Tuple[int, int]]:
@@ -255,6 +314,8 @@ def read_yolo(root: PathLike, ball_class: Optional[int] = None) -> List[Item]:
                     raise ValueError(f"{lab}:{n}: expected 'class cx cy w h' (numbers), got {line.strip()!r}") from None
                 if len(p) < 5 or not all(math.isfinite(v) for v in vals):
                     raise ValueError(f"{lab}:{n}: expected 'class cx cy w h' (numbers), got {line.strip()!r}")
+                if not all(abs(v) <= 1e3 for v in vals):  # normalised: pixel values would overflow int32
+                    raise ValueError(f"{lab}:{n}: cx cy w h must be normalised to the image size, got {line.strip()[:200]!r}")
                 if c != cls:
                     continue
                 if size is None:
@@ -300,9 +361,9 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
         if not fn:
             raise ValueError(f"{x}: annotation/filename is missing")
         img = img_dir / fn.strip()
-        if not img.is_file() and (x.parent / fn.strip()).is_file():
+        if not _is_file(img) and _is_file(x.parent / fn.strip()):
             img = x.parent / fn.strip()
-        if not img.is_file():
+        if not _is_file(img):
             raise FileNotFoundError(f"{x}: image {img} (annotation/filename) does not exist")
         rows = []
         for k, obj in enumerate(root.findall("object")):
@@ -312,9 +373,13 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
                 bb = obj.find("bndbox")
                 if bb is None:
                     raise ValueError("no bndbox")
-                x0, y0, x1, y1 = (int(round(float(bb.findtext(t) or ""))) for t in ("xmin", "ymin", "xmax", "ymax"))
+                vals = [float(bb.findtext(t) or "") for t in ("xmin", "ymin", "xmax", "ymax")]
+                if not all(abs(v) < 2**31 - 1 for v in vals):  # NaN and infinities too
+                    raise ValueError("out of range")
+                x0, y0, x1, y1 = (int(round(v)) for v in vals)
             except ValueError:
-                raise ValueError(f"{x}: annotation/object[{k}]/bndbox must hold numeric xmin, ymin, xmax, ymax") from None
+                raise ValueError(f"{x}: annotation/object[{k}]/bndbox must hold numeric xmin, ymin, xmax, ymax "
+                                 "(within int32)") from None
             if x1 < x0 or y1 < y0:
                 raise ValueError(f"{x}: annotation/object[{k}]/bndbox has xmax < xmin or ymax < ymin")
             rows.append((x0 - 1, y0 - 1, x1 - x0 + 1, y1 - y0 + 1))
@@ -343,7 +408,7 @@ def _data_lines(path: Path) -> List[Tuple[int, str]]:
 def _resolve(base: Path, name: str, where: str) -> Path:
     p = Path(name)
     p = p if p.is_absolute() else base / p
-    if not p.is_file():
+    if not _is_file(p):
         raise FileNotFoundError(f"{where}: image {p} does not exist")
     return p
 
@@ -367,6 +432,8 @@ def read_info(path: PathLike) -> List[Item]:
             raise ValueError(f"{where}: expected 'path n x y w h ...' with integers, got {s!r}") from None
         if count < 0 or len(nums) != 4 * count:
             raise ValueError(f"{where}: expected 'path n' followed by 4*n integers (x y w h per object), got {s!r}")
+        if any(not -(2**31) <= v < 2**31 for v in nums):
+            raise ValueError(f"{where}: box values must fit in int32, got {s[:200]!r}")
         boxes = _boxes(tuple(nums[4 * k:4 * k + 4]) for k in range(count))
         if len(boxes) and ((boxes[:, 2] <= 0).any() or (boxes[:, 3] <= 0).any() or (boxes[:, :2] < 0).any()):
             raise ValueError(f"{where}: boxes need x, y >= 0 and w, h > 0, got {s!r}")

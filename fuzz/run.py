@@ -1,0 +1,96 @@
+"""Run the fuzz targets for a bounded time or number of executions and record what they did.
+
+    python fuzz/run.py --seconds 20                 # every target 20 s (make fuzz; CI)
+    python fuzz/run.py --runs 1000000 vec datasets  # until 1,000,000 executions each (make fuzz-long)
+
+Each target runs as its own process (``fuzz_<name>.py``, atheris/libFuzzer) on a working corpus in
+``out/fuzz/<name>/corpus`` seeded from ``fuzz/corpus/<name>``; a crashing input is written to
+``out/fuzz/<name>/crash-*`` (copy it to ``fuzz/regressions/<name>/`` and fix the bug:
+``tests/test_fuzz_regressions.py`` replays that folder). The process environment is this one's: run it
+under the sanitizer build (``make fuzz`` does) to have ASan/UBSan watch the C++ code.
+
+The summary (``out/fuzz/<name>.json``) holds the executions, seconds, exec/s, the RSS that libFuzzer
+reported first and last (a leak shows as growth), the corpus size and the exit status. The exit
+status is non-zero when any target crashed or reported an error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+FUZZ = Path(__file__).resolve().parent
+ROOT = FUZZ.parent
+OUT = ROOT / "out" / "fuzz"
+TARGETS = ("cascade_xml", "vec", "datasets", "image_api")
+DONE = re.compile(r"Done (\d+) runs in (\d+) second")
+STATUS = re.compile(r"#(\d+)\s+\w+.*?exec/s: (\d+) rss: (\d+)Mb")
+
+
+def run_target(name: str, seconds: int, runs: int, max_len: int) -> dict:
+    work = OUT / name
+    corpus = work / "corpus"
+    if corpus.exists():
+        shutil.rmtree(corpus)
+    corpus.mkdir(parents=True)
+    for old in work.glob("*-*"):  # artifacts of an earlier run
+        if old.is_file() and old.name.startswith(("crash-", "timeout-", "oom-", "leak-")):
+            old.unlink()
+    for f in (FUZZ / "corpus" / name).iterdir():
+        shutil.copy(f, corpus / f.name)
+    cmd = [sys.executable, str(FUZZ / f"fuzz_{name}.py"), str(corpus), f"-artifact_prefix={work}/",
+           f"-max_len={max_len}", "-print_final_stats=1", "-rss_limit_mb=4096", "-timeout=60"]
+    cmd.append(f"-runs={runs}" if runs else f"-max_total_time={seconds}")
+    log = work / "log.txt"
+    t0 = time.time()
+    with open(log, "w") as f:
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=ROOT)
+    wall = time.time() - t0
+    text = log.read_text(errors="replace")
+    m = DONE.search(text)
+    execs = int(m.group(1)) if m else 0
+    st = STATUS.findall(text)
+    crashes = sorted(p.name for p in work.iterdir() if p.name.startswith(("crash-", "timeout-", "oom-", "leak-")))
+    sanitizer = bool(re.search(r"ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:", text))
+    res = dict(target=name, exit_status=rc, executions=execs, seconds=round(wall, 1),
+               exec_per_s=round(execs / wall, 1) if wall else 0.0,
+               rss_mb_first=int(st[0][2]) if st else None, rss_mb_last=int(st[-1][2]) if st else None,
+               corpus_files=len(list(corpus.iterdir())), crashes=crashes, sanitizer_report=sanitizer,
+               sanitized="libasan" in os.environ.get("LD_PRELOAD", ""), max_len=max_len,
+               command=" ".join(cmd[1:]), date=time.strftime("%Y-%m-%d %H:%M"))
+    (OUT / f"{name}.json").write_text(json.dumps(res, indent=2))
+    return res
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("targets", nargs="*", help=f"some of {', '.join(TARGETS)} (default: all)")
+    ap.add_argument("--seconds", type=int, default=20, help="time per target (ignored with --runs)")
+    ap.add_argument("--runs", type=int, default=0, help="executions per target instead of a time")
+    ap.add_argument("--max-len", type=int, default=8192, help="largest input libFuzzer makes (bytes)")
+    a = ap.parse_args()
+    unknown = [t for t in a.targets if t not in TARGETS]
+    if unknown:
+        ap.error(f"unknown target(s) {', '.join(unknown)}; known: {', '.join(TARGETS)}")
+    OUT.mkdir(parents=True, exist_ok=True)
+    bad = 0
+    for name in a.targets or TARGETS:
+        r = run_target(name, a.seconds, a.runs, a.max_len)
+        ok = r["exit_status"] == 0 and not r["crashes"] and not r["sanitizer_report"]
+        bad += not ok
+        print(f"fuzz {name}: {'ok' if ok else 'FAILED'}: {r['executions']} executions in {r['seconds']} s "
+              f"({r['exec_per_s']}/s), rss {r['rss_mb_first']} -> {r['rss_mb_last']} MB, corpus {r['corpus_files']}"
+              + (f", crashes {r['crashes']}" if r["crashes"] else "") + ("" if ok else f"; see {OUT / name / 'log.txt'}"),
+              flush=True)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
