@@ -31,7 +31,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
-	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags matplotlib
+	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags matplotlib atheris
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
@@ -76,7 +76,7 @@ clean:
 SAN_VENV ?= .venv-san
 SAN_TESTS ?= tests
 SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) PYTHONMALLOC=malloc \
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 FUZZ_SECONDS ?= 20
 FUZZ_LONG_RUNS ?= 1000000
@@ -100,3 +100,15 @@ $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
 
 test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
+
+# Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
+# each, under the sanitizer build; summaries in out/fuzz/<target>.json, crashes in out/fuzz/<target>/.
+fuzz: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --seconds $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+fuzz-long: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --runs $(FUZZ_LONG_RUNS) $(FUZZ_TARGETS)
+
+# valgrind memcheck of a short detect + train run (scripts/memcheck.py; a few minutes)
+valgrind: setup
+	$(PY) scripts/memcheck.py

@@ -225,6 +225,15 @@ def check(data: bytes) -> None:
         a = g.array((0, 0, 3))
         size = (g.int(1, 80), g.int(1, 80))
         call = lambda x: an.resize_linear_exact(x, size)  # noqa: E731
+        if all(type(v) is int and v > 0 for v in size) and size[0] * size[1] > 2**24:
+            # huge outputs: refused past 2**31 - 1 pixels; below that legal but too slow to fuzz
+            if size[0] * size[1] > 2**31 - 1 and isinstance(a, np.ndarray) and a.dtype == np.uint8 and a.ndim == 2 and a.size:
+                try:
+                    call(a)
+                except ValueError:
+                    return
+                raise AssertionError(f"resize to {size} was not refused")
+            return
         r = call(a)
         assert r.dtype == np.uint8 and r.shape == (size[1], size[0]), r.shape
     elif fn == "bgr_to_gray":

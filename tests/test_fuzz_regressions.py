@@ -16,6 +16,7 @@ Found so far (all by ``fuzz_datasets.py``, all fixed in ``ahcc_native.datasets``
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 import sys
 from pathlib import Path
@@ -118,3 +119,16 @@ def test_resize_upscale_to_a_row_narrower_than_8() -> None:
                 np.testing.assert_array_equal(an.resize_linear_exact(g, (dw, dh)),
                                               cv2.resize(g, (dw, dh), interpolation=cv2.INTER_LINEAR_EXACT),
                                               err_msg=f"{g.shape} -> {(dw, dh)}")
+
+
+@pytest.mark.parametrize("impl", ["ahcc_native", "ahcc_native.reference"])
+def test_resize_to_more_than_int32_pixels_is_refused(impl: str) -> None:
+    # fuzz_image_api crash2: dsize (65, 2**31 - 1) asked NumPy for 130 GiB (MemoryError, or an
+    # out-of-memory kill where memory is overcommitted); now refused like OpenCV (int area)
+    import numpy as np
+
+    mod = importlib.import_module(impl)
+    g = np.zeros((8, 4), np.uint8)
+    for size in ((65, 2**31 - 1), (2**16, 2**16), (2**31 - 1, 2)):
+        with pytest.raises(ValueError, match=r"dsize must have at most 2\*\*31 - 1 pixels"):
+            mod.resize_linear_exact(g, size)

@@ -24,6 +24,7 @@ __all__ = [
     "check_image",
     "check_mask",
     "check_size",
+    "check_dsize",
     "check_scale_factor",
     "check_int",
     "check_positive_real",
@@ -106,6 +107,17 @@ def check_size(name: str, value: object) -> Tuple[int, int]:
         raise ValueError(f"{name} must not be negative, got ({w}, {h})")
     if w > _INT32_MAX or h > _INT32_MAX:
         raise ValueError(f"{name} must fit in int32, got ({w}, {h})")
+    return w, h
+
+
+def check_dsize(name: str, value: object) -> Tuple[int, int]:
+    """An output size ``(width, height)``: ints >= 1 with at most 2**31 - 1 pixels (OpenCV's limit:
+    its area is an int); a larger one would be a MemoryError, or an out-of-memory kill, not an image."""
+    w, h = check_size(name, value)
+    if w < 1 or h < 1:
+        raise ValueError(f"{name} must be positive, got ({w}, {h})")
+    if w * h > _INT32_MAX:
+        raise ValueError(f"{name} must have at most 2**31 - 1 pixels, got ({w}, {h})")
     return w, h
 
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from . import _core
 from ._layout import rows_contiguous
-from ._validate import check_image, check_int, check_positive_real, check_rects, check_size
+from ._validate import check_dsize, check_image, check_int, check_positive_real, check_rects
 from ._validate_hsv import check_bounds, check_frame
 
 __all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask"]
@@ -28,9 +28,7 @@ def integral(gray: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
 def resize_linear_exact(gray: np.ndarray, dsize: Sequence[int]) -> np.ndarray:
     """``cv2.resize(gray, dsize, interpolation=cv2.INTER_LINEAR_EXACT)`` bit for bit (uint8 grey)."""
     g = check_image("gray", gray, allow_color=False)
-    w, h = check_size("dsize", dsize)
-    if w < 1 or h < 1:
-        raise ValueError(f"dsize must be positive, got ({w}, {h})")
+    w, h = check_dsize("dsize", dsize)
     return _core.resize_linear_exact(rows_contiguous(g), w, h)
 
 

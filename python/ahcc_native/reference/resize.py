@@ -11,7 +11,7 @@ from typing import Tuple
 
 import numpy as np
 
-from .._validate import check_image, check_size
+from .._validate import check_dsize, check_image
 
 __all__ = ["bgr_to_gray", "resize_linear_exact", "linear_exact_coefficients"]
 
@@ -126,9 +126,7 @@ def resize_linear_exact(src: np.ndarray, dsize: Tuple[int, int]) -> np.ndarray:
     as this formula: ``(a + b + c + d + 2) >> 2``.
     """
     check_image("src", src, allow_color=False)
-    dw, dh = check_size("dsize", dsize)
-    if dw == 0 or dh == 0:
-        raise ValueError(f"dsize must be positive, got ({dw}, {dh})")
+    dw, dh = check_dsize("dsize", dsize)
     H, W = src.shape
     if (dw, dh) == (W, H):
         return src.copy()
