@@ -111,6 +111,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=cmd_cascade)
     from . import cli_stream
     cli_stream.add_parsers(sub)
+    from .cli_train import add_parsers as add_train_parsers
+
+    add_train_parsers(sub)
     return p
 
 
