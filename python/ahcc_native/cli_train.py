@@ -27,7 +27,7 @@ def cmd_train(args: argparse.Namespace) -> int:
                       mode=args.mode, width=args.width, height=args.height, min_hit_rate=args.min_hit_rate,
                       max_false_alarm=args.max_false_alarm, weight_trim_rate=args.weight_trim_rate,
                       max_depth=args.max_depth, max_weak=args.max_weak, num_pos=args.num_pos, num_neg=args.num_neg,
-                      boost=args.boost, threads=args.threads, seed=args.seed)
+                      boost=args.boost, threads=args.threads, seed=args.seed, on_error=args.on_error)
     print(json.dumps({"cascade": str(r.cascade), "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
                       "stop": r.stop, "seconds": r.seconds}))
     return 0
@@ -67,4 +67,6 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
     t.add_argument("--boost", choices=("GAB", "DAB", "RAB"), type=str.upper, default=None, help="default GAB")
     t.add_argument("--threads", type=int, default=None, help="default: all CPUs (results do not depend on it)")
     t.add_argument("--seed", type=int, default=0, help="seeds the augmentation when --pos is a dataset")
+    t.add_argument("--on-error", choices=("raise", "skip"), default="raise",
+                   help="an unreadable or truncated image: stop (raise, default) or report it and leave it out (skip)")
     t.set_defaults(func=cmd_train)

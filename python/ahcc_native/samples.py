@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import os
 import struct
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
@@ -188,7 +189,7 @@ def _photometric(c: np.ndarray, rng: np.random.Generator, a: Augment) -> np.ndar
 
 def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optional[int] = None, seed: int = 0,
                  augment: Optional[Augment] = None, keep_original: bool = True, part: str = "all",
-                 min_size: int = 8) -> np.ndarray:
+                 min_size: int = 8, on_error: str = "raise", log: Optional[Any] = None) -> np.ndarray:
     """Positives (uint8 (N, H, W)) from a dataset path (``datasets.load``) or a list of ``datasets.Item``.
 
     Args:
@@ -197,6 +198,9 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
         augment: the ranges (default the paper's); ``Augment.none()`` makes every copy a plain crop.
         part: ``"train"``, ``"test"`` or ``"all"`` items of the set (the project's held-out rule).
         min_size: boxes whose longer side is below this (pixels) are skipped.
+        on_error: ``"raise"`` (default): an image that is missing, truncated or undecodable is fatal;
+            ``"skip"``: its boxes are left out and it is reported (``skipped <file>: <reason>`` on
+            ``log``, default stderr). Skipping reads each image once more up front.
 
     Raises:
         FileNotFoundError / ValueError: as ``datasets.load``; an image that cannot be read names the
@@ -212,6 +216,18 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
         for b in it.boxes:
             if max(int(b[2]), int(b[3])) >= min_size:
                 boxes.append((k, b))
+    if on_error not in ("raise", "skip"):
+        raise ValueError(f"on_error must be 'raise' or 'skip', got {on_error!r}")
+    if on_error == "skip":
+        bad = set()
+        for k in sorted({k for k, _ in boxes}):
+            try:
+                _read_grey(items[k].path, lines[k] if lines else None)
+            except (FileNotFoundError, ValueError) as e:
+                print(f"skipped {e}" if lines else f"skipped {items[k].path}: {e}", file=log if log is not None else sys.stderr,
+                      flush=True)
+                bad.add(k)
+        boxes = [(k, b) for k, b in boxes if k not in bad]
     if not boxes:
         raise ValueError(f"{_name(source)}: no box with a side of at least {min_size} pixels to crop")
     n = len(boxes) if count is None else int(count)

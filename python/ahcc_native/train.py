@@ -146,7 +146,7 @@ def features(p: TrainParams) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 # --- inputs ---------------------------------------------------------------------------------------
 
-def _positives(pos: Any, p: TrainParams, seed: int) -> np.ndarray:
+def _positives(pos: Any, p: TrainParams, seed: int, on_error: str = "raise", log: Optional[TextIO] = None) -> np.ndarray:
     if isinstance(pos, np.ndarray):
         if pos.dtype != np.uint8:
             raise TypeError(f"pos must have dtype uint8, got {pos.dtype}")
@@ -159,13 +159,16 @@ def _positives(pos: Any, p: TrainParams, seed: int) -> np.ndarray:
     if path.suffix.lower() == ".vec":
         return read_vec(path, (p.width, p.height))
     count = None if p.num_pos is None else needed_positives(p.num_pos, p.stages, p.min_hit_rate)
-    return make_samples(path, (p.width, p.height), count=count, seed=seed)
+    return make_samples(path, (p.width, p.height), count=count, seed=seed, on_error=on_error, log=log)
 
 
-def load_backgrounds(neg: Any) -> Tuple[List[np.ndarray], List[str]]:
+def load_backgrounds(neg: Any, on_error: str = "raise", log: Optional[TextIO] = None) -> Tuple[List[np.ndarray], List[str]]:
     """Grey background images and their names from a bg file, a dataset (its ball-free images), a
-    folder of images, or a list of paths / uint8 (H, W) arrays. An image that cannot be read names
-    the file (and the bg file's line)."""
+    folder of images, or a list of paths / uint8 (H, W) arrays. An image that cannot be read
+    (missing, truncated, undecodable) names the file (and the bg file's line): fatal with
+    ``on_error="raise"``, reported on ``log`` (default stderr) and left out with ``"skip"``."""
+    if on_error not in ("raise", "skip"):
+        raise ValueError(f"on_error must be 'raise' or 'skip', got {on_error!r}")
     from . import datasets
 
     names: List[str] = []
@@ -210,15 +213,18 @@ def load_backgrounds(neg: Any) -> Tuple[List[np.ndarray], List[str]]:
             raise TypeError("neg must hold only arrays or only paths")
         if arrays:
             return arrays, names
-    images = []
+    images, kept = [], []
     for name, w in zip(names, where):
         try:
             images.append(datasets.read_image(name, grey=True))
+            kept.append(name)
         except (FileNotFoundError, ValueError) as e:
-            raise type(e)(f"{w}: {e}" if w else str(e)) from None
+            if on_error == "raise":
+                raise type(e)(f"{w}: {e}" if w else str(e)) from None
+            print(f"skipped {w + ': ' if w else ''}{e}", file=log if log is not None else sys.stderr, flush=True)
     if not images:
         raise ValueError("no background images")
-    return images, names
+    return images, kept
 
 
 # --- files ----------------------------------------------------------------------------------------
@@ -401,7 +407,7 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
                   max_depth: Optional[int] = None, max_weak: Optional[int] = None, num_pos: Optional[int] = None,
                   num_neg: Optional[int] = None, boost: Optional[str] = None, threads: Optional[int] = None,
                   seed: int = 0, progress: Optional[TextIO] = sys.stderr,
-                  on_stage: Optional[Callable[[StageReport], None]] = None) -> TrainResult:
+                  on_stage: Optional[Callable[[StageReport], None]] = None, on_error: str = "raise") -> TrainResult:
     """Train a cascade into the folder ``out`` (resuming a run found there); see the module docstring.
 
     Args:
@@ -413,6 +419,8 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
         preset: ``"paper"`` for the paper's recipe; explicit arguments override it.
         threads: worker threads (default: all CPUs); the result does not depend on it.
         progress: where the per-stage progress bar and the summary go (None: silent).
+        on_error: an input image that is missing, truncated or undecodable: ``"raise"`` (default)
+            stops with its name; ``"skip"`` leaves it out and reports it (on ``progress``, or stderr).
 
     Returns:
         TrainResult with the cascade path, per-stage figures and why training stopped.
@@ -433,7 +441,8 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
     nthreads = (os.cpu_count() or 1) if threads is None else int(threads)
     if nthreads < 1:
         raise ValueError(f"threads must be >= 1, got {threads}")
-    positives = _positives(pos, p, seed)
+    log = progress if progress is not None else sys.stderr
+    positives = _positives(pos, p, seed, on_error, log)
     count = len(positives)
     npos = p.num_pos if p.num_pos is not None else max_num_pos(count, p.stages, p.min_hit_rate)
     need = needed_positives(npos, p.stages, p.min_hit_rate)
@@ -443,7 +452,7 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
             f"{count} positives are too few for --num-pos {npos} over {p.stages} stages at --min-hit-rate "
             f"{p.min_hit_rate}: a run may consume {need} (num_pos + (stages - 1) * (1 - min_hit_rate) * num_pos); "
             + (f"pass --num-pos {most} or less, or add positives" if most >= 1 else "add positives or lower --stages"))
-    backgrounds, bg_names = load_backgrounds(neg)
+    backgrounds, bg_names = load_backgrounds(neg, on_error, log)
     small = [n for n, b in zip(bg_names, backgrounds) if b.shape[0] < p.height or b.shape[1] < p.width]
     if len(small) == len(backgrounds):
         raise ValueError(f"no background image is at least {p.width}x{p.height} (e.g. {small[0]})")
