@@ -102,12 +102,15 @@ test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
 
 # Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
-# each, under the sanitizer build; summaries in out/fuzz/<target>.json, crashes in out/fuzz/<target>/.
-fuzz: $(SAN_VENV)/.installed
-	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --seconds $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+# each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the
+# regressions run again under the sanitizer build. Summaries in out/fuzz/, crashes in out/fuzz/<target>/.
+fuzz: setup $(SAN_VENV)/.installed
+	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --replay $(FUZZ_TARGETS)
 
-fuzz-long: $(SAN_VENV)/.installed
-	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --runs $(FUZZ_LONG_RUNS) $(FUZZ_TARGETS)
+fuzz-long: setup $(SAN_VENV)/.installed
+	$(PY) fuzz/run.py --runs $(FUZZ_LONG_RUNS) $(FUZZ_TARGETS)
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --replay $(FUZZ_TARGETS)
 
 # valgrind memcheck of a short detect + train run (scripts/memcheck.py; a few minutes)
 valgrind: setup

@@ -2,12 +2,17 @@
 
     python fuzz/run.py --seconds 20                 # every target 20 s (make fuzz; CI)
     python fuzz/run.py --runs 1000000 vec datasets  # until 1,000,000 executions each (make fuzz-long)
+    python fuzz/run.py --replay                     # every kept input once more (under the sanitizer build)
 
 Each target runs as its own process (``fuzz_<name>.py``, atheris/libFuzzer) on a working corpus in
 ``out/fuzz/<name>/corpus`` seeded from ``fuzz/corpus/<name>``; a crashing input is written to
 ``out/fuzz/<name>/crash-*`` (copy it to ``fuzz/regressions/<name>/`` and fix the bug:
-``tests/test_fuzz_regressions.py`` replays that folder). The process environment is this one's: run it
-under the sanitizer build (``make fuzz`` does) to have ASan/UBSan watch the C++ code.
+``tests/test_fuzz_regressions.py`` replays that folder). Fuzzing runs in the plain build: atheris's coverage
+counters are libFuzzer's, and a preloaded gcc libasan takes those symbols over (atheris then warns
+"Coverage symbols are being provided by a library other than libFuzzer" and fuzzes blind).
+``--replay`` then runs every input the fuzzer kept (its corpus), the seeds and the regressions
+through the targets' ``check`` in this process, with no libFuzzer: ``make fuzz`` does that under
+``.venv-san`` with ASan/UBSan, so a memory error that did not crash the plain build is reported.
 
 The summary (``out/fuzz/<name>.json``) holds the executions, seconds, exec/s, the RSS that libFuzzer
 reported first and last (a leak shows as growth), the corpus size and the exit status. The exit
@@ -69,16 +74,50 @@ def run_target(name: str, seconds: int, runs: int, max_len: int) -> dict:
     return res
 
 
+def replay(names: list) -> int:
+    """Run every kept input of each target through its ``check``; returns the number of failures."""
+    import importlib.util
+    import traceback
+
+    bad = 0
+    for name in names:
+        spec = importlib.util.spec_from_file_location(f"fuzz_{name}", FUZZ / f"fuzz_{name}.py")
+        assert spec is not None and spec.loader is not None
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = mod
+        spec.loader.exec_module(mod)
+        files = [f for d in (OUT / name / "corpus", FUZZ / "corpus" / name, FUZZ / "regressions" / name) if d.is_dir()
+                 for f in sorted(d.iterdir())]
+        t0, failed = time.time(), []
+        for f in files:
+            try:
+                mod.check(f.read_bytes())
+            except Exception:
+                failed.append(f.name)
+                traceback.print_exc()
+        bad += len(failed)
+        res = dict(target=name, inputs=len(files), failed=failed, seconds=round(time.time() - t0, 1),
+                   sanitized="libasan" in os.environ.get("LD_PRELOAD", ""), date=time.strftime("%Y-%m-%d %H:%M"))
+        OUT.mkdir(parents=True, exist_ok=True)
+        (OUT / f"{name}.replay.json").write_text(json.dumps(res, indent=2))
+        print(f"replay {name}: {len(files)} inputs, {len(failed)} failed"
+              + (" (under ASan/UBSan)" if res["sanitized"] else "") + (f": {failed[:5]}" if failed else ""), flush=True)
+    return bad
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("targets", nargs="*", help=f"some of {', '.join(TARGETS)} (default: all)")
     ap.add_argument("--seconds", type=int, default=20, help="time per target (ignored with --runs)")
     ap.add_argument("--runs", type=int, default=0, help="executions per target instead of a time")
     ap.add_argument("--max-len", type=int, default=8192, help="largest input libFuzzer makes (bytes)")
+    ap.add_argument("--replay", action="store_true", help="run the kept inputs through check() instead of fuzzing")
     a = ap.parse_args()
     unknown = [t for t in a.targets if t not in TARGETS]
     if unknown:
         ap.error(f"unknown target(s) {', '.join(unknown)}; known: {', '.join(TARGETS)}")
+    if a.replay:
+        return 1 if replay(a.targets or list(TARGETS)) else 0
     OUT.mkdir(parents=True, exist_ok=True)
     bad = 0
     for name in a.targets or TARGETS:
