@@ -1,6 +1,7 @@
 """Type stubs of the compiled module (private: use the ahcc_native package)."""
 
 from typing import Callable, List, Optional, Tuple, Union
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -94,3 +95,25 @@ class CascadeTrainer:
         self, pos: npt.NDArray[np.uint8], neg: npt.NDArray[np.uint8],
         progress: Optional[Callable[[int, float, float], None]]
     ) -> Tuple[_Stage, float, float]: ...
+def detect_balls(
+    frame: npt.NDArray[np.uint8],
+    cascade: Optional[Cascade],
+    use_hull: bool,
+    use_hsv: bool,
+    use_cascade: bool,
+    use_hough: bool,
+    ball_lower: Tuple[int, int, int],
+    ball_upper: Tuple[int, int, int],
+    field_lower: Tuple[int, int, int],
+    field_upper: Tuple[int, int, int],
+    margin: int,
+    min_radius: int,
+    max_radius: int,
+    min_blob_area: int,
+    scale_factor: float,
+    min_neighbors: int,
+    num_threads: int,
+    hough_param1: float,
+    hough_param2: float,
+    debug: bool,
+) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...
