@@ -75,6 +75,11 @@ clean:
 # and the valgrind run of `make valgrind`. SAN_TESTS picks what runs (default: the whole suite).
 SAN_VENV ?= .venv-san
 SAN_TESTS ?= tests
+# CI's subset (the full run takes hours on 2 cores under ASan): everything but the NumPy-reference
+# sweep (test_reference), the ROS subprocess tests and the two 22-cascade OpenCV sweeps of test_cascade
+# (the same engine code runs in test_cascade's other tests on real photos).
+SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py \
+  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
 SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) PYTHONMALLOC=malloc \
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
@@ -82,10 +87,10 @@ FUZZ_SECONDS ?= 20
 FUZZ_LONG_RUNS ?= 1000000
 FUZZ_TARGETS := cascade_xml vec datasets image_api
 
-.PHONY: test-sanitize fuzz fuzz-long valgrind
+.PHONY: test-sanitize test-sanitize-ci fuzz fuzz-long valgrind
 
 $(SAN_VENV)/.deps: $(VENV)/.deps
-	rm -rf $(SAN_VENV) && $(PYTHON) -m venv $(SAN_VENV)
+	rm -rf $(SAN_VENV) && $(PYTHON) -m venv $(SAN_VENV) && mkdir -p build
 	$(PIP) freeze --exclude ahcc_native --exclude-editable > build/san-requirements.txt
 	$(SAN_VENV)/bin/pip install -q --upgrade pip
 	$(SAN_VENV)/bin/pip install -q --only-binary atheris -r build/san-requirements.txt "atheris>=2.3"
@@ -100,6 +105,9 @@ $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
 
 test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
+
+test-sanitize-ci: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider
 
 # Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
 # each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the
