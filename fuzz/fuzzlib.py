@@ -74,6 +74,25 @@ def expect(allowed: Tuple[Type[BaseException], ...]) -> Callable[[Callable[[byte
     return wrap
 
 
+def tiny_positives(greys: list, count: int, crop: int = 24, size: int = 12, mark: bool = True, seed: int = 0) -> "object":
+    """uint8 (count, size, size) training positives for quick runs: random ``crop``-pixel squares of
+    the grey frames (cycled), shrunk with INTER_AREA, with a bright disc stamped in when ``mark``
+    (easy to learn) or plain (hard to tell from the frames: training runs its stages out)."""
+    import cv2
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(count):
+        g = greys[k % len(greys)]
+        y, x = int(rng.integers(0, g.shape[0] - crop)), int(rng.integers(0, g.shape[1] - crop))
+        c = cv2.resize(g[y:y + crop, x:x + crop], (size, size), interpolation=cv2.INTER_AREA).copy()
+        if mark:
+            cv2.circle(c, (size // 2, size // 2), size // 3, 255, -1)
+        out.append(c)
+    return np.asarray(out, np.uint8)
+
+
 def cpu_seconds() -> float:
     t = os.times()
     return t.user + t.system

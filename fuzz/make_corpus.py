@@ -24,6 +24,7 @@ import cv2
 import numpy as np
 
 FUZZ = Path(__file__).resolve().parent
+sys.path.insert(0, str(FUZZ))
 CORPUS = FUZZ / "corpus"
 ASSETS = FUZZ / "assets"
 
@@ -83,19 +84,14 @@ def cut_old_layout(src: str, stages: int) -> bytes:
 def trained_cascades(out: Path) -> None:
     from ahcc_native.train import train_cascade
 
-    rng = np.random.default_rng(0)
+    from fuzzlib import tiny_positives
+
     greys = [cv2.cvtColor(f, cv2.COLOR_BGR2GRAY) for f in _frames()]
-    pos = []
-    for k in range(60):
-        g = greys[k % len(greys)]
-        y, x = int(rng.integers(0, g.shape[0] - 40)), int(rng.integers(0, g.shape[1] - 40))
-        c = cv2.resize(g[y:y + 40, x:x + 40], (12, 12), interpolation=cv2.INTER_AREA).copy()
-        cv2.circle(c, (6, 6), 4, 255, -1)
-        pos.append(c)
+    pos = tiny_positives(greys, 60, crop=40)
     negs = [cv2.resize(g, None, fx=0.25, fy=0.25, interpolation=cv2.INTER_AREA) for g in greys]
     tmp = out / "_train"
     for feat, mode, depth in (("HAAR", "BASIC", 1), ("HAAR", "ALL", 2), ("LBP", "BASIC", 1)):
-        r = train_cascade(np.asarray(pos, np.uint8), negs, tmp / f"{feat}{mode}{depth}", stages=3, feature=feat, mode=mode,
+        r = train_cascade(pos, negs, tmp / f"{feat}{mode}{depth}", stages=3, feature=feat, mode=mode,
                           width=12, height=12, max_depth=depth, num_pos=50, num_neg=60, max_weak=4, progress=None,
                           threads=1)
         shutil.copy(r.cascade, out / f"trained_{feat.lower()}_{mode.lower()}_d{depth}.xml")

@@ -60,18 +60,14 @@ def workload() -> None:
     an.field_mask(frames[0])
     an.hsv_mask(frames[1], (10, 60, 60), (35, 255, 255))
     an.group_rectangles(np.concatenate(out), 2, 0.2)
-    rng = np.random.default_rng(0)
-    pos = []
-    for k in range(40):
-        gg = greys[k % len(greys)]
-        y, x = int(rng.integers(0, gg.shape[0] - 24)), int(rng.integers(0, gg.shape[1] - 24))
-        c = cv2.resize(gg[y:y + 24, x:x + 24], (12, 12), interpolation=cv2.INTER_AREA).copy()
-        cv2.circle(c, (6, 6), 4, 255, -1)
-        pos.append(c)
+    sys.path.insert(0, str(ROOT / "fuzz"))
+    from fuzzlib import tiny_positives
+
+    pos = tiny_positives(greys, 40)
     import tempfile
 
     with tempfile.TemporaryDirectory() as d:
-        r = train_cascade(np.asarray(pos, np.uint8), greys, d, stages=2, width=12, height=12, num_pos=30, num_neg=40,
+        r = train_cascade(pos, greys, d, stages=2, width=12, height=12, num_pos=30, num_neg=40,
                           max_weak=3, threads=2, progress=None)
         an.CascadeClassifier(r.cascade).detect_multi_scale(greys[1], 1.2, 1)
     print(f"workload done: {found} detections over 20 detect() calls, {len(r.stages)} stages trained", flush=True)

@@ -17,6 +17,7 @@ import errno
 import io
 import os
 import subprocess
+import sys
 from pathlib import Path
 from typing import Iterator, List, Tuple
 
@@ -28,6 +29,9 @@ import ahcc_native as an
 from ahcc_native import datasets, samples
 from ahcc_native.data import sample_frames
 from ahcc_native.train import train_cascade
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "fuzz"))
+from fuzzlib import tiny_positives  # noqa: E402
 
 
 def _grey_frames() -> List[np.ndarray]:
@@ -115,17 +119,8 @@ def test_training_with_an_unreadable_negative(bad_set: Tuple[Path, List[str]], t
 
 
 def _positives(mark: bool = True) -> np.ndarray:
-    """12x12 crops of the sample frames, with a bright disc stamped in (easy) or plain (hard to tell
-    from the backgrounds: training runs its stages out)."""
-    rng = np.random.default_rng(0)
-    out = []
-    for k, g in enumerate(_grey_frames() * 4):
-        y, x = int(rng.integers(0, g.shape[0] - 24)), int(rng.integers(0, g.shape[1] - 24))
-        c = cv2.resize(g[y:y + 24, x:x + 24], (12, 12), interpolation=cv2.INTER_AREA).copy()
-        if mark:
-            cv2.circle(c, (6, 6), 4, 255, -1)
-        out.append(c)
-    return np.asarray(out, np.uint8)
+    pos: np.ndarray = tiny_positives(_grey_frames(), 36, mark=mark)
+    return pos
 
 
 _REAL_FDOPEN = os.fdopen
