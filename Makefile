@@ -84,6 +84,7 @@ SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) PYTHONMALLOC=malloc \
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 FUZZ_SECONDS ?= 20
+FUZZ_SEED ?= 1
 FUZZ_LONG_RUNS ?= 1000000
 FUZZ_TARGETS := cascade_xml vec datasets image_api
 
@@ -113,7 +114,7 @@ test-sanitize-ci: $(SAN_VENV)/.installed
 # each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the
 # regressions run again under the sanitizer build. Summaries in out/fuzz/, crashes in out/fuzz/<target>/.
 fuzz: setup $(SAN_VENV)/.installed
-	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) $(FUZZ_TARGETS)
 	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --replay $(FUZZ_TARGETS)
 
 fuzz-long: setup $(SAN_VENV)/.installed

@@ -39,7 +39,7 @@ DONE = re.compile(r"Done (\d+) runs in (\d+) second")
 STATUS = re.compile(r"#(\d+)\s+\w+.*?exec/s: (\d+) rss: (\d+)Mb")
 
 
-def run_target(name: str, seconds: int, runs: int, max_len: int) -> dict:
+def run_target(name: str, seconds: int, runs: int, max_len: int, seed: int = 0) -> dict:
     work = OUT / name
     corpus = work / "corpus"
     if corpus.exists():
@@ -51,7 +51,7 @@ def run_target(name: str, seconds: int, runs: int, max_len: int) -> dict:
     for f in (FUZZ / "corpus" / name).iterdir():
         shutil.copy(f, corpus / f.name)
     cmd = [sys.executable, str(FUZZ / f"fuzz_{name}.py"), str(corpus), f"-artifact_prefix={work}/",
-           f"-max_len={max_len}", "-print_final_stats=1", "-rss_limit_mb=4096", "-timeout=60"]
+           f"-max_len={max_len}", "-print_final_stats=1", "-rss_limit_mb=4096", "-timeout=60", f"-seed={seed}"]
     cmd.append(f"-runs={runs}" if runs else f"-max_total_time={seconds}")
     log = work / "log.txt"
     t0 = time.time()
@@ -111,6 +111,7 @@ def main() -> int:
     ap.add_argument("--seconds", type=int, default=20, help="time per target (ignored with --runs)")
     ap.add_argument("--runs", type=int, default=0, help="executions per target instead of a time")
     ap.add_argument("--max-len", type=int, default=8192, help="largest input libFuzzer makes (bytes)")
+    ap.add_argument("--seed", type=int, default=0, help="libFuzzer's -seed (0: a new one each run)")
     ap.add_argument("--replay", action="store_true", help="run the kept inputs through check() instead of fuzzing")
     a = ap.parse_args()
     unknown = [t for t in a.targets if t not in TARGETS]
@@ -121,7 +122,7 @@ def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     bad = 0
     for name in a.targets or TARGETS:
-        r = run_target(name, a.seconds, a.runs, a.max_len)
+        r = run_target(name, a.seconds, a.runs, a.max_len, a.seed)
         ok = r["exit_status"] == 0 and not r["crashes"] and not r["sanitizer_report"]
         bad += not ok
         print(f"fuzz {name}: {'ok' if ok else 'FAILED'}: {r['executions']} executions in {r['seconds']} s "
