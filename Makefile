@@ -80,7 +80,9 @@ SAN_TESTS ?= tests
 # (the same engine code runs in test_cascade's other tests on real photos).
 SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py \
   -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
-SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so) PYTHONMALLOC=malloc \
+# libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
+# at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").
+SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=malloc \
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 FUZZ_SECONDS ?= 20
