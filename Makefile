@@ -31,7 +31,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
-	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags matplotlib
+	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags matplotlib atheris
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
@@ -71,3 +71,63 @@ typecheck: setup
 
 clean:
 	rm -rf build $(VENV) $(VENV)-cv5 out .pytest_cache .benchmarks
+
+# --- hardening (issue 7): sanitizer build, fuzzing, leak and concurrency measurements ---------------
+# test-sanitize: a second venv (.venv-san, the same packages as .venv) with the wheel built with
+# -DAHCC_SANITIZE=ON (-fsanitize=address,undefined) in build/san, and the test suite run with gcc's
+# libasan preloaded into the (uninstrumented) Python. LeakSanitizer is off for the Python process
+# (CPython and NumPy keep interned objects until exit); leaks are measured by bench/test_bench_leaks.py
+# and the valgrind run of `make valgrind`. SAN_TESTS picks what runs (default: the whole suite).
+SAN_VENV ?= .venv-san
+SAN_TESTS ?= tests
+# CI's subset (the full run takes hours on 2 cores under ASan): everything but the NumPy-reference
+# sweep (test_reference), the ROS subprocess tests and the two 22-cascade OpenCV sweeps of test_cascade
+# (the same engine code runs in test_cascade's other tests on real photos).
+SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py \
+  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
+# libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
+# at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").
+SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=malloc \
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+FUZZ_SECONDS ?= 20
+FUZZ_SEED ?= 1
+FUZZ_LONG_RUNS ?= 1000000
+FUZZ_TARGETS := cascade_xml vec datasets image_api
+
+.PHONY: test-sanitize test-sanitize-ci fuzz fuzz-long valgrind
+
+$(SAN_VENV)/.deps: $(VENV)/.deps
+	rm -rf $(SAN_VENV) && $(PYTHON) -m venv $(SAN_VENV) && mkdir -p build
+	$(PIP) freeze --exclude ahcc_native --exclude-editable > build/san-requirements.txt
+	$(SAN_VENV)/bin/pip install -q --upgrade pip
+	$(SAN_VENV)/bin/pip install -q --only-binary atheris -r build/san-requirements.txt "atheris>=2.3"
+	touch $@
+
+$(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
+	rm -rf build/san/wheels
+	$(SAN_VENV)/bin/pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
+	  -Ccmake.define.AHCC_SANITIZE=ON -Cbuild-dir=build/san/{wheel_tag} .
+	$(SAN_VENV)/bin/pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
+	touch $@
+
+test-sanitize: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
+
+test-sanitize-ci: $(SAN_VENV)/.installed
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider
+
+# Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
+# each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the
+# regressions run again under the sanitizer build. Summaries in out/fuzz/, crashes in out/fuzz/<target>/.
+fuzz: setup $(SAN_VENV)/.installed
+	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) $(FUZZ_TARGETS)
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --replay $(FUZZ_TARGETS)
+
+fuzz-long: setup $(SAN_VENV)/.installed
+	$(PY) fuzz/run.py --runs $(FUZZ_LONG_RUNS) $(FUZZ_TARGETS)
+	$(SAN_ENV) $(SAN_VENV)/bin/python fuzz/run.py --replay $(FUZZ_TARGETS)
+
+# valgrind memcheck of a short detect + train run (scripts/memcheck.py; a few minutes)
+valgrind: setup
+	$(PY) scripts/memcheck.py
