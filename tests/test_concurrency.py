@@ -68,7 +68,7 @@ def run_shared(fn: Callable[[str], T], names: Sequence[str], threads: int = THRE
 
 
 def test_detector_shared_by_8_threads_equals_single_threaded() -> None:
-    det = an.Detector()
+    det = an.Detector(model="proto")  # the permissive prototype: many detections to compare
     expected = {n: det.detect(f) for n, f in FRAMES.items()}
     assert sum(len(d) for d in expected.values()) >= 3, "the frames must produce detections to compare"
     for got in run_shared(lambda n: det.detect(FRAMES[n]), list(FRAMES)):
@@ -120,7 +120,7 @@ def test_cascade_num_threads_identical(model: str) -> None:
 
 
 def test_detector_num_threads_identical() -> None:
-    dets = {nt: an.Detector(num_threads=nt) for nt in (1, 2, 4)}
+    dets = {nt: an.Detector(model="proto", num_threads=nt) for nt in (1, 2, 4)}
     total = 0
     for name, f in FRAMES.items():
         base = dets[1].detect(f, debug=True)

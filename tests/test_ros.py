@@ -1,10 +1,10 @@
 """The ROS 1 node end to end: a real rosmaster on 127.0.0.1, the node as a subprocess, real frames.
 
-Frames (data: held-out robocup_msl frames, index % 5 == 4 in name order, YOLO labels). The bundled
-prototype model is weak: its best detection lies inside the labelled ball box in only 8 of the first
-40 held-out frames (measured when this test was written). The test publishes five of those eight
-(the ones it processes fastest) and says so; it does not use frames where the model misses, because
-this test checks the node, not the model. Each frame is published ``REPEAT`` times (a still camera),
+Frames (data: held-out robocup_msl frames, index % 5 == 4 in name order, YOLO labels). The default
+model (``orange``) is weak on these: its best detection lies inside the labelled ball box in 20 of the
+151 held-out frames with one ball (measured 2026-12-12). The test publishes the first five of those
+and says so; it does not use frames where the model misses, because this test checks the node, not
+the model (models.json has the model's figures). Each frame is published ``REPEAT`` times (a still camera),
 more than ``--max-coast`` + 1, so the track has moved to the new scene by its last copy.
 """
 
@@ -24,8 +24,8 @@ _reason = ros_available()
 pytestmark = pytest.mark.skipif(_reason is not None, reason=_reason or "")
 
 MSL = SHARED_DATA / "robocup_msl"
-FRAMES = ["20190606_r4_cam0_20190606_211950", "20220715_r7_cam2_20220715_172648", "20220716_r6_cam0_20220716_064443",
-          "20230709_r5_cam0_20230709_104547", "20230709_r5_cam0_20230709_105344"]
+FRAMES = ["20190606_r2_cam3_20190606_204352", "20190606_r4_cam0_20190606_211950", "20220715_r7_cam0_20220715_174616",
+          "20220715_r7_cam2_20220715_171331", "20220715_r7_cam2_20220715_172230"]
 REPEAT = 4
 MAX_COAST = 2
 TOPICS = {"image_topic": "/camera/image_raw", "ball_topic": "/ahcc/ball", "ack_topic": "/ahcc/annotated"}
@@ -113,10 +113,14 @@ def test_positions_against_labels_malformed_and_shutdown(master: RosMaster) -> N
 
 @needs_shared_data
 def test_slow_frames_are_dropped_not_queued(master: RosMaster) -> None:
-    """Frames at 60 fps while detection takes longer than 1/60 s: the callback takes every frame, the worker
-    processes only the latest, every frame is accounted for, and the node still stops cleanly."""
-    f = str(MSL / "images" / f"{FRAMES[-1]}.jpg")
-    node = _node(master, "--ball-topic", "/ahcc/ball2", name="node2")
+    """Frames at 60 fps while detection takes far longer than 1/60 s (the permissive prototype model on a
+    cluttered photo: about 0.5 s a frame): the callback takes every frame, the worker processes only the
+    latest, every frame is accounted for, and the node still stops cleanly."""
+    from ahcc_native import model_path
+    from ahcc_native.data import sample_frames
+
+    f = str(next(p for p in sample_frames() if p.name == "astronaut.jpg"))
+    node = _node(master, "--ball-topic", "/ahcc/ball2", "--model", str(model_path("proto")), name="node2")
     try:
         result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball2", mode="rate", fps=60.0, timeout=3.0,
                                         frames=[{"path": f, "repeat": 60}]))
