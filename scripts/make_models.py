@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Make the bundled ``orange`` and ``white`` models from the trained ball cascade (``make models``).
 
-1. The cascades: ``scripts/train_ball_cascade.py`` (the paper's preset, seeded; robocup_msl and
-   orange_ball training splits) writes ``models/ball_haar.xml``, the base of ``white``;
-   ``scripts/train_orange_cascade.py`` (orange_ball training frames plus synthetic orange scenes)
-   writes ``models/orange_haar.xml``, the base of ``orange``. ``--skip-training`` reuses both files.
+1. The cascade: ``scripts/train_ball_cascade.py`` (the paper's preset, seeded; robocup_msl and
+   orange_ball training splits) writes ``models/ball_haar.xml``, the base of both models;
+   ``--skip-training`` reuses it. (``scripts/train_orange_cascade.py``, orange_ball training frames
+   plus 400 synthetic orange scenes, was tried as the base of ``orange``: 14 stages in 24 minutes, the
+   selection chose 9, and the held-out orange_ball F1 stayed 0 with 0.75 false positives per frame;
+   not bundled.)
 2. Per model, the number of stages kept (a cascade cut after stage N is a cascade) is chosen on the
    TRAINING split only: ``orange`` maximises object-level F1 (IoU >= 0.5) of the full pipeline with the
    ``auto`` profile on the orange_ball training frames; ``white`` maximises image-level F1 with the
@@ -68,17 +70,15 @@ def evaluate(cascade: Path, profile: str, items: List[Any]) -> Dict[str, Any]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--skip-training", action="store_true")
-    ap.add_argument("--min-stages", type=int, default=8)
+    ap.add_argument("--min-stages", type=int, default=4)
     args = ap.parse_args()
     from ahcc_native import datasets
     from ahcc_native.bench import machine
 
-    bases = {"white": MODELS / "ball_haar.xml", "orange": MODELS / "orange_haar.xml"}
+    bases = {"white": MODELS / "ball_haar.xml", "orange": MODELS / "ball_haar.xml"}
     if not args.skip_training:
         subprocess.run([sys.executable, str(ROOT / "scripts" / "train_ball_cascade.py"), "--out", str(ROOT / "out" / "ball_haar"),
                         "--model", str(bases["white"])], check=True)
-        subprocess.run([sys.executable, str(ROOT / "scripts" / "train_orange_cascade.py"), "--out", str(ROOT / "out" / "orange_haar"),
-                        "--model", str(bases["orange"])], check=True)
     orange = datasets.load(DATA / "orange_ball").items
     msl = datasets.load(DATA / "robocup_msl").items
     posneg = datasets.load(DATA / "soccer_posneg").items

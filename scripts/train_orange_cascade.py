@@ -29,7 +29,7 @@ SEED = 20261212
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "orange_haar")
-    ap.add_argument("--model", type=Path, default=ROOT / "python" / "ahcc_native" / "models" / "orange_haar.xml")
+    ap.add_argument("--model", type=Path, default=ROOT / "out" / "orange_haar.xml")
     ap.add_argument("--synth", type=int, default=400)
     ap.add_argument("--positives", type=int, default=1400)
     ap.add_argument("--num-pos", type=int, default=1200)
