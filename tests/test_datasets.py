@@ -290,9 +290,13 @@ def test_read_image_errors(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nothing.jpg does not exist"):
         ds.read_image(tmp_path / "nothing.jpg")
     bad = tmp_path / "broken.jpg"
-    bad.write_bytes(b"\xff\xd8 not really a jpeg")
-    with pytest.raises(ValueError, match=r"broken\.jpg cannot be read"):
+    bad.write_bytes(b"\xff\xd8 not really a jpeg")  # cut short: no end-of-image marker
+    with pytest.raises(ValueError, match=r"broken\.jpg is truncated"):
         ds.read_image(bad)
+    garbage = tmp_path / "garbage.jpg"
+    garbage.write_bytes(b"\xff\xd8 not really a jpeg \xff\xd9")  # complete but undecodable
+    with pytest.raises(ValueError, match=r"garbage\.jpg cannot be read"):
+        ds.read_image(garbage)
     g = ds.read_image(_img(tmp_path / "g.png", 7, 5), grey=True)
     assert g.shape == (5, 7)
 
