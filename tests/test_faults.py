@@ -60,7 +60,7 @@ def test_truncated_files_are_refused_by_name(bad_set: Tuple[Path, List[str]]) ->
     info, bad = bad_set
     assert cv2.imread(str(info.parent / "cut.jpg")) is not None or True  # OpenCV may decode it: we must not
     for name, why in (("cut.jpg", "no JPEG end-of-image marker"), ("cut.png", "no PNG IEND chunk")):
-        with pytest.raises(ValueError, match=rf"{name} is truncated \({why}\)"):
+        with pytest.raises(ValueError, match=rf"{name} cannot be read: truncated \({why}\)"):
             datasets.read_image(info.parent / name)
     with pytest.raises(ValueError, match=r"junk\.jpg cannot be read"):
         datasets.read_image(info.parent / "junk.jpg")
@@ -70,7 +70,7 @@ def test_truncated_files_are_refused_by_name(bad_set: Tuple[Path, List[str]]) ->
 def test_read_images_raise_or_skip(bad_set: Tuple[Path, List[str]]) -> None:
     info, bad = bad_set
     items = datasets.load(info).items
-    with pytest.raises(ValueError, match=r"cut\.jpg is truncated"):
+    with pytest.raises(ValueError, match=r"cut\.jpg cannot be read: truncated"):
         list(datasets.read_images(items))
     log = io.StringIO()
     got = list(datasets.read_images(items, on_error="skip", log=log))
@@ -85,7 +85,7 @@ def test_read_images_raise_or_skip(bad_set: Tuple[Path, List[str]]) -> None:
 
 def test_make_samples_raise_or_skip(bad_set: Tuple[Path, List[str]]) -> None:
     info, bad = bad_set
-    with pytest.raises(ValueError, match=r"info\.txt:2: image .*cut\.jpg is truncated"):
+    with pytest.raises(ValueError, match=r"info\.txt:2: image .*cut\.jpg cannot be read: truncated"):
         samples.make_samples(info, (12, 12))
     log = io.StringIO()
     s = samples.make_samples(info, (12, 12), on_error="skip", log=log)
@@ -104,7 +104,7 @@ def test_training_with_an_unreadable_negative(bad_set: Tuple[Path, List[str]], t
         cv2.imwrite(str(neg / f"bg{k}.png"), g)
     (neg / "bg3.jpg").write_bytes((info.parent / "cut.jpg").read_bytes())
     pos = _positives()
-    with pytest.raises(ValueError, match=r"bg3\.jpg is truncated"):
+    with pytest.raises(ValueError, match=r"bg3\.jpg cannot be read: truncated"):
         train_cascade(pos, neg, tmp_path / "a", stages=1, width=12, height=12, num_pos=20, num_neg=20, max_weak=2,
                       progress=None, threads=1)
     log = io.StringIO()

@@ -182,7 +182,7 @@ def read_image(path: PathLike, grey: bool = False) -> np.ndarray:
         raise ValueError(f"image {p} cannot be read ({e.strerror or e})") from None
     cut = _truncation(head, tail)
     if cut:
-        raise ValueError(f"image {p} is truncated ({cut})")
+        raise ValueError(f"image {p} cannot be read: truncated ({cut})")
     img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE if grey else cv2.IMREAD_COLOR)
     if img is None:
         raise ValueError(f"image {p} cannot be read (not an image, or a format OpenCV cannot decode)")
