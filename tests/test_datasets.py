@@ -291,7 +291,7 @@ def test_read_image_errors(tmp_path: Path) -> None:
         ds.read_image(tmp_path / "nothing.jpg")
     bad = tmp_path / "broken.jpg"
     bad.write_bytes(b"\xff\xd8 not really a jpeg")  # cut short: no end-of-image marker
-    with pytest.raises(ValueError, match=r"broken\.jpg is truncated"):
+    with pytest.raises(ValueError, match=r"broken\.jpg cannot be read: truncated"):
         ds.read_image(bad)
     garbage = tmp_path / "garbage.jpg"
     garbage.write_bytes(b"\xff\xd8 not really a jpeg \xff\xd9")  # complete but undecodable
