@@ -31,6 +31,8 @@ add_library(ahcc_kernels STATIC
   cpp/src/hsv_mask.cpp
   cpp/src/hough.cpp
   cpp/src/field_mask.cpp
+  cpp/src/morphology.cpp
+  cpp/src/run_labels.cpp
   cpp/src/pipeline.cpp
   cpp/src/train_features.cpp
   cpp/src/train_boost.cpp

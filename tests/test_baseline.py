@@ -47,6 +47,8 @@ def test_bad_arguments(tmp_path: object) -> None:
         baseline.cv2_ahcc(np.zeros((10, 10), np.uint8), clf, PROFILES["indoor"])
     with pytest.raises(ValueError, match="cannot load"):
         baseline.cv2_classifier("/nonexistent/cascade.xml")
+    with pytest.raises(ValueError, match="scan must be one of"):
+        baseline.cv2_ahcc(_scene(), clf, PROFILES["indoor"], scan="full")
 
 
 def test_refuses_opencv5(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -69,10 +71,41 @@ def test_real_frames_confirmed_windows() -> None:
         prof = auto_profile(f)
         hsv = cv2.cvtColor(f, cv2.COLOR_BGR2HSV)
         ball = cv2.inRange(hsv, np.array(prof.lower), np.array(prof.upper))
-        for x, y, w, h, cx, cy, r in baseline.cv2_ahcc(f, clf, prof):
+        for x, y, w, h, cx, cy, r in baseline.cv2_ahcc(f, clf, prof) + baseline.cv2_ahcc(f, clf, prof, scan="crops"):
             found += 1
             assert 0 <= x and 0 <= y and x + w <= f.shape[1] and y + h <= f.shape[0]
             # every window was searched around a ball-colour candidate
             gx, gy = w, h
             assert ball[max(y - gy, 0):y + h + gy, max(x - gx, 0):x + w + gx].any()
     assert found > 0
+
+
+@needs_cv2_cascade
+def test_masked_scan_is_one_call_on_the_masked_frame() -> None:
+    """scan="masked" runs detectMultiScale once, on the grey frame zeroed outside the grown candidate
+    boxes, at the candidates' size range; scan="crops" once per candidate crop."""
+    calls = []
+
+    class Spy:
+        def __init__(self, clf: object) -> None:
+            self.clf = clf
+
+        def detectMultiScale(self, img: np.ndarray, **kw: object) -> object:  # noqa: N802 (cv2's name)
+            calls.append((img.copy(), kw))
+            return self.clf.detectMultiScale(img, **kw)  # type: ignore[attr-defined]
+
+    spy = Spy(baseline.cv2_classifier(str(an.model_path("proto"))))
+    img = _scene()
+    cv2.circle(img, (60, 60), 10, (0, 120, 255), -1)  # a second candidate
+    baseline.cv2_ahcc(img, spy, PROFILES["indoor"])
+    assert len(calls) == 1
+    masked, kw = calls[0]
+    assert masked.shape == img.shape[:2]
+    grey = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+    # disc radius 20 at (160, 120): box 41 x 41 grown by 21 on each side; radius 10 at (60, 60): 21 x 21 grown by 11
+    assert np.array_equal(masked[99:142, 119:202], grey[99:142, 119:202]) and masked[0:20].max() == 0
+    assert masked[120, 210:].max() == 0 and masked[60, 45:76].min() > 0
+    assert kw["minSize"] == (max(12, int(0.75 * 21)), max(12, int(0.75 * 21))) and kw["maxSize"] == (82, 82)
+    calls.clear()
+    baseline.cv2_ahcc(img, spy, PROFILES["indoor"], scan="crops")
+    assert sorted(c[0].shape for c in calls) == [(21 + 22, 21 + 22), (41 + 42, 41 + 42)]  # boxes grown by half

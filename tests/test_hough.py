@@ -294,3 +294,23 @@ def test_flat_and_tiny_images_return_empty() -> None:
         z = np.full(shape, 77, np.uint8)
         assert an.hough_circles(z, 1, 1, 50, 1, 0, 0).shape == (0, 3)
         assert ref.hough_circles(z, 1, 1, 50, 1, 0, 0).shape == (0, 3)
+
+
+def test_fast_argument_path_accepts_exactly_what_the_checks_accept() -> None:
+    """hough_circles checks plain calls in a few comparisons (_plain_args) and everything else with
+    check_hough_args: on a grid of edge values both accept the same calls with the same values."""
+    import itertools
+
+    from ahcc_native.hough import _plain_args, check_hough_args
+
+    g = np.zeros((20, 30), np.uint8)
+    reals = [0.0, -1.0, 0.5, 1.0, 30, 31.0, float("nan"), float("inf"), 1e9, 2e9, 10**400, True, np.float32(2.0)]
+    ints = [-(2**31) - 1, -(2**31), -1, 0, 5, 32767, 32768, 2.0, True, np.int64(3)]
+    for dp, md, p1, lo, hi in itertools.product(reals[:8], reals[3:6] + reals[6:8], reals[5:10], ints, ints):
+        fast = _plain_args(g, dp, md, p1, 20.0, lo, hi)
+        try:
+            full = check_hough_args(g, dp, md, p1, 20.0, lo, hi)
+        except (TypeError, ValueError, OverflowError):
+            assert fast is None, (dp, md, p1, lo, hi)
+            continue
+        assert fast is None or tuple(fast)[1:] == tuple(full)[1:], (dp, md, p1, lo, hi)

@@ -235,6 +235,7 @@ struct Task {
     int level;
     Box box;
     const cv::Mat* mask;  // the mask of this task's level (sized regions), or null for the call's mask
+    cv::Point mask_origin;  // image position of that mask's pixel (0, 0)
 };
 
 // Pixels and integrals of one region of a level.
@@ -255,7 +256,8 @@ struct Scratch {
 struct Job {
     const Model* model;
     const cv::Mat* gray;
-    const cv::Mat* mask;         // may be empty
+    const cv::Mat* mask;         // may be empty; covers the image from mask_origin on
+    cv::Point mask_origin;
     const std::vector<Level>* levels;
     const std::vector<std::unique_ptr<LinearExactResize>>* resizers;  // per level
     const Evaluator* eval;
@@ -373,19 +375,20 @@ struct RowScan {
         const int ry = img_coord(y, L.scale);
         const int cy = ry + (std::min(ry + L.win_h, img_h) - ry) / 2;
         const cv::Mat& mask = *job.mask;
+        const cv::Point org = job.mask_origin;
         int8_t* res = sc.res.data();
         float* vnf = sc.vnf.data();
         uint8_t* flags = sc.flags.data();
         const auto in_mask = [&](const uint8_t* mrow, int i) {
-            const int c = sc.centre[static_cast<size_t>(i)];
-            return c < img_w && mrow[c];
+            const int c = sc.centre[static_cast<size_t>(i)] - org.x;
+            return c >= 0 && c < mask.cols && mrow[c];
         };
         // the row's windows of interest: [a, b]
         int a = first, b = n - 1;
         const uint8_t* mrow = nullptr;
         if (!mask.empty()) {
-            if (cy >= img_h) return true;
-            mrow = mask.ptr<uint8_t>(cy);
+            if (cy - org.y < 0 || cy - org.y >= mask.rows) return true;
+            mrow = mask.ptr<uint8_t>(cy - org.y);
             while (a <= b && !in_mask(mrow, a)) ++a;
             while (b >= a && !in_mask(mrow, b)) --b;
             if (a > b) return true;
@@ -642,7 +645,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         deep = detail::deep_avx2;
     }
 #endif
-    const Job job{&m, &gray, &mask, &levels, &plan->resizers, &eval, stride, fs, deep, 16};
+    const Job job{&m, &gray, &mask, cv::Point(0, 0), &levels, &plan->resizers, &eval, stride, fs, deep, 16};
 
     const bool masked = !mask.empty() || sized;
     const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
@@ -654,7 +657,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         const int gw = L.grid_w - 1 - (L.grid_w - 1) % L.step;  // last grid position
         const int gh = L.grid_h - 1 - (L.grid_h - 1) % L.step;
         if (!masked) {
-            tasks.push_back({static_cast<int>(li), {0, 0, gw, gh}, nullptr});
+            tasks.push_back({static_cast<int>(li), {0, 0, gw, gh}, nullptr, cv::Point(0, 0)});
             continue;
         }
         std::vector<Box> boxes;
@@ -680,25 +683,33 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         }
         const std::vector<Box> merged = merge_boxes(boxes, m.W, m.H, job.margin * L.step);
         const cv::Mat* level_mask = nullptr;
+        cv::Point origin(0, 0);
         if (sized) {
             level_mask = &no_mask;  // unmerged boxes hold exactly the wanted windows
             if (merged.size() != boxes.size()) {
-                // a merged box also covers windows of no region: test the centres of the wanted ones
-                cv::Mat lm(gray.size(), CV_8UC1, cv::Scalar(0));
+                // A merged box also covers windows of no region: test the centres of the wanted ones
+                // on a mask spanning just those centres.
                 const auto centre = [&](int g, int win, int img) {
                     const int r = img_coord(g, L.scale);
                     return r + (std::min(r + win, img) - r) / 2;
                 };
+                std::vector<cv::Rect> centres;
+                cv::Rect span;
                 for (const Box& bx : boxes) {
                     const int cx0 = centre(bx.x0, L.win_w, gray.cols), cx1 = centre(bx.x1, L.win_w, gray.cols);
                     const int cy0 = centre(bx.y0, L.win_h, gray.rows), cy1 = centre(bx.y1, L.win_h, gray.rows);
-                    lm(cv::Rect(cx0, cy0, cx1 - cx0 + 1, cy1 - cy0 + 1) & cv::Rect(0, 0, gray.cols, gray.rows)).setTo(255);
+                    centres.push_back(cv::Rect(cx0, cy0, cx1 - cx0 + 1, cy1 - cy0 + 1) & cv::Rect(0, 0, gray.cols, gray.rows));
+                    span = span.area() ? (span | centres.back()) : centres.back();
                 }
+                cv::Mat lm(std::max(span.height, 1), std::max(span.width, 1), CV_8UC1, cv::Scalar(0));
+                for (const cv::Rect& c : centres)
+                    if (c.area()) lm(c - span.tl()).setTo(255);
                 level_masks.push_back(lm);
                 level_mask = &level_masks.back();
+                origin = span.tl();
             }
         }
-        for (const Box& bx : merged) tasks.push_back({static_cast<int>(li), bx, level_mask});
+        for (const Box& bx : merged) tasks.push_back({static_cast<int>(li), bx, level_mask, origin});
     }
 
     std::vector<TaskResult> results(tasks.size());
@@ -710,7 +721,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
             const Level& L = levels[static_cast<size_t>(task.level)];
             const int x_start = std::max(0, task.box.x0 - job.margin * L.step);
             Job task_job = job;
-            if (task.mask) task_job.mask = task.mask;
+            if (task.mask) task_job.mask = task.mask, task_job.mask_origin = task.mask_origin;
             run_task(task_job, task, x_start, sc, results[t]);
         }
     };

@@ -1,12 +1,18 @@
-// field_mask: cleanup, largest regions, one filled convex hull, margin. Same steps and OpenCV calls as
-// python/ahcc_native/reference/field_mask.py, so both give the same mask bit for bit.
+// field_mask: cleanup, largest regions, one filled convex hull, margin. The same mask bit for bit as
+// python/ahcc_native/reference/field_mask.py (OpenCV's morphology, labelling and contours), by
+// cheaper routes: row-span morphology, run labelling, and the hull of each row's extreme pixels.
 #include "ahcc/field_mask.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
+
+#include "ahcc/morphology.hpp"
+#include "ahcc/run_labels.hpp"
 
 namespace ahcc {
 
@@ -73,43 +79,37 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     if (p.open_size < 0 || p.close_size < 0 || p.min_area < 0 || p.margin < 0 || !(p.keep_fraction >= 0.0 && p.keep_fraction <= 1.0))
         throw std::invalid_argument("field mask parameters out of range");
     cv::Mat m = green != 0;  // 0/255, contiguous
-    if (p.open_size > 1) cv::morphologyEx(m, m, cv::MORPH_OPEN, ellipse(p.open_size));
-    if (p.close_size > 1) cv::morphologyEx(m, m, cv::MORPH_CLOSE, ellipse(p.close_size));
+    if (p.open_size > 1) open_binary(m, m, ellipse(p.open_size));
+    if (p.close_size > 1) close_binary(m, m, ellipse(p.close_size));
 
-    // Areas counted from the labels: connectedComponentsWithStats computes bounding boxes and centroids
-    // too, which costs several times the labelling itself.
-    cv::Mat labels;
-    const int n = cv::connectedComponents(m, labels, 8, CV_32S);
-    std::vector<int> area(static_cast<size_t>(n), 0);
-    for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
-        for (int x = 0; x < labels.cols; ++x) area[static_cast<size_t>(l[x])]++;
-    }
-    int largest = 0;
-    for (int i = 1; i < n; ++i) largest = std::max(largest, area[static_cast<size_t>(i)]);
+    std::vector<Run> runs;
+    std::vector<Component> comps;
+    run_labels(m, runs, comps);
+    int64_t largest = 0;
+    for (const Component& c : comps) largest = std::max(largest, c.area);
     // keep: area >= max(min_area, keep_fraction * largest); compared in double, as the reference does
     const double limit = std::max(static_cast<double>(p.min_area), p.keep_fraction * static_cast<double>(largest));
-    std::vector<uint8_t> keep(static_cast<size_t>(n), 0);
-    bool any = false;
-    for (int i = 1; i < n; ++i) {
-        const int a = area[static_cast<size_t>(i)];
-        if (a > 0 && static_cast<double>(a) >= limit) keep[static_cast<size_t>(i)] = 1, any = true;
-    }
     out.create(green.size(), CV_8UC1);
     out.setTo(0);
-    if (!any) return;
-    bool all_kept = true;
-    for (int i = 1; i < n; ++i) all_kept = all_kept && keep[static_cast<size_t>(i)];
-    cv::Mat kept = all_kept ? m : cv::Mat(m.size(), CV_8UC1);
-    for (int y = 0; y < m.rows && !all_kept; ++y) {
-        const int* l = labels.ptr<int>(y);
-        uint8_t* k = kept.ptr<uint8_t>(y);
-        for (int x = 0; x < m.cols; ++x) k[x] = keep[static_cast<size_t>(l[x])] ? 255 : 0;
+    // The hull of the kept regions' outer contours is the hull of all their pixels, which is the hull
+    // of each row's leftmost and rightmost kept pixel (contour points are kept pixels; the extremes
+    // of a row lie on an outer contour or inside the hull of one).
+    std::vector<Span> extreme(static_cast<size_t>(m.rows), Span{INT_MAX, -1});
+    bool any = false;
+    for (const Run& r : runs) {
+        if (static_cast<double>(comps[static_cast<size_t>(r.label)].area) < limit) continue;
+        Span& e = extreme[static_cast<size_t>(r.y)];
+        e.lo = std::min(e.lo, r.x0), e.hi = std::max(e.hi, r.x1);
+        any = true;
     }
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(kept, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    if (!any) return;
     std::vector<cv::Point> pts;
-    for (const auto& c : contours) pts.insert(pts.end(), c.begin(), c.end());
+    for (int y = 0; y < m.rows; ++y) {
+        const Span e = extreme[static_cast<size_t>(y)];
+        if (e.hi < 0) continue;
+        pts.emplace_back(e.lo, y);
+        if (e.hi != e.lo) pts.emplace_back(e.hi, y);
+    }
     std::vector<cv::Point> hull;
     cv::convexHull(pts, hull);
     cv::fillConvexPoly(out, hull, cv::Scalar(255));

@@ -12,33 +12,19 @@
 
 #include "ahcc/group_rectangles.hpp"
 #include "ahcc/hough.hpp"
+#include "ahcc/run_labels.hpp"
 
 namespace ahcc {
 namespace {
 
 // 8-connected blobs of non-zero pixels with at least `min_area` pixels, sorted by (y, x, w, h).
 std::vector<cv::Rect> blobs_of(const cv::Mat& cand, int min_area) {
-    cv::Mat labels;
-    const int n = cv::connectedComponents(cand, labels, 8, CV_32S);
-    struct Box {
-        int x0, y0, x1, y1, area;
-    };
-    std::vector<Box> box(static_cast<size_t>(n), Box{cand.cols, cand.rows, -1, -1, 0});
-    for (int y = 0; y < labels.rows; ++y) {
-        const int* l = labels.ptr<int>(y);
-        for (int x = 0; x < labels.cols; ++x) {
-            if (!l[x]) continue;
-            Box& b = box[static_cast<size_t>(l[x])];
-            b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x);
-            b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y);
-            b.area++;
-        }
-    }
+    std::vector<Run> runs;
+    std::vector<Component> comps;
+    run_labels(cand, runs, comps);
     std::vector<cv::Rect> out;
-    for (int i = 1; i < n; ++i) {
-        const Box& b = box[static_cast<size_t>(i)];
-        if (b.area >= min_area) out.emplace_back(b.x0, b.y0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1);
-    }
+    for (const Component& c : comps)
+        if (c.area >= min_area) out.emplace_back(c.x0, c.y0, c.x1 - c.x0 + 1, c.y1 - c.y0 + 1);
     std::sort(out.begin(), out.end(), [](const cv::Rect& a, const cv::Rect& b) {
         if (a.y != b.y) return a.y < b.y;
         if (a.x != b.x) return a.x < b.x;

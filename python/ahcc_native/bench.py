@@ -15,10 +15,13 @@ Methods:
 ``hcc``       the cascade alone over the whole frame: ``Detector(stages=("cascade",))`` (grey
               conversion, ``detect_multi_scale``, grouping), the paper's "HCC" row;
 ``ahcc``      ``Detector()``: hull + HSV + masked cascade + Hough, this package;
-``cv2_ahcc``  ``baseline.cv2_ahcc`` with ``cv2.CascadeClassifier`` (OpenCV 4.x only; skipped with
-              the reason on OpenCV 5).
+``cv2_ahcc``  ``baseline.cv2_ahcc`` with ``cv2.CascadeClassifier``: the issue's Algorithm 2, one
+              ``detectMultiScale`` on the grey frame masked to the candidate regions (OpenCV 4.x
+              only; skipped with the reason on OpenCV 5);
+``cv2_crops`` the same with ``scan="crops"``: one ``detectMultiScale`` per candidate crop at that
+              candidate's sizes, a stronger baseline than the paper's (opt-in: ``--methods``).
 
-All three use the same cascade and ball profile (``auto``: indoor/outdoor by the frame's median V,
+All use the same cascade and ball profile (``auto``: indoor/outdoor by the frame's median V,
 chosen inside the timed call for both AHCC variants).
 
 Frames: ``samples`` (default) are the bundled sample frames of the ball sets (soccer_posneg,
@@ -44,9 +47,10 @@ from typing import Any, Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["METHODS", "load_frames", "machine", "measure", "run_bench", "main"]
+__all__ = ["METHODS", "DEFAULT_METHODS", "load_frames", "machine", "measure", "run_bench", "main"]
 
-METHODS = ("hcc", "ahcc", "cv2_ahcc")
+METHODS = ("hcc", "ahcc", "cv2_ahcc", "cv2_crops")
+DEFAULT_METHODS = ("hcc", "ahcc", "cv2_ahcc")
 SIZE = (640, 480)
 
 
@@ -120,13 +124,14 @@ def _method(name: str, cascade: Optional[str]) -> Callable[[np.ndarray], Any]:
         return Detector(cascade, stages=("cascade",), num_threads=1).detect
     if name == "ahcc":
         return Detector(cascade, num_threads=1).detect
-    if name == "cv2_ahcc":
+    if name in ("cv2_ahcc", "cv2_crops"):
         from .baseline import cv2_ahcc, cv2_classifier
         from .color import auto_profile
         from .pipeline import DEFAULT_MODEL
 
         clf = cv2_classifier(str(cascade or DEFAULT_MODEL))
-        return lambda f: cv2_ahcc(f, clf, auto_profile(f))
+        scan = "masked" if name == "cv2_ahcc" else "crops"
+        return lambda f: cv2_ahcc(f, clf, auto_profile(f), scan=scan)
     raise ValueError(f"method must be one of {', '.join(METHODS)}, got {name!r}")
 
 
@@ -195,7 +200,7 @@ def _worker(args: argparse.Namespace) -> int:
     return 0
 
 
-def run_bench(methods: Sequence[str] = METHODS, source: str = "samples", n_frames: int = 1000, trials: int = 3,
+def run_bench(methods: Sequence[str] = DEFAULT_METHODS, source: str = "samples", n_frames: int = 1000, trials: int = 3,
               warmup: int = 30, budget_s: Optional[float] = 300.0, model: Optional[str] = None,
               size: Sequence[int] = SIZE, out: Optional[Path] = None) -> Dict[str, Any]:
     """Each method in a fresh process; returns ``{"methods": {name: result}, ...}``; with ``out``
@@ -225,6 +230,8 @@ def run_bench(methods: Sequence[str] = METHODS, source: str = "samples", n_frame
     doc: Dict[str, Any] = {"methods": results, "source": str(source), "size": list(size), "model": model or "default"}
     if "ahcc" in results and "cv2_ahcc" in results and "mean_ms" in results["cv2_ahcc"] and "mean_ms" in results["ahcc"]:
         doc["ahcc_over_cv2_ahcc"] = results["ahcc"]["mean_ms"] / results["cv2_ahcc"]["mean_ms"]
+    if "ahcc" in results and "cv2_crops" in results and "mean_ms" in results["cv2_crops"] and "mean_ms" in results["ahcc"]:
+        doc["ahcc_over_cv2_crops"] = results["ahcc"]["mean_ms"] / results["cv2_crops"]["mean_ms"]
     if out is not None:
         out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
@@ -266,7 +273,9 @@ def format_table(doc: Dict[str, Any]) -> str:
         lines.append(f"{name:<10} {r['timed_frames']:>7} {r['mean_ms']:>12.2f} +- {r['std_ms']:<7.2f} {r['median_ms']:>8.2f} "
                      f"{r['fps']:>8.1f} {r['rss_mb']:>8.1f} {r['rss_percent']:>6.2f}{tag}")
     if "ahcc_over_cv2_ahcc" in doc:
-        lines.append(f"AHCC / cv2-composed baseline mean time: {doc['ahcc_over_cv2_ahcc']:.3f}")
+        lines.append(f"AHCC / cv2-composed baseline (masked detectMultiScale) mean time: {doc['ahcc_over_cv2_ahcc']:.3f}")
+    if "ahcc_over_cv2_crops" in doc:
+        lines.append(f"AHCC / cv2 per-crop baseline mean time: {doc['ahcc_over_cv2_crops']:.3f}")
     return "\n".join(lines)
 
 

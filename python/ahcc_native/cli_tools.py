@@ -13,7 +13,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
-from .bench import machine
+from .bench import DEFAULT_METHODS, METHODS, machine
 
 __all__ = ["add_parsers", "resolve_model", "resolve_profile", "ABLATION"]
 
@@ -264,7 +264,7 @@ def add_parsers(sub: Any) -> None:
     c.set_defaults(func=cmd_calibrate)
 
     b = sub.add_parser("bench", help="the paper's latency protocol: HCC, AHCC and the cv2-composed baseline")
-    b.add_argument("--methods", nargs="+", default=["hcc", "ahcc", "cv2_ahcc"], choices=("hcc", "ahcc", "cv2_ahcc"))
+    b.add_argument("--methods", nargs="+", default=list(DEFAULT_METHODS), choices=METHODS)
     b.add_argument("--source", default="samples", help="frames: 'samples' (bundled), an image folder or a labelled set")
     b.add_argument("--frames", type=int, default=1000, help="timed frames per trial (default 1000)")
     b.add_argument("--trials", type=int, default=3, help="trials (default 3)")

@@ -87,5 +87,37 @@ def hough_circles(
     OpenCV, ``dp < 1`` and ``min_radius < 0`` are refused rather than clamped.
     Blur first if the image is noisy (OpenCV's advice too).
     """
-    a = check_hough_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
+    a = _plain_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
+    if a is None:  # anything unusual: the full checks (which raise on bad input)
+        a = check_hough_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
     return _core.hough_circles(rows_contiguous(a.gray), a.dp, a.min_dist, a.param1, a.param2, a.min_radius, a.max_radius)
+
+
+_REAL = (float, int)
+
+
+def _plain_args(
+    gray: object, dp: object, min_dist: object, param1: object, param2: object, min_radius: object, max_radius: object
+) -> "HoughArgs | None":
+    """The common call (a uint8 (H, W) array, plain Python numbers, all in range) checked in a few
+    comparisons, or None so that :func:`check_hough_args` decides. Accepts nothing that it refuses:
+    a per-patch call costs about 20 us, and the full checks 2-3 us of it."""
+    if type(gray) is not np.ndarray or gray.dtype != np.uint8 or gray.ndim != 2:
+        return None
+    h, w = gray.shape
+    if not (0 < h <= MAX_EXTENT and 0 < w <= MAX_EXTENT):
+        return None
+    if type(dp) not in _REAL or type(min_dist) not in _REAL or type(param1) not in _REAL or type(param2) not in _REAL:
+        return None
+    if type(min_radius) is not int or type(max_radius) is not int:
+        return None
+    try:
+        dpf, md, p1, p2 = float(dp), float(min_dist), float(param1), float(param2)  # type: ignore[arg-type]
+    except OverflowError:
+        return None
+    lo, hi = min_radius, max_radius
+    if not (1.0 <= dpf <= max(h, w) and 0.0 < md < math.inf and 0.0 < p1 <= _MAX_PARAM and 0.0 < p2 <= _MAX_PARAM):
+        return None
+    if not (0 <= lo <= MAX_EXTENT and -(2**31) <= hi <= MAX_EXTENT) or (hi >= 0 and _core.hough_radius_bins(dpf, lo, hi, h, w) < 1):
+        return None
+    return HoughArgs(gray, dpf, md, p1, p2, lo, hi)
