@@ -14,8 +14,12 @@
    (object level), then to more stages.
 3. Held-out figures (index % 5 == 4 per folder, never trained or tuned on) are measured and written
    into ``models/models.json``.
+4. Per set, the paper's HSV grid search (``ahcc calibrate``) on that set's TRAINING split gives a
+   profile for the set (``models/profile_<set>.json``); the held-out figures with that profile are
+   recorded beside the default-profile ones (a team calibrates its ball and lighting this way). The
+   models keep their default profiles (the paper's ``auto`` for ``orange``, ``white``).
 
-Usage: python scripts/make_models.py [--skip-training] [--min-stages 8]
+Usage: python scripts/make_models.py [--skip-training] [--min-stages 8] [--only-calibration]
 """
 
 from __future__ import annotations
@@ -67,13 +71,55 @@ def evaluate(cascade: Path, profile: str, items: List[Any]) -> Dict[str, Any]:
     return ev.summarise(ev.run(items, det.detect, show_progress=False))
 
 
+# model -> (set, grid, level) of the calibrated figures
+CALIBRATED = {"orange": [("orange_ball", "orange", "object")], "white": [("robocup_msl", "white", "object")]}
+
+
+def calibrated_figures(doc: Dict[str, Any], day: str, where: str) -> None:
+    """Step 4: calibrate a profile per set on its training split, record the held-out figures."""
+    import ahcc_native as an
+    from ahcc_native import datasets
+    from ahcc_native import evaluate as ev
+    from ahcc_native.calibrate import calibrate, write_json
+    from ahcc_native.color import load_profile
+
+    for entry in doc["models"]:
+        keep = [f for f in entry.get("figures", []) if "profile_file" not in f]
+        for set_name, ball, level in CALIBRATED.get(entry["name"], []):
+            items = datasets.load(DATA / set_name).items
+            train = datasets.split(items, "train")
+            res = calibrate(train, ball, show_progress=False)
+            path = MODELS / f"profile_{set_name}.json"
+            write_json(res, path, f"calibrated_{set_name}", {"dataset": set_name, "split": "train", "date": day})
+            prof = load_profile(path)
+            test = datasets.split(items, "test")
+            det = an.Detector(cascade=str(MODELS / entry["file"]), profile=prof)
+            m = ev.summarise(ev.run(test, det.detect, show_progress=False))
+            o = m[level]
+            fig = {"data": set_name, "split": "held-out (index % 5 == 4)", "images": len(test),
+                   "profile": f"{prof.name} {list(prof.lower)}..{list(prof.upper)} (ahcc calibrate on the training split)",
+                   "profile_file": path.name, "level": level, "precision": round(o["precision"], 3),
+                   "recall": round(o["recall"], 3), "f1": round(o["f1"], 3), "fp_per_image": round(o["fp_per_image"], 3),
+                   "iou": 0.5, "median_ms": round(m["ms_per_image"]["median"], 2), "date": day, "machine": where}
+            print(json.dumps({"model": entry["name"], **fig}), flush=True)
+            keep.append(fig)
+        entry["figures"] = keep
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--skip-training", action="store_true")
     ap.add_argument("--min-stages", type=int, default=4)
+    ap.add_argument("--only-calibration", action="store_true", help="step 4 alone, on the bundled models")
     args = ap.parse_args()
     from ahcc_native import datasets
     from ahcc_native.bench import machine
+
+    if args.only_calibration:
+        doc = json.loads((MODELS / "models.json").read_text())
+        calibrated_figures(doc, time.strftime("%Y-%m-%d"), machine())
+        (MODELS / "models.json").write_text(json.dumps(doc, indent=1) + "\n")
+        return 0
 
     bases = {"white": MODELS / "ball_haar.xml", "orange": MODELS / "ball_haar.xml"}
     if not args.skip_training:
@@ -127,6 +173,7 @@ def main() -> int:
             print(json.dumps({"model": name, **fig}), flush=True)
             figs.append(fig)
         entry["figures"] = figs
+    calibrated_figures(doc, day, where)
     (MODELS / "models.json").write_text(json.dumps(doc, indent=1) + "\n")
     print(f"chosen stages: {chosen}; python {platform.python_version()}")
     return 0

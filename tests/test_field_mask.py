@@ -122,3 +122,30 @@ def test_hypothesis_equal_reference(h: int, w: int, seed: int, margin: int, open
     g = (np.random.default_rng(seed).random((h, w)) < 0.5).astype(np.uint8) * 255
     a = an.field_hull(g, margin, 0, frac, open_size, close_size)
     np.testing.assert_array_equal(a, ref.field_hull(g, margin, 0, frac, open_size, close_size))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_many_regions_nested_and_noisy_equal_reference(seed: int) -> None:
+    """Several kept regions (polygons, discs, a ring with a disc in its hole, noise) under random
+    cleanup and keep rules: the native hull (run labels, each row's extreme kept pixels) equals the
+    reference's (cv2 labelling, outer contours, convexHull) bit for bit."""
+    rng = np.random.default_rng(700 + seed)
+    for _ in range(60):
+        h, w = (int(v) for v in rng.integers(8, 150, 2))
+        g = np.zeros((h, w), np.uint8)
+        for _ in range(int(rng.integers(1, 6))):
+            kind = int(rng.integers(0, 4))
+            if kind == 0:
+                pts = rng.integers(-20, max(h, w) + 20, (int(rng.integers(3, 8)), 2)).astype(np.int32)
+                cv2.fillPoly(g, [cv2.convexHull(pts)], 255)
+            elif kind == 1:
+                cv2.circle(g, (int(rng.integers(0, w)), int(rng.integers(0, h))), int(rng.integers(1, 40)), 255, -1)
+            elif kind == 2:
+                c, r = (int(rng.integers(0, w)), int(rng.integers(0, h))), int(rng.integers(8, 40))
+                cv2.circle(g, c, r, 255, 3)  # a ring ...
+                cv2.circle(g, c, r // 3, 255, -1)  # ... with a disc in its hole
+            else:
+                g |= ((rng.random((h, w)) < rng.uniform(0, 0.6)) * 255).astype(np.uint8)
+        args = dict(margin=int(rng.integers(0, 20)), min_area=int(rng.integers(0, 300)), keep_fraction=float(rng.uniform(0, 1)),
+                    open_size=int(rng.integers(0, 8)), close_size=int(rng.integers(0, 8)))
+        np.testing.assert_array_equal(an.field_hull(g, **args), ref.field_hull(g, **args), err_msg=str(args))

@@ -135,6 +135,23 @@ def test_no_field_means_whole_frame_roi() -> None:
     assert info.roi.all()
 
 
+def test_field_profile_sets_the_hull_colour() -> None:
+    """Detector(field=...) is the hull's colour: a profile no pixel matches leaves the whole frame;
+    a custom profile runs identically on the native and the reference kernels."""
+    img = synthetic_frame(60, 80, 3)
+    none = an.HsvProfile("none", (100, 250, 250), (101, 255, 255))
+    _, info = an.Detector(field=none, stages=("hull", "hsv")).detect(img, debug=True)
+    assert info.roi.all() and not info.field_mask.any()
+    _, info = an.Detector(stages=("hull", "hsv")).detect(img, debug=True)
+    assert info.field_mask.any()
+    wide = an.HsvProfile("wide", (25, 40, 30), (90, 255, 255))
+    kw = dict(field=wide, min_neighbors=1, min_radius=4, min_blob_area=4)
+    a, ia = an.Detector(**kw).detect(img, debug=True)
+    b, ib = ref.Detector(**kw).detect(img, debug=True)
+    assert a == b
+    np.testing.assert_array_equal(ia.roi, ib.roi)
+
+
 def test_detect_caches_detectors_and_is_deterministic() -> None:
     img = synthetic_frame(90, 120)
     a = an.detect(img, stages=("hsv", "cascade"))
@@ -163,7 +180,8 @@ def test_draw_and_panel_shapes() -> None:
     ({"min_radius": 10, "max_radius": 5}, ValueError, "max_radius"), ({"tolerance": 2.0}, ValueError, "tolerance"),
     ({"num_threads": 0}, ValueError, "num_threads"), ({"profile": "lunar"}, ValueError, "profile"),
     ({"profile": 3}, TypeError, "profile"), ({"cascade": 3}, TypeError, "cascade"),
-    ({"min_neighbors": 1.5}, TypeError, "min_neighbors"),
+    ({"min_neighbors": 1.5}, TypeError, "min_neighbors"), ({"field": "moon"}, ValueError, "field"),
+    ({"field": (35, 50, 40)}, TypeError, "field"),
 ])
 def test_bad_options(kw: dict, exc: type, name: str) -> None:
     with pytest.raises(exc, match=name):

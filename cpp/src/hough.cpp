@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -58,6 +60,14 @@ bool far_from_all(const std::vector<cv::Vec3f>& kept, float x, float y, float mi
     return true;
 }
 
+// The largest r with 0 <= v0 + r * s < limit, given that the start v0 lies in [0, limit) (INT_MAX
+// when s == 0: the coordinate never leaves).
+inline int last_inside(int v0, int s, int limit) {
+    if (s > 0) return static_cast<int>((static_cast<int64_t>(limit) - 1 - v0) / s);
+    if (s < 0) return static_cast<int>(static_cast<int64_t>(v0) / -static_cast<int64_t>(s));
+    return INT_MAX;
+}
+
 // Votes along both gradient directions of every edge pixel into `accum` ((arows+2) x astep,
 // astep = acols+2; only [0, arows) x [0, acols) receives votes, as in OpenCV). Fixed point with
 // 10 fractional bits; a ray stops at the first cell outside. Invariant: |x1| stays below 2^31
@@ -83,14 +93,12 @@ void vote(const cv::Mat& edges, const cv::Mat& dx, const cv::Mat& dy, float idp,
             const int x0 = round_even((static_cast<float>(x) * idp) * 1024);
             const int y0 = round_even((static_cast<float>(y) * idp) * 1024);
             for (int k = 0; k < 2; ++k) {
+                // The ray is inside while 0 <= x1 < acols * 1024 and 0 <= y1 < arows * 1024; it starts
+                // inside at r = 0 and x1, y1 are monotone in r, so the cells it votes for before the
+                // first one outside are the radii [min_r, r_end] (none when r_end < min_r).
+                const int r_end = std::min({max_r, last_inside(x0, sx, acols * 1024), last_inside(y0, sy, arows * 1024)});
                 int x1 = x0 + min_r * sx, y1 = y0 + min_r * sy;
-                for (int r = min_r; r <= max_r; x1 += sx, y1 += sy, ++r) {
-                    const int x2 = x1 >> 10, y2 = y1 >> 10;
-                    if (static_cast<unsigned>(x2) >= static_cast<unsigned>(acols) ||
-                        static_cast<unsigned>(y2) >= static_cast<unsigned>(arows))
-                        break;
-                    ++accum[y2 * astep + x2];
-                }
+                for (int r = min_r; r <= r_end; x1 += sx, y1 += sy, ++r) ++accum[(y1 >> 10) * astep + (x1 >> 10)];
                 sx = -sx;
                 sy = -sy;
             }

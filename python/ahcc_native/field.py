@@ -90,9 +90,17 @@ def field_mask(
     Returns:
         uint8 (H, W), 0 or 255.
     """
+    img, prof = check_mask_args(frame, profile, margin, min_area, keep_fraction, open_size, close_size)
+    return field_hull(prof.mask(img), margin, min_area, keep_fraction, open_size, close_size)
+
+
+def check_mask_args(frame: object, profile: object, margin: object, min_area: object, keep_fraction: object,
+                    open_size: object, close_size: object) -> "tuple[np.ndarray, HsvProfile]":
+    """The field-mask checks that :func:`field_mask` and its NumPy reference share: the BGR frame and
+    the profile (the hull arguments are checked too, so a bad one fails before any pixel work)."""
     img = check_image("frame", frame)
     if img.ndim != 3:
         raise ValueError(f"frame must have shape (H, W, 3), got {img.shape}")
-    prof = get_profile(profile)
+    prof = get_profile(profile)  # type: ignore[arg-type]
     check_hull_args(margin, min_area, keep_fraction, open_size, close_size)
-    return field_hull(prof.mask(img), margin, min_area, keep_fraction, open_size, close_size)
+    return img, prof

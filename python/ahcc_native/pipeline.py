@@ -2,7 +2,7 @@
 
 Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``stages``:
 
-1. ``"hull"``: the field-colour mask (``PROFILES["field"]``) -> :func:`field_hull` (cleanup, largest
+1. ``"hull"``: the field-colour mask (``field``, default ``PROFILES["field"]``) -> :func:`field_hull` (cleanup, largest
    regions, filled convex hull, ``margin``) = the region of interest. An empty hull (no field in view)
    means no restriction: the whole frame.
 2. ``"hsv"``: ball-colour mask (``profile``; ``"auto"`` picks indoor/outdoor by median V) AND the
@@ -210,6 +210,8 @@ class Detector:
         num_threads: the cascade's worker threads.
         margin: the field hull's dilation; min_blob_area: the smallest candidate blob (pixels).
         hough_param1, hough_param2: Canny high threshold and accumulator threshold of the Hough check.
+        field: the field colour of the hull stage: a name in ``PROFILES`` or an :class:`HsvProfile`
+            (default ``"field"``); a wrapping hue is allowed.
     """
 
     def __init__(
@@ -228,6 +230,7 @@ class Detector:
         hough_param1: float = 100.0,
         hough_param2: float = 15.0,
         model: Optional[str] = None,
+        field: Union[str, HsvProfile] = "field",
         _kernels: Optional[Kernels] = None,
     ) -> None:
         self._native = _kernels is None
@@ -269,6 +272,14 @@ class Detector:
         self.min_blob_area = check_int("min_blob_area", min_blob_area, minimum=1)
         self.hough_param1 = _real("hough_param1", hough_param1, 1.0, 1e6)
         self.hough_param2 = _real("hough_param2", hough_param2, 1.0, 1e6)
+        if isinstance(field, str):
+            if field not in PROFILES:
+                raise ValueError(f"field: profile {field!r} is unknown; known profiles: {', '.join(sorted(PROFILES))}")
+            self.field = PROFILES[field]
+        elif isinstance(field, HsvProfile):
+            self.field = field
+        else:
+            raise TypeError(f"field must be a profile name or an HsvProfile, got {type(field).__name__}")
         self._clf = self._k.cascade(self.cascade_path) if "cascade" in self.stages else None
 
     def __repr__(self) -> str:
@@ -302,7 +313,7 @@ class Detector:
         from . import _core
         from ._layout import rows_contiguous
 
-        fp = PROFILES["field"]
+        fp = self.field
         st = self.stages
         arr, info = _core.detect_balls(
             rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
@@ -332,7 +343,7 @@ class Detector:
         gray = k.bgr_to_gray(img)
         green, roi = zeros, full
         if "hull" in self.stages:
-            fp = PROFILES["field"]
+            fp = self.field
             green = k.hsv_mask(img, fp.lower, fp.upper)
             hull = k.field_hull(green, self.margin)
             if hull.any():

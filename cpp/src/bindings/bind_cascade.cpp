@@ -12,6 +12,16 @@ using ahcc_py::to_vector;
 
 namespace {
 
+ahcc::DetectParams detect_params(double scale_factor, int min_neighbors, int min_w, int min_h, int max_w, int max_h, int num_threads) {
+    ahcc::DetectParams p;
+    p.scale_factor = scale_factor;
+    p.min_neighbors = min_neighbors;
+    p.min_size = cv::Size(min_w, min_h);
+    p.max_size = cv::Size(max_w, max_h);
+    p.num_threads = num_threads;
+    return p;
+}
+
 std::unique_ptr<ahcc::Cascade> make_cascade(const std::string& feature_type, int width, int height, const py::array& stage_thresholds,
                                             const py::array& stage_tree_counts, const py::array& tree_node_counts,
                                             const py::array& node_left, const py::array& node_right, const py::array& node_feature,
@@ -64,12 +74,7 @@ void bind_cascade(py::module_& m) {
                 std::vector<ahcc::SizedRegion> rs;
                 for (size_t i = 0; i < r.size(); i += 8)
                     rs.push_back({cv::Rect(r[i], r[i + 1], r[i + 2], r[i + 3]), cv::Size(r[i + 4], r[i + 5]), cv::Size(r[i + 6], r[i + 7])});
-                ahcc::DetectParams p;
-                p.scale_factor = scale_factor;
-                p.min_neighbors = min_neighbors;
-                p.min_size = cv::Size(min_w, min_h);
-                p.max_size = cv::Size(max_w, max_h);
-                p.num_threads = num_threads;
+                const ahcc::DetectParams p = detect_params(scale_factor, min_neighbors, min_w, min_h, max_w, max_h, num_threads);
                 std::vector<cv::Rect> rects;
                 {
                     py::gil_scoped_release nogil;
@@ -87,12 +92,7 @@ void bind_cascade(py::module_& m) {
                 const cv::Mat src = mat_u8(image, "image", color ? 3 : 1);
                 cv::Mat mk;
                 if (!mask.is_none()) mk = mat_u8(mask.cast<py::array>(), "mask", 1);
-                ahcc::DetectParams p;
-                p.scale_factor = scale_factor;
-                p.min_neighbors = min_neighbors;
-                p.min_size = cv::Size(min_w, min_h);
-                p.max_size = cv::Size(max_w, max_h);
-                p.num_threads = num_threads;
+                const ahcc::DetectParams p = detect_params(scale_factor, min_neighbors, min_w, min_h, max_w, max_h, num_threads);
                 std::vector<cv::Rect> rects;
                 ahcc::DetectStats st;
                 {

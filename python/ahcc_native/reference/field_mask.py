@@ -19,9 +19,9 @@ import cv2
 import numpy as np
 
 from .._validate import check_image
-from ..color import HsvProfile, get_profile
+from ..color import HsvProfile
 from ..field import (DEFAULT_CLOSE_SIZE, DEFAULT_KEEP_FRACTION, DEFAULT_MARGIN, DEFAULT_MIN_AREA, DEFAULT_OPEN_SIZE,
-                     check_hull_args)
+                     check_hull_args, check_mask_args)
 from .hsv_mask import hsv_mask
 
 __all__ = ["field_mask", "field_hull"]
@@ -77,9 +77,5 @@ def field_mask(
     close_size: int = DEFAULT_CLOSE_SIZE,
 ) -> np.ndarray:
     """``field_hull(reference.hsv_mask(frame, profile.lower, profile.upper), ...)``."""
-    img = check_image("frame", frame)
-    if img.ndim != 3:
-        raise ValueError(f"frame must have shape (H, W, 3), got {img.shape}")
-    prof = get_profile(profile)
-    check_hull_args(margin, min_area, keep_fraction, open_size, close_size)
+    img, prof = check_mask_args(frame, profile, margin, min_area, keep_fraction, open_size, close_size)
     return field_hull(hsv_mask(img, prof.lower, prof.upper), margin, min_area, keep_fraction, open_size, close_size)
