@@ -29,6 +29,7 @@ add_library(ahcc_kernels STATIC
   cpp/src/cascade_scalar.cpp
   cpp/src/cpu_features.cpp
   cpp/src/hsv_mask.cpp
+  cpp/src/median_value.cpp
   cpp/src/hough.cpp
   cpp/src/field_mask.cpp
   cpp/src/morphology.cpp

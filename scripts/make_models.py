@@ -71,8 +71,10 @@ def evaluate(cascade: Path, profile: str, items: List[Any]) -> Dict[str, Any]:
     return ev.summarise(ev.run(items, det.detect, show_progress=False))
 
 
-# model -> (set, grid, level) of the calibrated figures
-CALIBRATED = {"orange": [("orange_ball", "orange", "object")], "white": [("robocup_msl", "white", "object")]}
+# model -> (set, grid, level) of the calibrated figures. Not white on robocup_msl: there the white
+# grid's check (hull + HSV + Hough on every colour blob) runs Hough on the long white line blobs and
+# the search did not end in 20 minutes here.
+CALIBRATED = {"orange": [("orange_ball", "orange", "object")]}
 
 
 def calibrated_figures(doc: Dict[str, Any], day: str, where: str) -> None:

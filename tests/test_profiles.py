@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import cv2
 import numpy as np
 import pytest
 
@@ -77,3 +78,23 @@ def test_auto_profile() -> None:
     assert color.SWITCH_V == 160
     with pytest.raises(ValueError, match="switch_v"):
         an.auto_profile(dark, switch_v=300)
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (3, 5), (4, 4), (17, 33), (480, 640), (481, 643)])
+def test_median_value_native_equals_reference(shape: tuple) -> None:
+    """The native median (a histogram) equals the reference's sorted sample, on random frames (also
+    narrow value ranges, where ties decide), strided and read-only views and the bundled frames."""
+    from ahcc_native import reference as ref
+    from ahcc_native.data import sample_frames
+
+    rng = np.random.default_rng(shape[0] * 1000 + shape[1])
+    for lo, hi in ((0, 256), (100, 104), (250, 256)):
+        img = rng.integers(lo, hi, shape + (3,), dtype=np.uint8)
+        assert an.median_value(img) == ref.median_value(img)
+        view = img[1::2, ::-1] if shape[0] > 1 else img[:, ::-1]
+        assert an.median_value(view) == ref.median_value(view)
+        img.setflags(write=False)
+        assert an.median_value(img) == ref.median_value(img)
+    for p in sample_frames():
+        f = cv2.imread(str(p), cv2.IMREAD_COLOR)
+        assert an.median_value(f) == ref.median_value(f)

@@ -351,13 +351,15 @@ std::vector<cv::Vec3f> hough_circles(const cv::Mat& gray, double dp, double min_
     }
     std::vector<Candidate> found;
     std::vector<int> bins(static_cast<size_t>(nbins), 0);
-    // bin of each key (see estimate_radius), -1 outside [min_r^2, max_r^2]; computed as the direct path does
-    const bool use_lut = dr == 1.f && std::max(gray.rows, gray.cols) <= 1400;
+    // bin of each key (see estimate_radius), -1 outside [min_r^2, max_r^2]; computed as the direct path does.
+    // Worth building (one sqrt per key) only when the direct path would take more square roots: many
+    // centres times many edge points (small patches have few centres and a LUT as large as the work).
+    const size_t kmax = static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) * static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) / 2 + 1;
+    const bool use_lut = dr == 1.f && std::max(gray.rows, gray.cols) <= 1400 && centres.size() * pts.xs.size() > 2 * kmax;
     std::vector<int> lut;
     if (use_lut) {
         const float min_r2 = static_cast<float>(rr.min_r) * static_cast<float>(rr.min_r);
         const float max_r2 = static_cast<float>(rr.max_r) * static_cast<float>(rr.max_r);
-        const size_t kmax = static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) * static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) / 2 + 1;
         lut.assign(kmax + 1, -1);
         for (size_t k = 0; k <= kmax; ++k) {
             const float r2 = static_cast<float>(8 * k + 2) * 0.25f;

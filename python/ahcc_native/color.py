@@ -111,11 +111,10 @@ def median_value(frame: np.ndarray) -> int:
 
     The lower median (element ``(n - 1) // 2`` of the sorted values), an int in 0..255.
     """
-    f = check_frame("frame", frame)
-    v = f[::4, ::4].max(axis=2).ravel()
-    hist = np.bincount(v, minlength=256)
-    k = (v.size - 1) // 2
-    return int(np.searchsorted(np.cumsum(hist), k + 1))
+    from . import _core
+    from ._layout import rows_contiguous
+
+    return int(_core.median_value(rows_contiguous(check_frame("frame", frame))))
 
 
 def auto_profile(frame: np.ndarray, tolerance: float = 0.0, switch_v: int = SWITCH_V) -> HsvProfile:

@@ -235,6 +235,10 @@ def _resolve(rospy: Any, args: argparse.Namespace) -> Dict[str, Any]:
     return out
 
 
+#: The node process's ``sys.setswitchinterval`` (Python's default is 0.005 s).
+SWITCH_INTERVAL_S = 0.0005
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the node until SIGINT/SIGTERM or a ROS shutdown; returns the exit status (0)."""
     for r in args.remappings:
@@ -266,6 +270,9 @@ def run(args: argparse.Namespace) -> int:
             return 0
         raise
     p = _resolve(rospy, args)
+    # The worker waits for the GIL whenever rospy's receiving threads run Python; the default switch
+    # interval (5 ms) then shows up as latency. The node's own threads are few, so switch sooner.
+    sys.setswitchinterval(SWITCH_INTERVAL_S)
     from .pipeline import Detector
     from .tracker import Tracker
 

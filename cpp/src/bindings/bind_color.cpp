@@ -1,10 +1,11 @@
-// Bindings of the HSV colour mask.
+// Bindings of the colour kernels: the HSV range mask and the median brightness.
 #include <array>
 #include <string>
 
 #include <pybind11/stl.h>
 
 #include "ahcc/hsv_mask.hpp"
+#include "ahcc/median_value.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
@@ -41,4 +42,12 @@ void bind_color(py::module_& m) {
             return out;
         },
         py::arg("frame"), py::arg("lower"), py::arg("upper"));
+    m.def(
+        "median_value",
+        [](const py::array& frame) {
+            const cv::Mat c = mat_u8(frame, "frame", 3);
+            py::gil_scoped_release nogil;
+            return ahcc::median_value(c);
+        },
+        py::arg("frame"));
 }

@@ -10,10 +10,11 @@ from .group_rectangles import group_rectangles
 from .hough import hough_circles
 from .hsv_mask import hsv_mask
 from .integral import integral
+from .median_value import median_value
 from .morphology import morph_binary
 from .pipeline import Detector
 from .resize import bgr_to_gray, resize_linear_exact
 from .run_labels import run_labels
 
 __all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask",
-           "hough_circles", "field_hull", "field_mask", "Detector", "morph_binary", "run_labels"]
+           "hough_circles", "field_hull", "field_mask", "Detector", "morph_binary", "run_labels", "median_value"]
