@@ -94,7 +94,7 @@ def test_video_throughput(tmp_path: Path) -> None:
         "data": "orange_ball, all 23 frames (speed only), rotated to 640x480, MJPG .avi, each frame 4 times",
         "frames": n, "fps": round(fps, 1), "read_only_fps": round(read_fps, 1),
         "median_ms": s["median_ms"], "model": Path(det.cascade_path).name, "threads": 1, "target_fps": 100,
-        "note": "detect() dominates; with the prototype model most of it is grouping its many raw windows"})
+        "note": "reading (JPEG decode) and detect() share the time"})
     assert fps >= 100, f"{fps:.1f} frames per second (read + detect + track), target 100"
 
 
