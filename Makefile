@@ -80,9 +80,11 @@ clean:
 # and the valgrind run of `make valgrind`. SAN_TESTS picks what runs (default: the whole suite).
 SAN_VENV ?= .venv-san
 SAN_TESTS ?= tests
-# CI's subset (the full run takes hours on 2 cores under ASan): everything but the NumPy-reference
-# sweep (test_reference), the ROS subprocess tests and the two 22-cascade OpenCV sweeps of test_cascade
-# (the same engine code runs in test_cascade's other tests on real photos).
+# CI's subset: everything but the NumPy-reference sweep (test_reference), the ROS subprocess tests
+# (their frame-rate assertions assume an uninstrumented node: under ASan one missed its 90 % of frames
+# received when the second core was busy) and the two 22-cascade OpenCV sweeps of test_cascade (the
+# same engine code runs in test_cascade's other tests on real photos). The whole suite
+# (make test-sanitize) takes about 30 minutes here, twice the subset.
 SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py \
   -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
