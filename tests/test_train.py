@@ -174,6 +174,106 @@ def test_threads_do_not_change_the_result(fast_run: Tuple[Path, train.TrainResul
     assert (tmp_path / "one" / "cascade.xml").read_bytes() == (out / "cascade.xml").read_bytes()
 
 
+def test_vector_root_search_does_not_change_the_result(fast_run: Tuple[Path, train.TrainResult, np.ndarray],
+                                                       tmp_path: Path) -> None:
+    """Every tree root is searched by the AVX2 / AVX-512 kernel where the CPU has one: the scalar
+    search must train the same cascade byte for byte."""
+    out, _, pos = fast_run
+    if _core.best_simd_level() == "scalar":
+        pytest.skip("this CPU has no AVX2: only the scalar search exists here (the fixture's run used it)")
+    was = _core.simd_level()
+    try:
+        _core.set_simd_level("scalar")
+        train.train_cascade(pos, backgrounds(), tmp_path / "scalar", threads=2, progress=None, **FAST)  # type: ignore[arg-type]
+    finally:
+        _core.set_simd_level(was)
+    assert (tmp_path / "scalar" / "cascade.xml").read_bytes() == (out / "cascade.xml").read_bytes()
+
+
+@pytest.mark.parametrize("n,trimmed", [(37, 0.0), (300, 0.3), (1000, 0.6)])
+def test_split_search_is_the_same_at_every_simd_level(n: int, trimmed: float) -> None:
+    """The vector root search (eight features per register) against the scalar one, on real windows
+    with trimmed (zero-weight) samples, a feature count that is not a multiple of eight, 1 and 2 threads."""
+    rng = np.random.default_rng(n)
+    rects, weights, tilted = _core.train_haar_features(WIN, WIN, 0)
+    keep = np.sort(rng.choice(len(rects), 2005, replace=False))
+    rects, weights, tilted = rects[keep], weights[keep], tilted[keep]
+    s = _windows(n, WIN, WIN, n)
+    y = np.where(rng.random(n) < 0.3, 1.0, -1.0).astype(np.float32)
+    w = rng.random(n) * np.where(rng.random(n) < trimmed, 0.0, 1.0)
+    w /= w.sum()
+    was = _core.simd_level()
+    got = {}
+    try:
+        for level in ("scalar", "avx2", "avx512"):
+            if _core.set_simd_level(level) != level:
+                continue
+            for threads in (1, 2):
+                got[(level, threads)] = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
+    finally:
+        _core.set_simd_level(was)
+    assert len(set(got.values())) == 1, got
+    assert got[("scalar", 1)] == ref.best_split(s, rects, weights, tilted, False, y, w)
+
+
+def _mining_images() -> List[np.ndarray]:
+    """Real grey images of several sizes (small, so the reader wraps round often) and one smaller
+    than the window, which the reader must skip."""
+    out = []
+    for i, g in enumerate(list(frames().values())[:5]):
+        out.append(np.ascontiguousarray(cv2.resize(g, (g.shape[1] // (4 + i), g.shape[0] // (5 + i)), interpolation=cv2.INTER_AREA)))
+    out.insert(2, np.full((WIN - 1, 90), 128, np.uint8))
+    return out
+
+
+def _trainer(threads: int) -> "_core.CascadeTrainer":
+    p = train.TrainParams(**FAST)  # type: ignore[arg-type]
+    rects, weights, tilted = train.features(p)
+    return _core.CascadeTrainer(rects, weights, tilted, False, WIN, WIN, train.BOOSTS.index(p.boost), p.min_hit_rate,
+                                p.max_false_alarm, p.weight_trim_rate, p.max_depth, p.max_weak, threads)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("stages", [0, 2])
+def test_mining_follows_the_reference_reader(fast_run: Tuple[Path, train.TrainResult, np.ndarray], threads: int,
+                                             stages: int) -> None:
+    """Mined windows, consumed counts and reader states equal reference.neg_reader's, call after call
+    (early stops on the acceptance ratio, wrap-rounds, a resume from a saved state); the cascade's
+    verdict inside a level equals passes() on the cropped window."""
+    from ahcc_native.reference import neg_reader
+
+    out, _, _ = fast_run
+    images = _mining_images()
+    t = _trainer(threads)
+    t.set_backgrounds(images)
+    for k in range(stages):
+        t.add_stage(train._read_stage_file(out / f"stage{k}.xml", k, False)[0])
+    reader = neg_reader.NegReader(images, WIN, WIN)
+    accepts = lambda win: bool(t.passes(np.ascontiguousarray(win)[None])[0])  # noqa: E731
+    rounds = set()
+    for count, min_acc in [(1, 0.0), (37, 0.0), (400, 0.0), (150, 0.45), (5, 0.0), (900, 0.0), (300, 0.2)]:
+        got, consumed = t.mine(count, min_acc)
+        want, want_consumed = neg_reader.mine(reader, count, min_acc, accepts)
+        assert (consumed, t.neg_state()) == (want_consumed, reader.state()), (count, min_acc)
+        np.testing.assert_array_equal(got, want)
+        rounds.add(reader.round)
+    assert len(rounds) > 2  # the offsets rotated
+    resumed = _trainer(threads)
+    resumed.set_backgrounds(images)
+    for k in range(stages):
+        resumed.add_stage(train._read_stage_file(out / f"stage{k}.xml", k, False)[0])
+    resumed.set_neg_state(t.neg_state())
+    got, consumed = resumed.mine(250, 0.0)
+    want, want_consumed = neg_reader.mine(reader, 250, 0.0, accepts)
+    assert (consumed, resumed.neg_state()) == (want_consumed, reader.state())
+    np.testing.assert_array_equal(got, want)
+
+
+def test_too_large_a_window_is_refused() -> None:
+    with pytest.raises(ValueError, match="300x300 is too large"):
+        train.TrainParams(width=300, height=300).check()
+
+
 _CHILD = r"""
 import sys, time
 import numpy as np

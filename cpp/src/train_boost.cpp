@@ -5,18 +5,24 @@
 // * every per-feature result is computed by one thread in a fixed order, and per-node bests are
 //   merged by (score, then lower feature index): results never depend on the thread count;
 // * the sort cache holds, per feature, the sample indices in ascending value order (ties by index)
-//   with the top bit set where the value differs from the previous one.
+//   with the top bit set where the value differs from the previous one; features are interleaved
+//   in groups of kCacheGroup (entry j of feature f at ((f / 8) * n + j) * 8 + f % 8), so that the
+//   vector root search reads one feature per lane.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
+#include "ahcc/cpu_features.hpp"
 #include "ahcc/train.hpp"
 #include "train_eval.hpp"
+#include "train_search.hpp"
 
 namespace ahcc {
 
+using train_detail::kCacheGroup;
 using train_detail::stage_accepts;
 
 namespace {
@@ -33,51 +39,65 @@ template <class T>
 struct SortCache {
     static constexpr T kFlag = static_cast<T>(T(1) << (sizeof(T) * 8 - 1));
     static constexpr T kMask = static_cast<T>(kFlag - 1);
-    std::vector<T> order;  // features x n
+    std::unique_ptr<T[]> order;  // groups x n x kCacheGroup (padding lanes hold index 0)
     int n = 0;
+    const T* feature(size_t f) const {  // entry j at [j * kCacheGroup]
+        return order.get() + (f / kCacheGroup * static_cast<size_t>(n)) * kCacheGroup + f % kCacheGroup;
+    }
 };
 
 template <class T>
 void build_cache(const std::vector<TrainFeature>& features, const TrainSamples& s, int threads, SortCache<T>& c) {
     const int n = s.count();
     c.n = n;
-    c.order.assign(features.size() * static_cast<size_t>(n), 0);
-    parallel_chunks(static_cast<int>(features.size()), threads, [&](int b, int e) {
+    const size_t groups = (features.size() + kCacheGroup - 1) / kCacheGroup;
+    c.order.reset(new T[groups * kCacheGroup * static_cast<size_t>(n)]);  // every entry is written below
+    // a group's eight features are sorted into a local block, then stored in one sequential write
+    parallel_chunks(static_cast<int>(groups), threads, [&](int gb, int ge) {
         std::vector<float> v(static_cast<size_t>(n));
         std::vector<uint32_t> key(static_cast<size_t>(n)), key2(static_cast<size_t>(n));
         std::vector<uint32_t> idx(static_cast<size_t>(n)), idx2(static_cast<size_t>(n));
         std::vector<uint32_t> hist(2048);
-        for (int f = b; f < e; ++f) {
-            s.values(features[static_cast<size_t>(f)], v.data());
-            for (int i = 0; i < n; ++i) {
-                key[static_cast<size_t>(i)] = sortable(v[static_cast<size_t>(i)]);
-                idx[static_cast<size_t>(i)] = static_cast<uint32_t>(i);
-            }
-            // LSD radix sort, 11 bits per pass: stable, so equal values keep ascending index order
-            for (int shift = 0; shift < 33; shift += 11) {
-                std::fill(hist.begin(), hist.end(), 0u);
-                for (int i = 0; i < n; ++i) ++hist[(key[static_cast<size_t>(i)] >> shift) & 2047u];
-                if (hist[(key[0] >> shift) & 2047u] == static_cast<uint32_t>(n)) continue;  // one digit: order kept
-                uint32_t acc = 0;
-                for (auto& h : hist) {
-                    const uint32_t t = h;
-                    h = acc;
-                    acc += t;
+        std::vector<T> block(static_cast<size_t>(n) * kCacheGroup);
+        for (int g = gb; g < ge; ++g) {
+            for (int lane = 0; lane < kCacheGroup; ++lane) {
+                const size_t f = static_cast<size_t>(g) * kCacheGroup + static_cast<size_t>(lane);
+                if (f >= features.size()) {  // padding: index 0, never a candidate
+                    for (int j = 0; j < n; ++j) block[static_cast<size_t>(j) * kCacheGroup + static_cast<size_t>(lane)] = 0;
+                    continue;
                 }
+                s.values(features[f], v.data());
                 for (int i = 0; i < n; ++i) {
-                    const uint32_t d = hist[(key[static_cast<size_t>(i)] >> shift) & 2047u]++;
-                    key2[d] = key[static_cast<size_t>(i)];
-                    idx2[d] = idx[static_cast<size_t>(i)];
+                    key[static_cast<size_t>(i)] = sortable(v[static_cast<size_t>(i)]);
+                    idx[static_cast<size_t>(i)] = static_cast<uint32_t>(i);
                 }
-                key.swap(key2);
-                idx.swap(idx2);
+                // LSD radix sort, 11 bits per pass: stable, so equal values keep ascending index order
+                for (int shift = 0; shift < 33; shift += 11) {
+                    std::fill(hist.begin(), hist.end(), 0u);
+                    for (int i = 0; i < n; ++i) ++hist[(key[static_cast<size_t>(i)] >> shift) & 2047u];
+                    if (hist[(key[0] >> shift) & 2047u] == static_cast<uint32_t>(n)) continue;  // one digit: order kept
+                    uint32_t acc = 0;
+                    for (auto& h : hist) {
+                        const uint32_t t = h;
+                        h = acc;
+                        acc += t;
+                    }
+                    for (int i = 0; i < n; ++i) {
+                        const uint32_t d = hist[(key[static_cast<size_t>(i)] >> shift) & 2047u]++;
+                        key2[d] = key[static_cast<size_t>(i)];
+                        idx2[d] = idx[static_cast<size_t>(i)];
+                    }
+                    key.swap(key2);
+                    idx.swap(idx2);
+                }
+                for (int j = 0; j < n; ++j) {
+                    const uint32_t i = idx[static_cast<size_t>(j)];
+                    const bool differs = j > 0 && v[idx[static_cast<size_t>(j - 1)]] < v[i];
+                    block[static_cast<size_t>(j) * kCacheGroup + static_cast<size_t>(lane)] =
+                        static_cast<T>(static_cast<T>(i) | (differs ? SortCache<T>::kFlag : T(0)));
+                }
             }
-            T* out = c.order.data() + static_cast<size_t>(f) * static_cast<size_t>(n);
-            for (int j = 0; j < n; ++j) {
-                const uint32_t i = idx[static_cast<size_t>(j)];
-                const bool differs = j > 0 && v[idx[static_cast<size_t>(j - 1)]] < v[i];
-                out[j] = static_cast<T>(static_cast<T>(i) | (differs ? SortCache<T>::kFlag : T(0)));
-            }
+            std::copy(block.begin(), block.end(), c.order.get() + static_cast<size_t>(g) * static_cast<size_t>(n) * kCacheGroup);
         }
     });
 }
@@ -114,13 +134,13 @@ void search_ordered(const SortCache<T>& c, size_t nfeat, const std::vector<int>&
             std::vector<double> wl(K), wyl(K);
             std::vector<int> last_d(K), prev(K);
             for (int f = fb; f < fe; ++f) {
-                const T* o = c.order.data() + static_cast<size_t>(f) * static_cast<size_t>(n);
+                const T* o = c.feature(static_cast<size_t>(f));
                 std::fill(wl.begin(), wl.end(), 0.0);
                 std::fill(wyl.begin(), wyl.end(), 0.0);
                 std::fill(prev.begin(), prev.end(), -1);
                 int dcount = 0;
                 for (int j = 0; j < n; ++j) {
-                    const T e = o[j];
+                    const T e = o[static_cast<size_t>(j) * kCacheGroup];
                     dcount += (e & SortCache<T>::kFlag) ? 1 : 0;
                     const int i = static_cast<int>(e & SortCache<T>::kMask);
                     const int k = node_of[static_cast<size_t>(i)];
@@ -160,6 +180,50 @@ void search_ordered(const SortCache<T>& c, size_t nfeat, const std::vector<int>&
         for (size_t k = 0; k < K; ++k)
             if (better(p[k], best[k])) best[k] = p[k];
 }
+
+#if defined(AHCC_HAVE_AVX2)
+// The search of a tree's root (one node) with the vector kernels: the groups of features split
+// between the threads, each lane keeping the best of its features; merged as search_ordered merges.
+void search_root(const SortCache<uint16_t>& c, size_t nfeat, const std::vector<int>& node_of, const std::vector<double>& w,
+                 const std::vector<double>& wy, const NodeTotals& tot, int threads, std::vector<Best>& best) {
+    std::vector<double> wsel(w.size());
+    for (size_t i = 0; i < w.size(); ++i) wsel[i] = node_of[i] >= 0 ? w[i] : -1.0;
+    const train_detail::RootSearch a{c.order.get(), c.n, static_cast<int>(nfeat), wsel.data(), wy.data(), tot.w, tot.wy};
+    const int groups = static_cast<int>((nfeat + kCacheGroup - 1) / kCacheGroup);
+    const int nt = std::max(1, std::min(threads, groups));
+#if defined(AHCC_HAVE_AVX512)
+    const bool wide = simd_at_least(SimdLevel::avx512);
+#endif
+    std::vector<Best> part(static_cast<size_t>(nt));
+    parallel_chunks(nt, nt, [&](int tb, int te) {
+        for (int t = tb; t < te; ++t) {
+            train_detail::RootBest lanes[kCacheGroup];
+            const int gb = static_cast<int>(static_cast<int64_t>(groups) * t / nt);
+            const int ge = static_cast<int>(static_cast<int64_t>(groups) * (t + 1) / nt);
+#if defined(AHCC_HAVE_AVX512)
+            if (wide)
+                train_detail::search_root_avx512(a, gb, ge, lanes);
+            else
+#endif
+                train_detail::search_root_avx2(a, gb, ge, lanes);
+            Best& mine = part[static_cast<size_t>(t)];
+            for (const auto& l : lanes) {
+                Best b;
+                b.score = l.score;
+                b.feature = l.feature;
+                b.prev = l.prev;
+                b.cur = l.cur;
+                b.wl = l.wl;
+                b.wyl = l.wyl;
+                if (better(b, mine)) mine = b;
+            }
+        }
+    });
+    best.assign(1, Best{});
+    for (const auto& p : part)
+        if (better(p, best[0])) best[0] = p;
+}
+#endif
 
 // Per-level search over categorical (LBP) features: categories ordered by mean wy/w, best prefix.
 void search_categorical(const std::vector<uint8_t>& codes, size_t nfeat, int n, const std::vector<int>& node_of,
@@ -257,6 +321,10 @@ struct StageData {
                 const std::vector<NodeTotals>& tot, std::vector<Best>& best) const {
         if (lbp)
             search_categorical(codes, features.size(), s.count(), node_of, w, wy, tot, threads, best);
+#if defined(AHCC_HAVE_AVX2)
+        else if (s.count() < 32768 && tot.size() == 1 && simd_at_least(SimdLevel::avx2))
+            search_root(c16, features.size(), node_of, w, wy, tot[0], threads, best);
+#endif
         else if (s.count() < 32768)
             search_ordered(c16, features.size(), node_of, w, wy, tot, threads, best);
         else

@@ -82,6 +82,9 @@ class TrainParams:
                 raise TypeError(f"{name} must be an int, got {type(v).__name__}")
             if v < (3 if name in ("width", "height") else 1):
                 raise ValueError(f"{name} must be >= {3 if name in ('width', 'height') else 1}, got {v}")
+        if (self.width - 2) * (self.height - 2) > MAX_INNER_AREA:
+            raise ValueError(f"width x height {self.width}x{self.height} is too large: (width - 2) * (height - 2) must be "
+                             f"at most {MAX_INNER_AREA} (a window's squared-pixel sum must fit 32 bits)")
         if self.num_pos is not None and (isinstance(self.num_pos, bool) or not isinstance(self.num_pos, (int, np.integer))
                                          or self.num_pos < 1):
             raise ValueError(f"num_pos must be a positive int, got {self.num_pos!r}")
@@ -118,6 +121,10 @@ class TrainResult:
     stop: str = ""
     seconds: float = 0.0
     resumed_from: int = 0
+
+
+#: The largest (width - 2) * (height - 2): the trainer sums squared pixels of a window in 32 bits.
+MAX_INNER_AREA = (2 ** 32 - 1) // (255 * 255)
 
 
 def needed_positives(num_pos: int, stages: int, min_hit_rate: float) -> int:

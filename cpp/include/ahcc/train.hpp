@@ -143,9 +143,9 @@ public:
                            double& hit_rate, double& false_alarm);
 
 private:
-    bool next_image();
-    bool next_window(uint8_t* dst);
-    void resize_level(int w, int h);
+    bool next_image_state(NegReaderState& s) const;
+    bool next_level_state(NegReaderState& s) const;
+    void make_level(const NegReaderState& s, cv::Mat& out) const;
 
     std::vector<TrainFeature> features_;
     bool lbp_;
@@ -154,7 +154,6 @@ private:
     int threads_;
     std::vector<TrainStage> stages_;
     std::vector<cv::Mat> bg_;
-    cv::Mat level_;
     NegReaderState neg_;
 };
 
