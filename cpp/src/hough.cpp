@@ -131,9 +131,9 @@ std::vector<int> find_centres(const int32_t* accum, int rows, int cols, int thre
 // at the highest non-empty bin left after the previous window and the bin below it; a window's
 // radius wins when its support per radius is at least the best so far.
 Candidate estimate_radius(const EdgePoints& pts, int rows, int cols, float cx, float cy, float dr, int min_r, int max_r,
-                          std::vector<int>& bins, const std::vector<int>* lut) {
-    // Invariant: `bins` is all zero on entry and on return; only [b_lo, b_hi] is touched.
-    const int nbins = static_cast<int>(bins.size());
+                          int nbins, std::vector<int>& bins, const std::vector<int>* lut, std::vector<int>& tri) {
+    // Invariant: `bins` (nbins + 1 entries, the last one a dump for the LUT path) is all zero on entry
+    // and on return; only [b_lo, b_hi] and the dump are touched.
     int b_lo = nbins, b_hi = -1;
     const float min_r2 = static_cast<float>(min_r) * static_cast<float>(min_r);
     const float max_r2 = static_cast<float>(max_r) * static_cast<float>(max_r);
@@ -146,26 +146,36 @@ Candidate estimate_radius(const EdgePoints& pts, int rows, int cols, float cx, f
     int count = 0;
     if (lut) {
         // dp == 1: centres sit at (xc + 0.5, yc + 0.5), so 4 d^2 = (2a+1)^2 + (2b+1)^2 exactly in
-        // float (sides <= 1400) and the bin depends only on key = a(a+1)/2 + b(b+1)/2.
+        // float (sides <= 1400) and the bin depends only on key = a(a+1)/2 + b(b+1)/2. The LUT maps
+        // keys outside [min_r^2, max_r^2] (and every key above kmax, clamped) to the dump bin nbins,
+        // so the loop has no branch.
         const int xc = cxi, yc = cyi;
-        const int kmax = static_cast<int>(lut->size()) - 1;
+        const int kcap = static_cast<int>(lut->size()) - 1;
+        for (int x = x_lo; x < x_hi; ++x) {
+            const int aa = x <= xc ? xc - x : x - xc - 1;
+            tri[static_cast<size_t>(x)] = aa * (aa + 1) / 2;
+        }
+        const int* tx = tri.data();
+        const int* lt = lut->data();
+        int* bn = bins.data();
+        int visited = 0;
         for (int y = y_lo; y < y_hi; ++y) {
             const int* b = pts.xs.data() + pts.row_begin[static_cast<size_t>(y)];
             const int* e = pts.xs.data() + pts.row_begin[static_cast<size_t>(y) + 1];
             if (b == e) continue;
+            const int* p = std::lower_bound(b, e, x_lo);
+            const int* q = std::lower_bound(p, e, x_hi);
             const int bb = y <= yc ? yc - y : y - yc - 1;
             const int ky = bb * (bb + 1) / 2;
-            for (const int* p = std::lower_bound(b, e, x_lo); p != e && *p < x_hi; ++p) {
-                const int aa = *p <= xc ? xc - *p : *p - xc - 1;
-                const int key = ky + aa * (aa + 1) / 2;
-                if (key > kmax) continue;
-                const int bin = (*lut)[static_cast<size_t>(key)];
-                if (bin < 0) continue;
-                ++bins[static_cast<size_t>(bin)];
-                ++count;
-                b_lo = std::min(b_lo, bin);
-                b_hi = std::max(b_hi, bin);
-            }
+            visited += static_cast<int>(q - p);
+            for (; p < q; ++p) ++bn[lt[std::min(ky + tx[*p], kcap)]];
+        }
+        count = visited - bn[nbins];
+        bn[nbins] = 0;
+        if (count) {
+            b_lo = 0;
+            b_hi = nbins - 1;
+            while (!bn[b_hi]) --b_hi;
         }
     }
     for (int y = lut ? y_hi : y_lo; y < y_hi; ++y) {
@@ -350,7 +360,7 @@ std::vector<cv::Vec3f> hough_circles(const cv::Mat& gray, double dp, double min_
         return circles;
     }
     std::vector<Candidate> found;
-    std::vector<int> bins(static_cast<size_t>(nbins), 0);
+    std::vector<int> bins(static_cast<size_t>(nbins) + 1, 0), tri(static_cast<size_t>(gray.cols), 0);
     // bin of each key (see estimate_radius), -1 outside [min_r^2, max_r^2]; computed as the direct path does.
     // Worth building (one sqrt per key) only when the direct path would take more square roots: many
     // centres times many edge points (small patches have few centres and a LUT as large as the work).
@@ -360,7 +370,7 @@ std::vector<cv::Vec3f> hough_circles(const cv::Mat& gray, double dp, double min_
     if (use_lut) {
         const float min_r2 = static_cast<float>(rr.min_r) * static_cast<float>(rr.min_r);
         const float max_r2 = static_cast<float>(rr.max_r) * static_cast<float>(rr.max_r);
-        lut.assign(kmax + 1, -1);
+        lut.assign(kmax + 2, nbins);  // nbins: the dump bin (outside the radius range, or a key above kmax)
         for (size_t k = 0; k <= kmax; ++k) {
             const float r2 = static_cast<float>(8 * k + 2) * 0.25f;
             if (!(min_r2 <= r2 && r2 <= max_r2)) continue;
@@ -371,7 +381,8 @@ std::vector<cv::Vec3f> hough_circles(const cv::Mat& gray, double dp, double min_
     for (int c : centres) {
         const int y = c / astep, x = c - y * astep;
         const float cx = (static_cast<float>(x) + 0.5f) * dr, cy = (static_cast<float>(y) + 0.5f) * dr;
-        const Candidate cand = estimate_radius(pts, gray.rows, gray.cols, cx, cy, dr, rr.min_r, rr.max_r, bins, use_lut ? &lut : nullptr);
+        const Candidate cand = estimate_radius(pts, gray.rows, gray.cols, cx, cy, dr, rr.min_r, rr.max_r, nbins, bins,
+                                               use_lut ? &lut : nullptr, tri);
         if (cand.support > acc_threshold) found.push_back(cand);
     }
     std::sort(found.begin(), found.end(), stronger);
