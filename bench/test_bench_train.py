@@ -3,7 +3,8 @@
 * ``test_split_search``: one Gentle-AdaBoost stump over every BASIC 24x24 feature (162,336) on N
   windows: the feature values, the per-feature sort and the split search, i.e. one boosting round
   from scratch. Throughput = features x samples / second / thread (``extra_info``).
-* ``test_thread_scaling`` (ratio): the same at 1 and 2 threads, medians of 3; target >= 1.7x.
+* ``test_thread_scaling`` (ratio): the same at 1 and 2 threads, alternated, the median of five
+  pairs' ratios; target >= 1.7x.
 * ``test_wall_time_20_stages`` (ratio, slow): the issue's figure: 20 stages, 24x24 BASIC, maxDepth 1,
   1,000 positives (robocup_msl + orange_ball TRAINING boxes, augmented) and 3,000 negatives per stage
   (soccer_posneg/negative training images and ball-free strips of the training frames), 2 threads;
@@ -68,28 +69,27 @@ def test_split_search(benchmark: pytest.FixtureRequest) -> None:
 
 @pytest.mark.ratio
 def test_thread_scaling() -> None:
+    """1 and 2 threads alternate (five pairs) and the figure is the median of the pairs' ratios: this
+    machine's speed drifts by tens of percent within a minute, which blocks of runs would measure."""
     rects, weights, tilted = features(TrainParams())
     s, y, w = _data(2000)
-    times: Dict[int, float] = {}
-    cpu: Dict[int, float] = {}
+    times: Dict[int, list] = {1: [], 2: []}
+    cpu: Dict[int, list] = {1: [], 2: []}
     results = {}
-    for threads in (1, 2):
-        ts, cs = [], []
-        for _ in range(3):
+    for _ in range(5):
+        for threads in (1, 2):
             t0, c0 = time.perf_counter(), time.process_time()
             results[threads] = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
-            ts.append(time.perf_counter() - t0)
-            cs.append(time.process_time() - c0)
-        times[threads] = float(np.median(ts))
-        cpu[threads] = float(np.median(cs))
+            times[threads].append(time.perf_counter() - t0)
+            cpu[threads].append(time.process_time() - c0)
     assert results[1] == results[2]
-    speedup = times[1] / times[2]
-    thr = len(rects) * len(s) / times[1]
-    thr_cpu = len(rects) * len(s) / cpu[1]
-    _record("thread_scaling", {"features": len(rects), "samples": len(s), "t1_s": times[1], "t2_s": times[2],
-                               "speedup": speedup, "feature_samples_per_s_per_thread": thr,
-                               "cpu_s_1": cpu[1], "cpu_s_2": cpu[2],
-                               "feature_samples_per_cpu_s": thr_cpu})
+    speedup = float(np.median(np.array(times[1]) / np.array(times[2])))
+    t1, t2 = float(np.median(times[1])), float(np.median(times[2]))
+    c1, c2 = float(np.median(cpu[1])), float(np.median(cpu[2]))
+    _record("thread_scaling", {"features": len(rects), "samples": len(s), "t1_s": t1, "t2_s": t2,
+                               "pair_ratios": [round(a / b, 3) for a, b in zip(times[1], times[2])],
+                               "speedup": speedup, "feature_samples_per_s_per_thread": len(rects) * len(s) / t1,
+                               "cpu_s_1": c1, "cpu_s_2": c2, "feature_samples_per_cpu_s": len(rects) * len(s) / c1})
     assert speedup >= 1.7, f"1 -> 2 threads: {speedup:.2f}x (target >= 1.7x; the machine's load counts)"
 
 
