@@ -368,37 +368,42 @@ int CascadeTrainer::mine(int count, double min_acceptance, std::vector<uint8_t>&
                                  lbp_ ? 0.f : li.norm(p.x, p.y, w_, h_)) ? 1 : 0;
         }
     };
-    auto work = [&]() {
-        FlatCascade fc(cascade);
-        LevelIntegrals li;
-        for (;;) {
-            LevelJob* j = nullptr;
-            {
-                std::unique_lock<std::mutex> lk(m);
-                changed.wait(lk, [&] { return stop || (!ended && claimed < base + ahead); });
-                if (stop) return;
-                j = &job(claimed++);
-                if (!j->exists) {
-                    ended = true;  // no level follows
-                    continue;
-                }
-            }
-            try {
-                evaluate(*j, fc, li);
-            } catch (...) {
-                std::lock_guard<std::mutex> lk(m);
-                if (!error) error = std::current_exception();
-                stop = true;
-                changed.notify_all();
-                return;
-            }
+    auto fail = [&](std::exception_ptr e) {  // a worker's exception: stop, and rethrow it from mine()
+        {
             std::lock_guard<std::mutex> lk(m);
-            j->done = true;
-            changed.notify_all();
+            if (!error) error = e;
+            stop = true;
+        }
+        changed.notify_all();
+    };
+    auto work = [&]() {
+        try {
+            FlatCascade fc(cascade);
+            LevelIntegrals li;
+            for (;;) {
+                LevelJob* j = nullptr;
+                {
+                    std::unique_lock<std::mutex> lk(m);
+                    changed.wait(lk, [&] { return stop || (!ended && claimed < base + ahead); });
+                    if (stop) return;
+                    j = &job(claimed++);
+                    if (!j->exists) {
+                        ended = true;  // no level follows
+                        continue;
+                    }
+                }
+                evaluate(*j, fc, li);
+                {
+                    std::lock_guard<std::mutex> lk(m);
+                    j->done = true;
+                }
+                changed.notify_all();
+            }
+        } catch (...) {
+            fail(std::current_exception());
         }
     };
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads_; ++t) pool.emplace_back(work);
     auto finish = [&]() {
         {
             std::lock_guard<std::mutex> lk(m);
@@ -407,6 +412,12 @@ int CascadeTrainer::mine(int count, double min_acceptance, std::vector<uint8_t>&
         changed.notify_all();
         for (auto& th : pool) th.join();
     };
+    try {
+        for (int t = 0; t < threads_; ++t) pool.emplace_back(work);
+    } catch (...) {
+        finish();
+        throw;
+    }
 
     int got = 0;
     try {
