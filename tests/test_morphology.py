@@ -53,6 +53,33 @@ def test_grey_images_and_strided_views(dilate: bool) -> None:
             np.testing.assert_array_equal(_core.morph_binary(src, k, dilate), cv2_morph(np.ascontiguousarray(src), k, dilate))
 
 
+@pytest.mark.parametrize("dilate", [False, True])
+def test_kernels_wider_than_a_word(dilate: bool) -> None:
+    """0/255 masks run packed 64 pixels to a word: spans reaching across several words, widths that
+    are no multiple of 8 or 64."""
+    rng = np.random.default_rng(11)
+    wide = {"row1x151": np.ones((1, 151), np.uint8), "ellipse131x9": cv2.getStructuringElement(ELLIPSE, (131, 9)),
+            "rect3x65": np.ones((3, 65), np.uint8), "offcentre1x70": np.pad(np.ones((1, 40), np.uint8), ((0, 0), (30, 0)))}
+    for name, k in wide.items():
+        for shape in ((5, 200), (40, 129), (7, 64), (3, 63)):
+            src = ((rng.random(shape) < (0.1 if dilate else 0.97)) * 255).astype(np.uint8)
+            np.testing.assert_array_equal(_core.morph_binary(src, k, dilate), cv2_morph(src, k, dilate), err_msg=f"{name} {shape}")
+
+
+@pytest.mark.parametrize("dilate", [False, True])
+def test_masks_that_are_not_0_255_keep_their_values(dilate: bool) -> None:
+    """A mask of 0/1, or 0/255 with one other value, is not packed: min / max keep its values."""
+    rng = np.random.default_rng(12)
+    k = KERNELS["ellipse5"]
+    ones = (rng.random((30, 77)) < 0.5).astype(np.uint8)
+    almost = ones * 255
+    almost[17, 70] = 128
+    for src in (ones, almost):
+        got = _core.morph_binary(src, k, dilate)
+        np.testing.assert_array_equal(got, cv2_morph(src, k, dilate))
+    assert set(np.unique(_core.morph_binary(ones, k, dilate))) <= {0, 1}
+
+
 def test_border_pixels_never_erode_or_dilate() -> None:
     """Full masks stay full under erosion and empty ones empty under dilation (the default border)."""
     k = KERNELS["ellipse7"]

@@ -73,18 +73,26 @@ void dilate_row_convex(cv::Mat& img, const cv::Mat& kernel) {
 }
 }  // namespace
 
-void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
+bool field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     if (green.type() != CV_8UC1) throw std::invalid_argument("green must be a uint8 (H, W) mask");
     if (green.empty()) throw std::invalid_argument("green must not be empty");
     if (p.open_size < 0 || p.close_size < 0 || p.min_area < 0 || p.margin < 0 || !(p.keep_fraction >= 0.0 && p.keep_fraction <= 1.0))
         throw std::invalid_argument("field mask parameters out of range");
-    cv::Mat m = green != 0;  // 0/255, contiguous
-    if (p.open_size > 1) open_binary(m, m, ellipse(p.open_size));
-    if (p.close_size > 1) close_binary(m, m, ellipse(p.close_size));
+    // cleanup on the packed mask (bit = green != 0): open, then close, as open_binary / close_binary
+    BitMask bits;
+    pack_mask(green, bits);
+    const auto cleanup = [&bits](int size, bool dilate_first) {
+        if (size <= 1) return;
+        const cv::Mat k = ellipse(size);
+        for (bool dilate : {dilate_first, !dilate_first})
+            if (!morph_bits(bits, bits, k, dilate)) throw std::logic_error("field_hull: an ellipse kernel is not row-convex");
+    };
+    cleanup(p.open_size, false);
+    cleanup(p.close_size, true);
 
     std::vector<Run> runs;
     std::vector<Component> comps;
-    run_labels(m, runs, comps);
+    run_labels(bits, runs, comps);
     int64_t largest = 0;
     for (const Component& c : comps) largest = std::max(largest, c.area);
     // keep: area >= max(min_area, keep_fraction * largest); compared in double, as the reference does
@@ -94,7 +102,7 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     // The hull of the kept regions' outer contours is the hull of all their pixels, which is the hull
     // of each row's leftmost and rightmost kept pixel (contour points are kept pixels; the extremes
     // of a row lie on an outer contour or inside the hull of one).
-    std::vector<Span> extreme(static_cast<size_t>(m.rows), Span{INT_MAX, -1});
+    std::vector<Span> extreme(static_cast<size_t>(bits.rows), Span{INT_MAX, -1});
     bool any = false;
     for (const Run& r : runs) {
         if (static_cast<double>(comps[static_cast<size_t>(r.label)].area) < limit) continue;
@@ -102,9 +110,9 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
         e.lo = std::min(e.lo, r.x0), e.hi = std::max(e.hi, r.x1);
         any = true;
     }
-    if (!any) return;
+    if (!any) return false;
     std::vector<cv::Point> pts;
-    for (int y = 0; y < m.rows; ++y) {
+    for (int y = 0; y < bits.rows; ++y) {
         const Span e = extreme[static_cast<size_t>(y)];
         if (e.hi < 0) continue;
         pts.emplace_back(e.lo, y);
@@ -114,6 +122,7 @@ void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p) {
     cv::convexHull(pts, hull);
     cv::fillConvexPoly(out, hull, cv::Scalar(255));
     if (p.margin > 0) dilate_row_convex(out, ellipse(2 * p.margin + 1));
+    return true;
 }
 
 }  // namespace ahcc

@@ -20,8 +20,9 @@ struct FieldMaskParams {
  * @param green CV_8UC1 field-colour mask (non-zero = field colour); rows may be strided.
  * @param out   CV_8UC1 of green's size (allocated if needed): 0 or 255.
  * @param p     parameters.
+ * @return whether a region was kept (false: `out` is all zeros).
  * @throws std::invalid_argument on a wrong type, an empty mask or negative parameters.
  */
-void field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p);
+bool field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p);
 
 }  // namespace ahcc

@@ -29,4 +29,9 @@ struct Component {
  */
 void run_labels(const cv::Mat& mask, std::vector<Run>& runs, std::vector<Component>& components);
 
+struct BitMask;
+
+/// The same runs and components for a packed mask (morphology.hpp), 64 pixels per word.
+void run_labels(const BitMask& mask, std::vector<Run>& runs, std::vector<Component>& components);
+
 }  // namespace ahcc
