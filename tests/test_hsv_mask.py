@@ -84,6 +84,31 @@ def test_odd_shapes(simd: str, shape) -> None:
         check(frame, lo, hi)
 
 
+def test_two_ranges_in_one_pass(simd: str) -> None:
+    """_core.hsv_masks (the pipeline's field + ball pass) gives each range's hsv_mask, at every SIMD level,
+    on row lengths around the vector widths and on strided views."""
+    from ahcc_native import _core
+
+    rng = np.random.default_rng(5)
+    pairs = [(BOUNDS[3], BOUNDS[0]), (BOUNDS[2], WRAPS[0]), (WRAPS[1], BOUNDS[5]), (BOUNDS[4], BOUNDS[6])]
+    frames = [rng.integers(0, 256, (5, w, 3), dtype=np.uint8) for w in (1, 15, 16, 17, 21, 22, 31, 32, 33, 34, 35, 67)]
+    frames.append(rng.integers(0, 256, (40, 90, 3), dtype=np.uint8)[3:37:2, 1:85])
+    for frame in frames:
+        for (lo_a, hi_a), (lo_b, hi_b) in pairs:
+            a, b = _core.hsv_masks(frame, lo_a, hi_a, lo_b, hi_b)
+            np.testing.assert_array_equal(a, cv_mask(frame, lo_a, hi_a))
+            np.testing.assert_array_equal(b, cv_mask(frame, lo_b, hi_b))
+
+
+def test_two_ranges_all_colours(all_colours: np.ndarray, simd: str) -> None:
+    from ahcc_native import _core
+
+    (lo_a, hi_a), (lo_b, hi_b) = BOUNDS[3], WRAPS[0]
+    a, b = _core.hsv_masks(all_colours, lo_a, hi_a, lo_b, hi_b)
+    np.testing.assert_array_equal(a, cv_mask(all_colours, lo_a, hi_a))
+    np.testing.assert_array_equal(b, cv_mask(all_colours, lo_b, hi_b))
+
+
 def test_views_and_read_only(simd: str) -> None:
     base = np.random.default_rng(3).integers(0, 256, (120, 150, 3), dtype=np.uint8)
     lo, hi = BOUNDS[0]

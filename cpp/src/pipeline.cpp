@@ -87,30 +87,35 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
 
     cv::Mat green, roi;  // roi empty = the whole frame
-    if (p.use_hull) {
+    cv::Mat ball;
+    if (p.use_hull && p.use_hsv)
+        hsv_masks(bgr, p.field, green, p.ball, ball);  // one HSV pass for both colours
+    else if (p.use_hull)
         hsv_mask(bgr, p.field, green);
+    else if (p.use_hsv)
+        hsv_mask(bgr, p.ball, ball);
+    if (p.use_hull) {
         cv::Mat hull;
-        field_hull(green, hull, p.field_params);
-        if (cv::countNonZero(hull) > 0) roi = hull;
+        if (field_hull(green, hull, p.field_params)) roi = hull;  // a kept region's hull is never empty
     }
     const int lo_s = 2 * p.min_radius, hi_s = 2 * p.max_radius;
-    cv::Mat ball, cand = roi;  // cand empty = no restriction
+    cv::Mat cand = roi;  // cand empty = no restriction
     std::vector<cv::Rect> blobs;
     std::vector<SizedRegion> regions;  // per blob: its grown box and the window sizes it allows
     bool have_sizes = true;
     int lo = lo_s, hi = hi_s;
     if (p.use_hsv) {
-        hsv_mask(bgr, p.ball, ball);
         cv::Mat cmask = roi.empty() ? ball : (ball & roi);
         blobs = blobs_of(cmask, p.min_blob_area);
-        cand = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));  // a new buffer: cand may share roi's
+        // the cascade takes the regions; the union of their boxes is only reported (debug)
+        cand = debug ? cv::Mat(H, W, CV_8UC1, cv::Scalar(0)) : cv::Mat();  // a new buffer: cand may share roi's
         int lo_all = INT_MAX, hi_all = 0;
         for (const cv::Rect& b : blobs) {
             const int gx = (b.width + 1) / 2, gy = (b.height + 1) / 2;
             const int x0 = std::max(b.x - gx, 0), y0 = std::max(b.y - gy, 0);
             const int x1 = std::min(b.x + b.width + gx, W), y1 = std::min(b.y + b.height + gy, H);
             const cv::Rect box(x0, y0, x1 - x0, y1 - y0);
-            cand(box).setTo(255);
+            if (debug) cand(box).setTo(255);
             const int lo_b = std::max(static_cast<int>(0.75 * std::min(b.width, b.height)), lo_s);
             const int hi_b = std::min(2 * std::max(b.width, b.height), hi_s);
             if (lo_b > hi_b) continue;

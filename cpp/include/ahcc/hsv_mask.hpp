@@ -36,4 +36,9 @@ void hsv_mask_rows(const uint8_t* src, size_t src_step, int cols, int rows, cons
 /// @throws std::invalid_argument on a wrong type, an empty image or bad bounds.
 void hsv_mask(const cv::Mat& bgr, const HsvRange& range, cv::Mat& mask);
 
+/// @brief hsv_mask for two ranges in one pass (each pixel's HSV computed once): `mask_a` as
+/// `hsv_mask(bgr, range_a, mask_a)` and `mask_b` as `hsv_mask(bgr, range_b, mask_b)`.
+/// @throws std::invalid_argument as hsv_mask, or when the two masks would share their data.
+void hsv_masks(const cv::Mat& bgr, const HsvRange& range_a, cv::Mat& mask_a, const HsvRange& range_b, cv::Mat& mask_b);
+
 }  // namespace ahcc

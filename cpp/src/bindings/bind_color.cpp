@@ -43,6 +43,22 @@ void bind_color(py::module_& m) {
         },
         py::arg("frame"), py::arg("lower"), py::arg("upper"));
     m.def(
+        "hsv_masks",
+        [](const py::array& frame, const std::array<int, 3>& lower_a, const std::array<int, 3>& upper_a,
+           const std::array<int, 3>& lower_b, const std::array<int, 3>& upper_b) {
+            const cv::Mat c = mat_u8(frame, "frame", 3);
+            const ahcc::HsvRange a = to_range(lower_a, upper_a), b = to_range(lower_b, upper_b);
+            const py::ssize_t H = c.rows, W = c.cols;
+            py::array_t<uint8_t> out_a({H, W}), out_b({H, W});
+            cv::Mat ma(c.rows, c.cols, CV_8UC1, out_a.mutable_data()), mb(c.rows, c.cols, CV_8UC1, out_b.mutable_data());
+            {
+                py::gil_scoped_release nogil;
+                ahcc::hsv_masks(c, a, ma, b, mb);
+            }
+            return py::make_tuple(out_a, out_b);
+        },
+        py::arg("frame"), py::arg("lower_a"), py::arg("upper_a"), py::arg("lower_b"), py::arg("upper_b"));
+    m.def(
         "median_value",
         [](const py::array& frame) {
             const cv::Mat c = mat_u8(frame, "frame", 3);
