@@ -182,3 +182,48 @@ def haar_cascade_xml(dst: Path, window: Tuple[int, int], stages: list, features:
     parts.append("</features></cascade></opencv_storage>")
     dst.write_text("\n".join(parts))
     return str(dst)
+
+
+def haar_chain_cascade(src: str, dst: Path, nodes: int) -> str:
+    """A HAAR stump cascade (new layout) with each run of ``nodes`` stumps in a stage made one tree.
+
+    The tree is a chain whose node i tests stump i; the path continues on the left at even nodes and
+    on the right at odd ones, the other branch ends on a leaf worth the stump values summed along the
+    path. Lanes of a vector walk then leave the chain at every depth, on both sides.
+    """
+    tree = ET.parse(src)
+    top = _top(tree)
+    stages = top.find("stages")
+    assert stages is not None
+    for st in [k for k in stages if k.tag == "_"]:
+        weaks = st.find("weakClassifiers")
+        assert weaks is not None
+        ws = [k for k in weaks if k.tag == "_"]
+        for start in range(0, len(ws), nodes):
+            group = ws[start:start + nodes]
+            internal: List[str] = []
+            leaves: List[float] = []
+            path = 0.0
+            for i, w in enumerate(group):
+                node = w.find("internalNodes").text.split()  # type: ignore[union-attr]
+                lv = [float(v) for v in w.find("leafValues").text.split()]  # type: ignore[union-attr]
+                go_on, stop = (0, 1) if i % 2 == 0 else (1, 0)  # which branch (0 = left) continues
+                last = i == len(group) - 1
+                child = ["", ""]
+                child[stop] = str(-len(leaves))
+                leaves.append(path + lv[stop])
+                if last:
+                    child[go_on] = str(-len(leaves))
+                    leaves.append(path + lv[go_on])
+                else:
+                    child[go_on] = str(i + 1)
+                path += lv[go_on]
+                internal += child + node[2:]
+            group[0].find("internalNodes").text = " ".join(internal)  # type: ignore[union-attr]
+            group[0].find("leafValues").text = " ".join(repr(v) for v in leaves)  # type: ignore[union-attr]
+            for w in group[1:]:
+                weaks.remove(w)
+        mwc = st.find("maxWeakCount")
+        if mwc is not None:
+            mwc.text = str(len([k for k in weaks if k.tag == "_"]))
+    return _write(tree, dst)

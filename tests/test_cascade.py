@@ -12,7 +12,7 @@ import pytest
 
 import ahcc_native as an
 from ahcc_native import reference as ref
-from support import CASCADES, cascade, lbp_tree_cascade, needs_cv2_cascade, photos, rect_set, to_gray, truncate_cascade
+from support import CASCADES, HAS_CV2_CASCADE, cascade, haar_chain_cascade, lbp_tree_cascade, needs_cv2_cascade, photos, rect_set, to_gray, truncate_cascade
 
 ALL = sorted(CASCADES)
 TREES = "haarcascade_eye_tree_eyeglasses.xml"  # deeper trees and tilted features
@@ -193,22 +193,41 @@ def test_masked_work_falls_with_the_masked_area() -> None:
     assert part["pixels"] < 0.5 * full["pixels"]
 
 
-@pytest.mark.parametrize("name", [FACE, LBP, TREES])
-def test_scalar_and_vector_kernels_agree(name: str) -> None:
-    ours = an.CascadeClassifier(cascade(name))
-    g = to_gray(photos()["astronaut"])
+def at_each_simd_level(ours: an.CascadeClassifier, g: np.ndarray) -> list:
+    """Detections (whole image, then under a blob mask) and the integral's sum, scalar then best level."""
     m = blob_mask(g.shape, 0.2, 3, 3)
     best = an.simd_level()
+    results = []
     try:
-        results = []
         for level in ("scalar", best):
             an.set_simd_level(level)
             results.append((rect_set(ours.detect_multi_scale(g, 1.1, 0)), rect_set(ours.detect_multi_scale(g, 1.1, 0, mask=m)),
                             an.integral(g)[0].sum()))
-        assert results[0] == results[1]
-        assert len(results[0][0]) > 0
     finally:
         an.set_simd_level(best)
+    return results
+
+
+@pytest.mark.parametrize("name", [FACE, LBP, TREES])
+def test_scalar_and_vector_kernels_agree(name: str) -> None:
+    results = at_each_simd_level(an.CascadeClassifier(cascade(name)), to_gray(photos()["astronaut"]))
+    assert results[0] == results[1]
+    assert len(results[0][0]) > 0
+
+
+@pytest.mark.parametrize("nodes", [3, 7, 8, 12, 32, 33])
+def test_deep_haar_trees(nodes: int, tmp_path: Path) -> None:
+    """Trees of every size class of the vector walk (leaves permuted below 8 nodes, gathered from 8,
+    scalar above 32) give the scalar kernel's detections, and OpenCV's where it has a cascade engine."""
+    path = haar_chain_cascade(cascade(FACE), tmp_path / "chain.xml", nodes)
+    ours = an.CascadeClassifier(path)
+    assert ours.model.max_nodes_per_tree == nodes
+    g = to_gray(photos()["astronaut"])
+    results = at_each_simd_level(ours, g)
+    assert results[0] == results[1]
+    assert len(results[0][0]) > 0
+    if HAS_CV2_CASCADE:
+        assert results[0][0] == rect_set(cv2.CascadeClassifier(path).detectMultiScale(g, 1.1, 0))
 
 
 @pytest.mark.parametrize("name", [FACE, LBP])

@@ -98,30 +98,39 @@ int haar_stump_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b,
     return below(acc_lo, acc_hi, st.threshold);
 }
 
-// Trees: every node's feature is computed for the eight windows (dense loads, as for stumps), then
-// each lane walks its own path through the per-node "go left" bits. A lane's visited nodes get the
-// scalar kernel's values, so its leaf, and the order in which leaves are summed, are the scalar ones.
+// Trees: the eight windows walk the tree together. Nodes are visited in index order; a child's
+// index is always larger than its parent's (the model loader checks it), so when node k comes up,
+// every lane whose path passes k is there, and moves on to k's left or right child (an index > k, or
+// a leaf <= 0, which no later node matches). A node no lane is at is skipped, its feature unread.
+// Each lane ends on the leaf the scalar walk reaches; leaves are summed in tree order, as there.
 template <int STEP>
 int haar_tree_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
     const Model& m = *e.m;
     __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
-    int left_bits[kMaxVectorTreeNodes];
-    alignas(32) float leaf[8];
+    const __m256i lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     for (int t = st.first_tree; t < st.first_tree + st.ntrees; ++t) {
         const Tree& tr = m.trees[static_cast<size_t>(t)];
         const Node* nodes = &m.nodes[static_cast<size_t>(tr.first_node)];
+        __m256i cur = _mm256_setzero_si256();  // each lane's node; a leaf l is -l
         for (int k = 0; k < tr.num_nodes; ++k) {
+            const __m256i here = _mm256_cmpeq_epi32(cur, _mm256_set1_epi32(k));
+            if (k > 0 && _mm256_testz_si256(here, here)) continue;
             const __m256 v = haar_value8<STEP>(e.haar[static_cast<size_t>(nodes[k].feature)], b, at, vnf);
-            left_bits[k] = _mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_set1_ps(nodes[k].threshold), _CMP_LT_OQ));
+            const __m256i left = _mm256_castps_si256(_mm256_cmp_ps(v, _mm256_set1_ps(nodes[k].threshold), _CMP_LT_OQ));
+            const __m256i child = _mm256_blendv_epi8(_mm256_set1_epi32(nodes[k].right), _mm256_set1_epi32(nodes[k].left), left);
+            cur = _mm256_blendv_epi8(cur, child, here);
         }
-        for (int lane = 0; lane < 8; ++lane) {
-            int idx = 0;
-            do {
-                idx = (left_bits[idx] >> lane) & 1 ? nodes[idx].left : nodes[idx].right;
-            } while (idx > 0);
-            leaf[lane] = m.leaves[static_cast<size_t>(tr.first_leaf - idx)];
+        // leaf l of the tree is leaves[first_leaf + l], l in 0..num_nodes
+        const float* leaves = &m.leaves[static_cast<size_t>(tr.first_leaf)];
+        const __m256i l = _mm256_sub_epi32(_mm256_setzero_si256(), cur);
+        __m256 leaf;
+        if (tr.num_nodes < 8) {
+            const __m256i present = _mm256_cmpgt_epi32(_mm256_set1_epi32(tr.num_nodes + 1), lane_index);
+            leaf = _mm256_permutevar8x32_ps(_mm256_maskload_ps(leaves, present), l);
+        } else {
+            leaf = _mm256_i32gather_ps(leaves, l, 4);
         }
-        accumulate(_mm256_load_ps(leaf), acc_lo, acc_hi);
+        accumulate(leaf, acc_lo, acc_hi);
     }
     return below(acc_lo, acc_hi, st.threshold);
 }
