@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstring>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <cmath>
 #include <stdexcept>
@@ -36,14 +37,25 @@ using detail::Model;
 
 namespace {
 struct Plan;
+struct Scratch;
+// Resize coefficients by (image width, height) and (level width, height).
+using ResizerCache = std::map<std::pair<std::pair<int, int>, std::pair<int, int>>, std::shared_ptr<const LinearExactResize>>;
+// About 15 MB for 640x480 frames; a VGA pyramid at scale factor 1.1 has 30 levels.
+constexpr size_t kMaxCachedResizers = 1024;
 }
 
 struct Cascade::Impl {
     Model model;
-    // Scale lists, resize coefficients and feature offsets for the last few image sizes and
-    // parameters: a camera's frames all share one.
+    // Scale lists and feature offsets for the last few image sizes and parameters: a camera's
+    // frames all share one. The pipeline's window-size limits change from frame to frame, and
+    // with them the plan, so the resize coefficients (which depend only on the two sizes) are
+    // kept apart from the plans, for the last few image sizes. Worker buffers are kept between
+    // calls too (one per worker thread of the busiest call so far).
     std::mutex mutex;
     std::vector<std::shared_ptr<const Plan>> plans;
+    ResizerCache resizers;
+    std::vector<std::unique_ptr<Scratch>> spare;
+    ~Impl();
 };
 
 namespace {
@@ -211,13 +223,19 @@ struct Plan {
     double scale_factor;
     cv::Size min_size, max_size;
     std::vector<Level> levels;
-    std::vector<std::unique_ptr<LinearExactResize>> resizers;  // per level
+    std::vector<std::shared_ptr<const LinearExactResize>> resizers;  // per level
     std::unique_ptr<Evaluator> eval;
 
-    Plan(const Model& m, cv::Size img, const DetectParams& p)
+    // `resizers` are taken from, and added to, `cache` (the caller holds its lock).
+    Plan(const Model& m, cv::Size img, const DetectParams& p, ResizerCache& cache)
         : image(img), scale_factor(p.scale_factor), min_size(p.min_size), max_size(p.max_size), levels(make_levels(img, m.W, m.H, p)),
           eval(new Evaluator(m, img.width + 1)) {
-        for (const Level& L : levels) resizers.push_back(std::make_unique<LinearExactResize>(img, L.size));
+        if (cache.size() + levels.size() > kMaxCachedResizers) cache.clear();
+        for (const Level& L : levels) {
+            std::shared_ptr<const LinearExactResize>& r = cache[{{img.width, img.height}, {L.size.width, L.size.height}}];
+            if (!r) r = std::make_shared<const LinearExactResize>(img, L.size);
+            resizers.push_back(r);
+        }
     }
     bool fits(cv::Size img, const DetectParams& p) const {
         return img == image && p.scale_factor == scale_factor && p.min_size == min_size && p.max_size == max_size;
@@ -259,7 +277,7 @@ struct Job {
     const cv::Mat* mask;         // may be empty; covers the image from mask_origin on
     cv::Point mask_origin;
     const std::vector<Level>* levels;
-    const std::vector<std::unique_ptr<LinearExactResize>>* resizers;  // per level
+    const std::vector<std::shared_ptr<const LinearExactResize>>* resizers;  // per level
     const Evaluator* eval;
     int stride;
     detail::FirstStageFn first_stage;
@@ -443,6 +461,31 @@ struct RowScan {
     }
 };
 
+// A worker's buffers, taken from the classifier's spares (or new) and given back at the end.
+struct BorrowedScratch {
+    Cascade::Impl& impl;
+    std::unique_ptr<Scratch> sc;
+    explicit BorrowedScratch(Cascade::Impl& i) : impl(i) {
+        {
+            std::lock_guard<std::mutex> lock(impl.mutex);
+            if (!impl.spare.empty()) {
+                sc = std::move(impl.spare.back());
+                impl.spare.pop_back();
+            }
+        }
+        if (!sc) sc = std::make_unique<Scratch>();
+    }
+    ~BorrowedScratch() {
+        std::lock_guard<std::mutex> lock(impl.mutex);
+        try {
+            impl.spare.push_back(std::move(sc));
+        } catch (const std::bad_alloc&) {  // not kept: freed here
+        }
+    }
+    BorrowedScratch(const BorrowedScratch&) = delete;
+    BorrowedScratch& operator=(const BorrowedScratch&) = delete;
+};
+
 // Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
 void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
     const Level& L = (*job.levels)[static_cast<size_t>(task.level)];
@@ -604,6 +647,7 @@ void check_params(const cv::Mat& gray, const DetectParams& p, const cv::Mat& mas
 
 Cascade::Cascade(CascadeData data) : impl_(new Impl{prepare(std::move(data))}) {}
 Cascade::~Cascade() = default;
+Cascade::Impl::~Impl() = default;
 
 cv::Size Cascade::window_size() const { return {impl_->model.W, impl_->model.H}; }
 FeatureType Cascade::feature_type() const { return impl_->model.type; }
@@ -628,8 +672,8 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         }
     }
     if (!plan) {
-        plan = std::make_shared<const Plan>(m, gray.size(), params);
         std::lock_guard<std::mutex> lock(impl_->mutex);
+        plan = std::make_shared<const Plan>(m, gray.size(), params, impl_->resizers);
         impl_->plans.insert(impl_->plans.begin(), plan);
         if (impl_->plans.size() > 4) impl_->plans.pop_back();
     }
@@ -715,7 +759,8 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
     std::vector<TaskResult> results(tasks.size());
     std::atomic<size_t> next{0};
     auto worker = [&]() {
-        Scratch sc;
+        BorrowedScratch borrowed(*impl_);
+        Scratch& sc = *borrowed.sc;
         for (size_t t; (t = next.fetch_add(1)) < tasks.size();) {
             const Task& task = tasks[t];
             const Level& L = levels[static_cast<size_t>(task.level)];
