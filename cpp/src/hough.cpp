@@ -146,11 +146,10 @@ Candidate estimate_radius(const EdgePoints& pts, int rows, int cols, float cx, f
     int count = 0;
     if (lut) {
         // dp == 1: centres sit at (xc + 0.5, yc + 0.5), so 4 d^2 = (2a+1)^2 + (2b+1)^2 exactly in
-        // float (sides <= 1400) and the bin depends only on key = a(a+1)/2 + b(b+1)/2. The LUT maps
-        // keys outside [min_r^2, max_r^2] (and every key above kmax, clamped) to the dump bin nbins,
-        // so the loop has no branch.
+        // float (sides <= 1400) and the bin depends only on key = a(a+1)/2 + b(b+1)/2. The LUT holds
+        // every key of the box and maps those outside [min_r^2, max_r^2] to the dump bin nbins, so
+        // the loop has no branch.
         const int xc = cxi, yc = cyi;
-        const int kcap = static_cast<int>(lut->size()) - 1;
         for (int x = x_lo; x < x_hi; ++x) {
             const int aa = x <= xc ? xc - x : x - xc - 1;
             tri[static_cast<size_t>(x)] = aa * (aa + 1) / 2;
@@ -163,12 +162,13 @@ Candidate estimate_radius(const EdgePoints& pts, int rows, int cols, float cx, f
             const int* b = pts.xs.data() + pts.row_begin[static_cast<size_t>(y)];
             const int* e = pts.xs.data() + pts.row_begin[static_cast<size_t>(y) + 1];
             if (b == e) continue;
-            const int* p = std::lower_bound(b, e, x_lo);
-            const int* q = std::lower_bound(p, e, x_hi);
+            // the box often spans whole rows (a patch is narrower than the largest circle)
+            const int* p = x_lo == 0 ? b : std::lower_bound(b, e, x_lo);
+            const int* q = x_hi == cols ? e : std::lower_bound(p, e, x_hi);
             const int bb = y <= yc ? yc - y : y - yc - 1;
             const int ky = bb * (bb + 1) / 2;
             visited += static_cast<int>(q - p);
-            for (; p < q; ++p) ++bn[lt[std::min(ky + tx[*p], kcap)]];
+            for (; p < q; ++p) ++bn[lt[ky + tx[*p]]];
         }
         count = visited - bn[nbins];
         bn[nbins] = 0;
@@ -184,7 +184,7 @@ Candidate estimate_radius(const EdgePoints& pts, int rows, int cols, float cx, f
         if (b == e) continue;
         const float ddy = cy - static_cast<float>(y);
         const float dy2 = ddy * ddy;
-        for (const int* p = std::lower_bound(b, e, x_lo); p != e && *p < x_hi; ++p) {
+        for (const int* p = x_lo == 0 ? b : std::lower_bound(b, e, x_lo); p != e && *p < x_hi; ++p) {
             const float ddx = cx - static_cast<float>(*p);
             const float r2 = ddx * ddx + dy2;
             if (min_r2 <= r2 && r2 <= max_r2) {
@@ -361,16 +361,21 @@ std::vector<cv::Vec3f> hough_circles(const cv::Mat& gray, double dp, double min_
     }
     std::vector<Candidate> found;
     std::vector<int> bins(static_cast<size_t>(nbins) + 1, 0), tri(static_cast<size_t>(gray.cols), 0);
-    // bin of each key (see estimate_radius), -1 outside [min_r^2, max_r^2]; computed as the direct path does.
-    // Worth building (one sqrt per key) only when the direct path would take more square roots: many
-    // centres times many edge points (small patches have few centres and a LUT as large as the work).
-    const size_t kmax = static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) * static_cast<size_t>(std::min(rr.max_r, 2 * 1400 + 4)) / 2 + 1;
+    // bin of each key (see estimate_radius), nbins outside [min_r^2, max_r^2]; computed as the direct path
+    // does. Keys run to kmax: a box offset is below min(max_r + 2, side). Worth building (one sqrt per
+    // key) only when the direct path would take more square roots: many centres times many edge points
+    // (small patches have few centres and a LUT as large as the work).
+    const auto tri_of = [&](int side) {
+        const size_t a = static_cast<size_t>(std::min(rr.max_r + 2, side));
+        return a * (a + 1) / 2;
+    };
+    const size_t kmax = tri_of(gray.cols) + tri_of(gray.rows);
     const bool use_lut = dr == 1.f && std::max(gray.rows, gray.cols) <= 1400 && centres.size() * pts.xs.size() > 2 * kmax;
     std::vector<int> lut;
     if (use_lut) {
         const float min_r2 = static_cast<float>(rr.min_r) * static_cast<float>(rr.min_r);
         const float max_r2 = static_cast<float>(rr.max_r) * static_cast<float>(rr.max_r);
-        lut.assign(kmax + 2, nbins);  // nbins: the dump bin (outside the radius range, or a key above kmax)
+        lut.assign(kmax + 1, nbins);  // nbins: the dump bin
         for (size_t k = 0; k <= kmax; ++k) {
             const float r2 = static_cast<float>(8 * k + 2) * 0.25f;
             if (!(min_r2 <= r2 && r2 <= max_r2)) continue;
