@@ -48,6 +48,13 @@ def test_image_from_ros_encodings(pad: int) -> None:
     out = image_from_ros("bgr8", h, w, 3 * w + pad, memoryview(buf))
     buf[0] ^= 0xFF
     assert out[0, 0, 0] == img[0, 0, 0]  # a copy, not a view of the message buffer
+    data = payload(img)
+    view = image_from_ros("bgr8", h, w, 3 * w + pad, data, copy=False)  # the ROS node's call
+    np.testing.assert_array_equal(view, img)
+    assert np.shares_memory(view, np.frombuffer(data, np.uint8)) and not view.flags.writeable
+    assert not np.shares_memory(image_from_ros("rgb8", h, w, 3 * w + pad, data, copy=False), np.frombuffer(data, np.uint8))
+    with pytest.raises(TypeError, match="copy"):
+        image_from_ros("bgr8", h, w, 3 * w + pad, data, copy=1)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("args, exc, match", [

@@ -159,7 +159,8 @@ class BallNode:
         from .stream import annotate, image_from_ros
 
         try:
-            img = image_from_ros(msg.encoding, msg.height, msg.width, msg.step, msg.data)
+            # a view of the message's bytes: detection only reads the frame (the annotation draws on a copy)
+            img = image_from_ros(msg.encoding, msg.height, msg.width, msg.step, msg.data, copy=False)
         except (TypeError, ValueError) as e:
             self.stats["malformed"] += 1
             self._rospy.logwarn_throttle(5.0, f"ahcc: image dropped ({self.stats['malformed']} so far): {e}")

@@ -68,8 +68,11 @@ class DisplayUnavailable(RuntimeError):
     """``--show`` was asked for where no window can be opened."""
 
 
-def image_from_ros(encoding: str, height: int, width: int, step: int, data: Any) -> np.ndarray:
-    """A ``sensor_msgs/Image`` payload as a BGR uint8 (H, W, 3) array (a new array, never a view of ``data``).
+def image_from_ros(encoding: str, height: int, width: int, step: int, data: Any, copy: bool = True) -> np.ndarray:
+    """A ``sensor_msgs/Image`` payload as a BGR uint8 (H, W, 3) array: a new array, never a view of
+    ``data``, unless ``copy`` is False: then a ``bgr8`` payload comes back as a view of ``data`` (no
+    copy of the 921,600 bytes of a VGA frame; read-only for ``bytes``), strided when rows are padded.
+    The other encodings always convert into a new array.
 
     ``encoding`` is one of ``ROS_ENCODINGS``; rows are ``step`` bytes apart (``step >= width * channels``,
     padding ignored) and ``data`` (bytes, bytearray, memoryview or a uint8 array) holds exactly
@@ -84,6 +87,8 @@ def image_from_ros(encoding: str, height: int, width: int, step: int, data: Any)
         raise TypeError(f"encoding must be a str, got {type(encoding).__name__}")
     if encoding not in ROS_ENCODINGS:
         raise ValueError(f"encoding {encoding!r} is not supported (supported: {', '.join(ROS_ENCODINGS)})")
+    if not isinstance(copy, (bool, np.bool_)):
+        raise TypeError(f"copy must be a bool, got {type(copy).__name__}")
     from ._validate import check_int
 
     height = check_int("height", height, minimum=1)
@@ -108,7 +113,7 @@ def image_from_ros(encoding: str, height: int, width: int, step: int, data: Any)
     img = rows.reshape(height, width, 3)
     if encoding == "rgb8":
         return cv2.cvtColor(img, cv2.COLOR_RGB2BGR)  # a new array; 10x faster than a NumPy channel flip
-    return np.array(img, order="C", copy=True)
+    return np.array(img, order="C", copy=True) if copy else img
 
 
 def _compressed(data: Any) -> np.ndarray:
