@@ -17,7 +17,8 @@ Parameters: each is a CLI flag (``--max-coast 3``) and a private ROS parameter (
 wins over the default. See :data:`PARAMS`.
 
 Threads: the subscriber callback only stores the message as the latest one and returns; one worker
-thread decodes, detects, tracks and publishes the latest message. A message that is replaced before
+thread decodes, detects, tracks and publishes the latest message (the ball message synchronously,
+from the worker; the annotated image through rospy's queue). A message that is replaced before
 the worker takes it is dropped and counted (``dropped_stale``); the tracker is told how many camera
 frames passed (``dt``). A message that cannot be decoded (unsupported encoding, sizes that do not
 match its data) is logged (throttled) and counted (``malformed``); an exception in detection is
@@ -45,6 +46,7 @@ import signal
 import sys
 import threading
 import time
+import warnings
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -119,7 +121,14 @@ class BallNode:
         self._latest: Optional[Tuple[Any, float, int]] = None
         self._last_received = 0
         self._stop = False
-        self.pub = rospy.Publisher(ball_topic, geometry_msgs.PointStamped, queue_size=10, tcp_nodelay=True)
+        # Ball messages are written by the worker itself (queue_size=None: rospy's synchronous publisher,
+        # which warns that it is). A queued publisher hands each message to a thread of its own, and
+        # waking that thread cost about 0.5-0.8 ms of the p95 latency here. A ball message is 60-odd
+        # bytes: a subscriber that stopped reading would fill the socket only after minutes, and then
+        # the worker would wait while new frames are dropped as stale, never queued.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SyntaxWarning)
+            self.pub = rospy.Publisher(ball_topic, geometry_msgs.PointStamped, queue_size=None, tcp_nodelay=True)
         self.pub_img = (rospy.Publisher(annotated_topic, sensor_msgs.Image, queue_size=2, tcp_nodelay=True)
                         if annotated_topic else None)
         self._worker = threading.Thread(target=self._work, name="ahcc-worker", daemon=True)
