@@ -166,7 +166,9 @@ void morph_packed(const BitMask& src, BitMask& dst, const std::vector<Span>& spa
     // [0, n) and reads up to 2 * reach + 1 bits past them, which the last `right` words cover
     const int pad = (reach + 63) / 64 + 1, n = nw + 2 * pad, right = (2 * reach + 1) / 64 + 2;
     const size_t plane = static_cast<size_t>(H) * static_cast<size_t>(nw);
-    std::vector<uint64_t> planes(distinct.size() * plane), a(static_cast<size_t>(n + right)), b(a.size(), neutral);
+    // every row of every plane is written below: no need to clear them first
+    std::unique_ptr<uint64_t[]> planes(new uint64_t[std::max<size_t>(distinct.size() * plane, 1)]);
+    std::vector<uint64_t> a(static_cast<size_t>(n + right)), b(a.size(), neutral);
     const uint64_t tail = (src.cols & 63) ? ~uint64_t{0} << (src.cols & 63) : 0;  // bits past cols in the last word
     std::vector<uint64_t> empty_row(static_cast<size_t>(nw));  // a span's result for a row without a pixel
     for (size_t d = 0; d < distinct.size(); ++d) {
@@ -175,7 +177,7 @@ void morph_packed(const BitMask& src, BitMask& dst, const std::vector<Span>& spa
         for (int y = -1; y < H; ++y) {  // y = -1: the empty row, computed once per span
             const uint64_t* in = y < 0 ? nullptr : src.row(y);
             if (in && std::all_of(in, in + nw - 1, [](uint64_t w) { return w == 0; }) && (in[nw - 1] & ~tail) == 0) {
-                std::copy(empty_row.begin(), empty_row.end(), planes.begin() + static_cast<long>(d * plane + static_cast<size_t>(y) * static_cast<size_t>(nw)));
+                std::copy(empty_row.begin(), empty_row.end(), planes.get() + d * plane + static_cast<size_t>(y) * static_cast<size_t>(nw));
                 continue;
             }
             std::fill(a.begin(), a.end(), neutral);
@@ -189,7 +191,7 @@ void morph_packed(const BitMask& src, BitMask& dst, const std::vector<Span>& spa
                 for (int i = 0; i < n; ++i) b[static_cast<size_t>(i)] = op_bits<Max>(a[static_cast<size_t>(i)], bits_at(a.data(), 64 * i + p));
                 std::swap(a, b);  // both keep neutral words from n on
             }
-            uint64_t* out = y < 0 ? empty_row.data() : planes.data() + d * plane + static_cast<size_t>(y) * static_cast<size_t>(nw);
+            uint64_t* out = y < 0 ? empty_row.data() : planes.get() + d * plane + static_cast<size_t>(y) * static_cast<size_t>(nw);
             for (int i = 0; i < nw; ++i) {
                 const int x = 64 * (i + pad);
                 out[i] = op_bits<Max>(bits_at(a.data(), x + s.lo), bits_at(a.data(), x + s.hi - p + 1));
@@ -203,7 +205,7 @@ void morph_packed(const BitMask& src, BitMask& dst, const std::vector<Span>& spa
         for (size_t i = 0; i < spans.size(); ++i) {
             const int sy = y + static_cast<int>(i) - ay;
             if (which[i] == -2 || sy < 0 || sy >= H) continue;
-            const uint64_t* r = which[i] == -1 ? src.row(sy) : planes.data() + static_cast<size_t>(which[i]) * plane + static_cast<size_t>(sy) * static_cast<size_t>(nw);
+            const uint64_t* r = which[i] == -1 ? src.row(sy) : planes.get() + static_cast<size_t>(which[i]) * plane + static_cast<size_t>(sy) * static_cast<size_t>(nw);
             for (int w = 0; w < nw; ++w) o[w] = op_bits<Max>(o[w], r[w]);
         }
     }
