@@ -50,7 +50,7 @@ struct Cascade::Impl {
     // frames all share one. The pipeline's window-size limits change from frame to frame, and
     // with them the plan, so the resize coefficients (which depend only on the two sizes) are
     // kept apart from the plans, for the last few image sizes. Worker buffers are kept between
-    // calls too (one per worker thread of the busiest call so far).
+    // calls too (one per worker thread of the busiest call so far, up to 32 MB each).
     std::mutex mutex;
     std::vector<std::shared_ptr<const Plan>> plans;
     ResizerCache resizers;
@@ -263,13 +263,28 @@ struct Planes {
     std::vector<uint32_t> sqsum;
 };
 
+template <class T>
+size_t bytes_of(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
 struct Scratch {
     Planes main, ext;            // the task's region; regions left of it for scan-state walks
     std::vector<int8_t> res, ext_res;
     std::vector<float> vnf, ext_vnf;
     std::vector<uint8_t> flags;  // windows to take through the later stages; all zero between rows
     std::vector<int> centre;     // clipped centre column of each window of a row
+
+    size_t bytes() const {
+        size_t n = 0;
+        for (const Planes* p : {&main, &ext}) n += bytes_of(p->pixels) + bytes_of(p->sum) + bytes_of(p->tilted) + bytes_of(p->sqsum);
+        return n + bytes_of(res) + bytes_of(ext_res) + bytes_of(vnf) + bytes_of(ext_vnf) + bytes_of(flags) + bytes_of(centre);
+    }
 };
+
+// Buffers larger than this (a 1920x1080 frame's planes take about 25 MB) are freed after the call
+// instead of being kept for the next one.
+constexpr size_t kMaxSpareScratchBytes = size_t{32} << 20;
 
 struct Job {
     const Model* model;
@@ -476,6 +491,7 @@ struct BorrowedScratch {
         if (!sc) sc = std::make_unique<Scratch>();
     }
     ~BorrowedScratch() {
+        if (sc->bytes() > kMaxSpareScratchBytes) return;  // freed with sc
         std::lock_guard<std::mutex> lock(impl.mutex);
         try {
             impl.spare.push_back(std::move(sc));
