@@ -35,6 +35,8 @@ add_library(ahcc_kernels STATIC
   cpp/src/morphology.cpp
   cpp/src/run_labels.cpp
   cpp/src/pipeline.cpp
+  cpp/src/candidates.cpp
+  cpp/src/colour_lut.cpp
   cpp/src/train_features.cpp
   cpp/src/train_boost.cpp
   cpp/src/train_cascade.cpp

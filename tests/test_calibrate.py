@@ -72,8 +72,8 @@ def test_profile_json_round_trip(tmp_path: Path) -> None:
 def test_cli_calibrate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = synth.generate(tmp_path / "w", 10, "white", seed=9, size=(320, 240), negatives=0.0)
     js = tmp_path / "white.json"
-    assert main(["calibrate", str(out), "--ball", "white", "--limit", "4", "--max-fp", "5", "--json", str(js),
-                 "--name", "mywhite", "--no-progress"]) == 0
+    assert main(["calibrate", str(out), "--method", "grid", "--ball", "white", "--limit", "4", "--max-fp", "5", "--json",
+                 str(js), "--name", "mywhite", "--no-progress"]) == 0
     text = capsys.readouterr().out
     assert "training split, 4 of 8 images" in text and "chosen" in text
     prof = load_profile(js)
@@ -83,3 +83,25 @@ def test_cli_calibrate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> No
     # the CLI tunes on training images only
     assert main(["calibrate", str(out), "--part", "test"]) == 2
     assert "training split only" in capsys.readouterr().err
+
+
+def test_cli_calibrate_from_labels(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """With boxes, calibrate learns the profiles (and the colour table) from the labelled pixels."""
+    out = synth.generate(tmp_path / "w", 10, "white", seed=9, size=(320, 240), negatives=0.0)
+    js, lut = tmp_path / "ball.json", tmp_path / "ball.lut"
+    assert main(["calibrate", str(out), "--json", str(js), "--colour-table", str(lut), "--name", "w"]) == 0
+    text = capsys.readouterr().out
+    assert "profiles learned from the labelled pixels of 8 of 8 frames" in text
+    ball, fld = load_profile(js), load_profile(tmp_path / "ball_field.json")
+    assert ball.name == "w_ball" and fld.name == "w_field"
+    assert ball.upper[1] <= 160 and ball.lower[2] >= 64  # white panels: low saturation, bright
+    assert json.loads(js.read_text())["method"] == "labels"
+    assert lut.stat().st_size == 32768
+    # an image-level set has no labelled pixels
+    (tmp_path / "pn" / "positive").mkdir(parents=True)
+    (tmp_path / "pn" / "negative").mkdir()
+    first = sorted((out / "images").iterdir())[0]
+    for sub in ("positive", "negative"):
+        (tmp_path / "pn" / sub / first.name).write_bytes(first.read_bytes())
+    assert main(["calibrate", str(tmp_path / "pn"), "--method", "labels"]) == 2
+    assert "--method labels needs them" in capsys.readouterr().err

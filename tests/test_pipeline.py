@@ -90,6 +90,45 @@ def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
         np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
 
 
+def _model_bundle(rule: "an.bundle.CandidateRule", grouping: str, scored: bool, table: bool) -> "an.bundle.ModelBundle":
+    """The proto cascade with a fitted model's extras: a candidate rule, greedy grouping, a score, a colour table."""
+    from ahcc_native.bundle import PARAM_DEFAULTS, Scorer, resolve_model
+    from ahcc_native.colour_model import LUT_CELLS, ColourModel
+
+    probs = np.zeros(LUT_CELLS, np.uint8)
+    b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
+    probs[((r > g + 2) & (r > b + 4)).ravel()] = 250  # orange-ish: red above green above blue
+    return resolve_model("proto").with_(
+        candidates=rule, params=dict(PARAM_DEFAULTS, min_neighbors=1, min_radius=4, max_radius=30, grouping=grouping),
+        scorer=Scorer((0.8, 2.0, -1.0, -0.5, 0.3, 1.5, 0.2, -0.1, 0.4, 1.0), -2.0) if scored else None,
+        colour=ColourModel(probs, 200) if table else None, max_balls=2 if scored else 0)
+
+
+@pytest.mark.parametrize("rule, grouping, scored, table", [
+    (an.bundle.CandidateRule(True, False, 0.1, 1.0), "greedy", True, True),
+    (an.bundle.CandidateRule(True, False, 0.3, 3.0), "greedy", False, True),
+    (an.bundle.CandidateRule(False, True, 0.2, 2.0), "opencv", True, False),
+    (an.bundle.CandidateRule(True, True, 0.0, 2.5), "greedy", True, False),
+])
+@pytest.mark.parametrize("stages", [STAGES, ("hsv", "cascade")], ids=lambda s: "+".join(s))
+def test_native_equals_reference_with_model_extras(rule: object, grouping: str, scored: bool, table: bool,
+                                                   stages: tuple) -> None:
+    """Bands, enlarged crops, greedy groups, the learned score and the colour table: native == reference."""
+    b = _model_bundle(rule, grouping, scored, table)  # type: ignore[arg-type]
+    for img in (synthetic_frame(60, 84, 4), cv2.resize(sample("orange_ball/68.jpg"), (72, 96))):
+        a, ia = an.Detector(model=b, stages=stages).detect(img, debug=True)
+        c, ic = ref.Detector(model=b, stages=stages).detect(img, debug=True)
+        assert [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in a] == [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in c]
+        assert [d.score for d in a] == pytest.approx([d.score for d in c], rel=1e-12, abs=1e-12)
+        for f in ("ball_mask", "field_mask", "roi", "candidates", "raw_windows", "windows"):
+            np.testing.assert_array_equal(getattr(ia, f), getattr(ic, f), err_msg=f)
+        assert [x[:3] for x in ia.bands] == [x[:3] for x in ic.bands]
+        np.testing.assert_allclose(ia.features, ic.features, rtol=1e-12, atol=1e-12)
+        assert len(ia.raw_windows) > 0, "the case must exercise the cascade"
+        if scored:
+            assert all(0.0 < d.score < 1.0 for d in a) and len(a) <= 2
+
+
 @pytest.mark.slow
 def test_native_equals_reference_crop_of_real_frame() -> None:
     img = cv2.resize(sample("orange_ball/68.jpg"), (120, 160))
@@ -104,7 +143,7 @@ def test_ablation_rows_run_and_restrict(stages: tuple) -> None:
     assert all(isinstance(d, an.Detection) for d in dets)
     if "hsv" in stages:
         assert info.candidates.mean() < 128          # the cascade ran on a small part of the frame
-        assert len(info.blobs) >= 1
+        assert info.bands and any(b[3].any() for b in info.bands)
     else:
         assert not info.ball_mask.any()
     if "hough" not in stages:

@@ -43,8 +43,11 @@ def _manifest(tmp_path: Path, doc: object) -> Path:
 
 
 def test_bad_manifests(tmp_path: Path) -> None:
-    entry = {"name": "a", "file": "a.xml", "profile": "auto", "status": "prototype", "training_data": [],
-             "licences": {}, "split": "s", "figures": []}
+    import shutil
+
+    shutil.copytree(registry.model_info("proto").bundle, tmp_path / "a")
+    entry = {"name": "a", "bundle": "a", "status": "prototype", "training_data": [], "licences": {}, "split": "s",
+             "figures": []}
     with pytest.raises(ValueError, match="not valid JSON"):
         registry.models(_manifest(tmp_path, "{"))
     with pytest.raises(ValueError, match="expected an object with a 'models' list"):
@@ -56,8 +59,11 @@ def test_bad_manifests(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="does not exist"):
         registry.models(tmp_path / "absent.json")
     m = _manifest(tmp_path, {"models": [entry]})
-    assert registry.models(m)[0].path == (tmp_path / "a.xml").resolve()
-    with pytest.raises(FileNotFoundError, match=r"model 'a': file .*a\.xml"):
+    assert registry.models(m)[0].path == (tmp_path / "a" / "cascade.xml").resolve()
+    assert registry.model_bundle("a", m).name == "a"
+    (tmp_path / "a" / "cascade.xml").unlink()
+    m.write_text(json.dumps({"models": [entry], "touched": 1}))  # a new manifest: not the cached one
+    with pytest.raises(FileNotFoundError, match=r"cascade file .*a/cascade\.xml does not exist"):
         registry.model_path("a", m)
 
 
@@ -66,4 +72,4 @@ def test_cli_models(capsys: pytest.CaptureFixture[str]) -> None:
 
     assert main(["models", "-v"]) == 0
     out = capsys.readouterr().out
-    assert "proto: ball_proto.xml (prototype" in out and "robocup_msl" in out
+    assert "proto: " in out and "(prototype" in out and "robocup_msl" in out

@@ -168,6 +168,8 @@ std::vector<Level> make_levels(cv::Size img, int W, int H, const DetectParams& p
     const cv::Size max_size = (p.max_size.width == 0 || p.max_size.height == 0) ? img : p.max_size;
     std::vector<float> all;
     for (double factor = 1.0;; factor *= p.scale_factor) {
+        // (a window wider than the image stops the list before its size could overflow an int)
+        if (!(W * factor <= img.width + 1.0) || !(H * factor <= img.height + 1.0)) break;
         const int ww = static_cast<int>(std::lrint(W * factor)), wh = static_cast<int>(std::lrint(H * factor));
         if (ww > img.width || wh > img.height) break;
         all.push_back(static_cast<float>(factor));
@@ -691,7 +693,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         std::lock_guard<std::mutex> lock(impl_->mutex);
         plan = std::make_shared<const Plan>(m, gray.size(), params, impl_->resizers);
         impl_->plans.insert(impl_->plans.begin(), plan);
-        if (impl_->plans.size() > 4) impl_->plans.pop_back();
+        if (impl_->plans.size() > 16) impl_->plans.pop_back();  // the pipeline uses one per size band
     }
     const std::vector<Level>& levels = plan->levels;
     const int stride = gray.cols + 1;

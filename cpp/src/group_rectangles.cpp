@@ -147,4 +147,54 @@ void group_rectangles(std::vector<cv::Rect>& rects, int min_neighbors, double ep
     rects.swap(out);
 }
 
+std::vector<cv::Rect> group_greedy(const std::vector<cv::Rect>& rects, int min_neighbors, double eps, std::vector<int>& counts) {
+    const size_t n = rects.size();
+    // neighbour lists: rectangles sorted by width; a similar one's width differs by at most 2 delta,
+    // and delta <= eps * (w + h) / 2 of either, so only a window of widths is looked at
+    std::vector<size_t> by_w(n);
+    for (size_t i = 0; i < n; ++i) by_w[i] = i;
+    std::sort(by_w.begin(), by_w.end(), [&](size_t a, size_t b) { return rects[a].width < rects[b].width; });
+    std::vector<int> widths(n);
+    for (size_t k = 0; k < n; ++k) widths[k] = rects[by_w[k]].width;
+    std::vector<std::vector<int>> nb(n);
+    for (size_t i = 0; i < n; ++i) {
+        const cv::Rect& a = rects[i];
+        const double reach = eps * (a.width + a.height) + 1.0;
+        const auto lo = std::lower_bound(widths.begin(), widths.end(), static_cast<int>(std::floor(a.width - reach)));
+        const auto hi = std::upper_bound(widths.begin(), widths.end(), static_cast<int>(std::ceil(a.width + reach)));
+        for (auto it = lo; it != hi; ++it) {
+            const size_t j = by_w[static_cast<size_t>(it - widths.begin())];
+            const cv::Rect& b = rects[j];
+            const double delta = eps * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
+            if (std::abs(a.x - b.x) <= delta && std::abs(a.y - b.y) <= delta && std::abs(a.x + a.width - b.x - b.width) <= delta &&
+                std::abs(a.y + a.height - b.y - b.height) <= delta)
+                nb[i].push_back(static_cast<int>(j));
+        }
+        std::sort(nb[i].begin(), nb[i].end());
+    }
+    std::vector<size_t> order(n);
+    for (size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return nb[a].size() > nb[b].size(); });
+    std::vector<uint8_t> used(n, 0);
+    std::vector<cv::Rect> out;
+    counts.clear();
+    for (size_t i : order) {
+        if (used[i]) continue;
+        int m = 0;
+        double sx = 0, sy = 0, sw = 0, sh = 0;
+        for (int j : nb[i])
+            if (!used[static_cast<size_t>(j)]) {
+                const cv::Rect& r = rects[static_cast<size_t>(j)];
+                sx += r.x, sy += r.y, sw += r.width, sh += r.height;
+                ++m;
+            }
+        if (m <= min_neighbors) continue;
+        for (int j : nb[i]) used[static_cast<size_t>(j)] = 1;
+        out.emplace_back(static_cast<int>(std::lrint(sx / m)), static_cast<int>(std::lrint(sy / m)), static_cast<int>(std::lrint(sw / m)),
+                         static_cast<int>(std::lrint(sh / m)));
+        counts.push_back(m);
+    }
+    return out;
+}
+
 }  // namespace ahcc

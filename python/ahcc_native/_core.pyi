@@ -55,6 +55,9 @@ class Cascade:
     ) -> Union[npt.NDArray[np.int32], Tuple[npt.NDArray[np.int32], dict[str, Union[int, float]]]]: ...
 
 def group_rectangles(rects: npt.NDArray[np.int32], min_neighbors: int, eps: float) -> npt.NDArray[np.int32]: ...
+def group_greedy(
+    rects: npt.NDArray[np.int32], min_neighbors: int, eps: float
+) -> Tuple[npt.NDArray[np.int32], npt.NDArray[np.int64]]: ...
 def integral(gray: npt.NDArray[np.uint8]) -> Tuple[npt.NDArray[np.int32], npt.NDArray[np.float64], npt.NDArray[np.int32]]: ...
 def resize_linear_exact(gray: npt.NDArray[np.uint8], width: int, height: int) -> npt.NDArray[np.uint8]: ...
 def bgr_to_gray(bgr: npt.NDArray[np.uint8]) -> npt.NDArray[np.uint8]: ...
@@ -66,6 +69,7 @@ def hsv_masks(
     frame: npt.NDArray[np.uint8], lower_a: Tuple[int, int, int], upper_a: Tuple[int, int, int], lower_b: Tuple[int, int, int],
     upper_b: Tuple[int, int, int]
 ) -> Tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8]]: ...
+def colour_lut_mask(frame: npt.NDArray[np.uint8], lut: npt.NDArray[np.uint8]) -> npt.NDArray[np.uint8]: ...
 def median_value(frame: npt.NDArray[np.uint8]) -> int: ...
 def hough_circles(
     gray: npt.NDArray[np.uint8], dp: float, min_dist: float, param1: float, param2: float, min_radius: int, max_radius: int
@@ -99,8 +103,22 @@ def detect_balls(
     num_threads: int,
     hough_param1: float,
     hough_param2: float,
+    cand_colour: bool,
+    cand_not_field: bool,
+    density: float,
+    enlarge: float,
+    score_weights: List[float],
+    score_bias: float,
+    min_score: float,
+    max_balls: int,
+    colour_lut: Optional[npt.NDArray[np.uint8]],
+    greedy_groups: bool,
     debug: bool,
 ) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...
+def candidate_bands(
+    cand: npt.NDArray[np.uint8], min_size: int, max_size: int, density: float
+) -> List[Tuple[int, int, int, npt.NDArray[np.uint8]]]: ...
+def band_boxes(mask: npt.NDArray[np.uint8], step: int, grow: int) -> npt.NDArray[np.int32]: ...
 
 # --- cascade training (train.hpp) ---
 _Features = Tuple[npt.NDArray[np.int32], npt.NDArray[np.float32], npt.NDArray[np.bool_]]

@@ -118,18 +118,20 @@ def _mem_total() -> int:
 
 
 def _method(name: str, cascade: Optional[str]) -> Callable[[np.ndarray], Any]:
+    """``cascade``: a model (a bundled name, a bundle folder or a cascade file; None: the default)."""
+    from .bundle import resolve_model
     from .pipeline import Detector
 
     if name == "hcc":
-        return Detector(cascade, stages=("cascade",), num_threads=1).detect
+        return Detector(model=cascade, stages=("cascade",), num_threads=1).detect
     if name == "ahcc":
-        return Detector(cascade, num_threads=1).detect
+        return Detector(model=cascade, num_threads=1).detect
     if name in ("cv2_ahcc", "cv2_crops"):
         from .baseline import cv2_ahcc, cv2_classifier
         from .color import auto_profile
-        from .pipeline import DEFAULT_MODEL
 
-        clf = cv2_classifier(str(cascade or DEFAULT_MODEL))
+        # the model's cascade file, all of its stages (cv2 cannot cut a cascade)
+        clf = cv2_classifier(str(resolve_model(cascade).cascade))
         scan = "masked" if name == "cv2_ahcc" else "crops"
         return lambda f: cv2_ahcc(f, clf, auto_profile(f), scan=scan)
     raise ValueError(f"method must be one of {', '.join(METHODS)}, got {name!r}")

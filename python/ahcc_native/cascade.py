@@ -48,14 +48,18 @@ class CascadeClassifier:
 
     Args:
         path: the cascade XML file.
+        stages: run only the first ``stages`` stages (None: all of them); a model bundle's stage
+            count is part of its operating point (``CascadeModel.truncated``).
 
     Raises:
         FileNotFoundError: no such file.
         CascadeError: the file is malformed; the message names the file and the element.
+        ValueError: ``stages`` outside ``1 ..`` the file's stage count.
     """
 
-    def __init__(self, path: PathLike) -> None:
-        self._model = load_cascade(path)
+    def __init__(self, path: PathLike, stages: Optional[int] = None) -> None:
+        model = load_cascade(path)
+        self._model = model if stages is None else model.truncated(stages)
         self._impl = _core_cascade(self._model)
 
     @property

@@ -103,6 +103,30 @@ class CascadeModel:
     def num_features(self) -> int:
         return int(self.rects.shape[0])
 
+    def truncated(self, stages: int) -> "CascadeModel":
+        """The cascade of the first ``stages`` stages (the same model when ``stages`` is its count).
+
+        A cut cascade accepts every window the whole one accepts, and more: a model bundle's stage
+        count is part of its operating point. Features are kept as they are (unused ones cost nothing).
+
+        Raises:
+            ValueError: ``stages`` is not in ``1 .. num_stages``.
+        """
+        if isinstance(stages, bool) or not isinstance(stages, (int, np.integer)) or not 1 <= stages <= self.num_stages:
+            raise ValueError(f"stages must be an int in 1..{self.num_stages} (the cascade's stage count), got {stages!r}")
+        k = int(stages)
+        if k == self.num_stages:
+            return self
+        trees = int(self.stage_tree_counts[:k].sum())
+        nodes = int(self.tree_node_counts[:trees].sum())
+        leaves = nodes + trees
+        return CascadeModel(self.path, self.feature_type, self.window_size, self.stage_thresholds[:k].copy(),
+                            self.stage_tree_counts[:k].copy(), self.tree_node_counts[:trees].copy(),
+                            self.node_left[:nodes].copy(), self.node_right[:nodes].copy(),
+                            self.node_feature[:nodes].copy(), self.node_threshold[:nodes].copy(),
+                            self.node_subset[:nodes].copy(), self.leaf_values[:leaves].copy(), self.rects, self.weights,
+                            self.tilted, self.old_format)
+
 
 class _Ctx:
     """Location bookkeeping so every error names the file and the element."""

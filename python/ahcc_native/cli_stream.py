@@ -14,7 +14,7 @@ def cmd_detect(args: argparse.Namespace) -> int:
     from .stream import DisplayUnavailable, run
     from .tracker import Tracker
 
-    det = Detector(cascade=args.model, profile=args.profile, num_threads=args.threads)
+    det = Detector(model=args.model, profile=args.profile, num_threads=args.threads)
     Tracker(max_coast=args.max_coast)  # parameters checked before any input is opened
     json_out: Any = None
     try:
@@ -47,8 +47,9 @@ def add_parsers(sub: Any) -> None:
     d = sub.add_parser("detect", help="detect and track the ball in images, folders, videos, a camera or ROS bags")
     d.add_argument("inputs", nargs="+", metavar="INPUT",
                    help="image file, folder of images, video file, camera index (0, 1, ...) or ROS bag (.bag, or a ROS 2 bag folder)")
-    d.add_argument("--model", help="cascade XML file (default: the bundled model)")
-    d.add_argument("--profile", default="auto", help="ball colour profile (default auto)")
+    d.add_argument("--model", help="a bundled model's name (ahcc models), a model bundle folder, or a cascade XML file "
+                                   "(default: the default bundled model)")
+    d.add_argument("--profile", default=None, help="ball colour profile: auto or a name (default: the model's)")
     d.add_argument("--out", help="annotated output: a video file (.avi, .mp4) or a folder (images, one .avi per video stream)")
     d.add_argument("--json", nargs="?", const="-", metavar="PATH",
                    help="one JSON line per frame (detections, track, timing) to stdout, or to PATH")

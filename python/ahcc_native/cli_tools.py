@@ -22,39 +22,21 @@ ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hul
                                          ("hull", "hsv", "cascade", "hough"))
 
 
-def resolve_model(model: Optional[str]) -> Tuple[Path, Optional[str]]:
-    """``(xml path, registry name or None)``: None is the pipeline's default model; a registry name
-    (``ahcc models``) or a path to an XML file."""
-    from .pipeline import DEFAULT_MODEL
-    from .registry import models
+def resolve_model(model: Optional[str]) -> Any:
+    """The model bundle of ``--model``: a bundled model's name (``ahcc models``), a bundle folder (or
+    its model.json), or a cascade XML file; None is the default bundled model."""
+    from .bundle import resolve_model as resolve
 
-    known = {m.name: m for m in models()}
-    if model is None:
-        for m in known.values():
-            if m.path == DEFAULT_MODEL.resolve():
-                return m.path, m.name
-        return DEFAULT_MODEL, None
-    if model in known:
-        from .registry import model_path
-
-        return model_path(model), model
-    p = Path(model)
-    if not p.is_file():
-        raise FileNotFoundError(f"--model {model}: neither a bundled model ({', '.join(known)}) nor an existing file")
-    return p, None
+    return resolve(model)
 
 
-def resolve_profile(profile: Optional[str], registry_name: Optional[str]) -> Any:
+def resolve_profile(profile: Optional[str]) -> Any:
     """``"auto"``, a ``PROFILES`` name, or an ``HsvProfile`` loaded from a JSON file; None means the
-    registry model's profile (or ``"auto"``)."""
+    model's own profile."""
     from .color import PROFILES, load_profile
 
     if profile is None:
-        if registry_name is not None:
-            from .registry import model_info
-
-            return model_info(registry_name).profile
-        return "auto"
+        return None
     if profile == "auto" or profile in PROFILES:
         return profile
     if Path(profile).suffix.lower() == ".json" or Path(profile).is_file():
@@ -112,31 +94,53 @@ def cmd_eval(args: argparse.Namespace) -> int:
     from .pipeline import STAGES, check_stages
 
     cv2.setNumThreads(1)
-    xml, reg = resolve_model(args.model)
-    profile = resolve_profile(args.profile, reg)
-    stage_sets = ABLATION if args.ablation else (check_stages(args.stages) if args.stages else STAGES,)
+    bundle = resolve_model(args.model)
+    profile = resolve_profile(args.profile)
+    stage_sets = ABLATION if args.ablation else (check_stages(args.stages) if args.stages else bundle.stages,)
     ds = load(args.dataset)
     part_items = ds.part(args.part)
     items = _subset(part_items, args.limit)
     if not items:
         raise ValueError(f"dataset {args.dataset}: the {args.part!r} part is empty")
-    prof_name = profile if isinstance(profile, str) else f"{profile.name} {profile.lower}..{profile.upper}"
+    seen = _seen(bundle, items)
+    if seen and not args.allow_seen:
+        raise ValueError(f"{len(seen)} of the {len(items)} images to score were used to fit model {bundle.name} "
+                         f"(its trained_on list), e.g. {seen[0]}: score a part it did not see (--part test after "
+                         "ahcc fit --part train), or pass --allow-seen to score them anyway (not a held-out figure)")
+    shown = bundle.ball if profile is None else profile
+    prof_name = shown if isinstance(shown, str) else f"{shown.name} {shown.lower}..{shown.upper}"
     header = {"dataset": f"{ds.root} ({ds.kind})",
               "split": f"{args.part} ({'held out: index % 5 == 4 per folder' if args.part == 'test' else args.part}), "
                        f"{len(items)} of {len(part_items)} images" + (" (evenly spaced subset)" if len(items) < len(part_items) else ""),
-              "model": f"{reg or 'file'}: {xml}", "profile": prof_name, "iou threshold": args.iou,
+              "model": f"{bundle.name}: {bundle.path or bundle.cascade}", "profile": prof_name, "iou threshold": args.iou,
               "date": datetime.date.today().isoformat(), "machine": machine()}
     print(f"ahcc eval: {header['dataset']}, {header['split']}\n  model {header['model']}, profile {prof_name}")
     rows: List[Dict[str, Any]] = []
     records: List[Any] = []
     for st in stage_sets:
-        det = Detector(str(xml), profile=profile, stages=st)
+        det = Detector(model=bundle, profile=profile, stages=st)
         recs = run(items, det.detect, desc=f"  {'+'.join(st):<24}", show_progress=not args.no_progress, jobs=args.jobs)
         s = summarise(recs, args.iou)
         rows.append({"stages": st, "summary": s})
         print(f" stages {' + '.join(st)}")
         _print_summary(s)
         records = recs
+    cand = None
+    last = rows[-1]["stages"]
+    if "hsv" in last and "cascade" in last and any(len(it.boxes) for it in items):
+        from .datasets import read_image
+        from .fit import candidate_stats
+
+        det = Detector(model=bundle, profile=profile, stages=last)
+        boxed = [it for it in items if len(it.boxes)]
+        cand = candidate_stats([read_image(it.path) for it in boxed], boxed, det)
+        print(f"  candidates ({cand['balls']} balls): inside the hull {_fmt(cand['hull_recall'])} % "
+              f"(hull {_fmt(cand['roi_share'])} % of the frame); on a candidate band of their size "
+              f"{_fmt(cand['candidate_recall'])} % (searched {_fmt(cand['searched_share'])} % of the frame)")
+        rows[-1]["summary"]["candidates"] = cand
+    if seen:
+        print(f"  NOTE: {len(seen)} of these images were used to fit this model: these are not held-out figures")
+        header["seen_images"] = len(seen)
     if args.ablation:
         print("\nAblation (the paper's Table 4; image level):")
         print(f"  {'stages':<34} accuracy  recall  precision    F1   object F1  FP/image")
@@ -159,17 +163,58 @@ def cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _seen(bundle: Any, items: List[Any]) -> List[str]:
+    """The images of ``items`` that the bundle lists as used to fit it (by content, SHA-1)."""
+    from .bundle import file_digest, read_trained_on
+
+    digests = read_trained_on(bundle)
+    if not digests:
+        return []
+    return [str(it.path) for it in items if file_digest(it.path) in digests]
+
+
 def cmd_calibrate(args: argparse.Namespace) -> int:
     import cv2
 
-    from .calibrate import calibrate, write_json
-    from .datasets import load
+    from .calibrate import calibrate, learn_colour_model, learn_profiles, write_json
+    from .color import save_profile
+    from .datasets import load, read_image
 
     cv2.setNumThreads(1)
     if args.part != "train":
         raise ValueError(f"calibrate tunes on the training split only, got part {args.part!r}")
     ds = load(args.dataset)
     train = ds.part("train")
+    boxed = [it for it in train if len(it.boxes)]
+    method = args.method if args.method != "auto" else ("labels" if boxed else "grid")
+    if method == "labels":
+        if not boxed:
+            raise ValueError(f"dataset {args.dataset} ({ds.kind}) has no ball boxes in its training split: "
+                             "--method labels needs them (use --method grid on image-level sets)")
+        items = _subset(boxed, args.limit or None)
+        frames = [read_image(it.path) for it in items]
+        print(f"ahcc calibrate: {ds.root} ({ds.kind}), training split, profiles learned from the labelled pixels of "
+              f"{len(items)} of {len(boxed)} frames with balls")
+        lp = learn_profiles(items, frames, name=args.name)
+        print(f"  ball  HsvProfile({lp.ball.name!r}, {lp.ball.lower}, {lp.ball.upper})  ({lp.kind}; covers "
+              f"{100 * lp.recall:.1f} % of the balls and {100 * lp.background:.1f} % of the ball-free pixels)")
+        print(f"  field HsvProfile({lp.field.name!r}, {lp.field.lower}, {lp.field.upper})  ({100 * lp.field_leak:.1f} % "
+              "of the ball pixels fall in it)")
+        for prof, rec, bg in lp.alternatives:
+            print(f"  narrower ball box {prof.lower}..{prof.upper}: covers {100 * rec:.1f} % of the balls, "
+                  f"{100 * bg:.1f} % of the ball-free pixels")
+        if args.json:
+            prov = {"dataset": str(ds.root), "kind": ds.kind, "split": "train", "method": "labels",
+                    "date": datetime.date.today().isoformat(), "learned": lp.as_dict()}
+            save_profile(lp.ball, Path(args.json), **prov)
+            field_json = Path(args.json).with_name(Path(args.json).stem + "_field.json")
+            save_profile(lp.field, field_json, **prov)
+            print(f"profiles written to {args.json} and {field_json} (use: ahcc eval DATASET --profile {args.json})")
+        if args.colour_table:
+            cm = learn_colour_model(items, frames, name=args.name)
+            cm.save(Path(args.colour_table))
+            print(f"colour table (32,768 ball probabilities over quantised BGR) written to {args.colour_table}")
+        return 0
     items = _subset(train, args.limit or None)
     print(f"ahcc calibrate: {ds.root} ({ds.kind}), training split, {len(items)} of {len(train)} images, "
           f"{args.ball} grid, max false positives {args.max_fp}")
@@ -192,9 +237,7 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from .bench import format_table, run_bench
 
-    model = None
-    if args.model:
-        model = str(resolve_model(args.model)[0])
+    model = args.model or None
     print(f"ahcc bench: {args.source} frames at 640x480, single thread, {args.warmup} warm-up, "
           f"{args.frames} frames x {args.trials} trials; {machine()}")
     doc = run_bench(args.methods, args.source, args.frames, args.trials, args.warmup, args.budget_s or None, model,
@@ -211,7 +254,7 @@ def cmd_models(args: argparse.Namespace) -> int:
     from .registry import models
 
     for m in models():
-        print(f"{m.name}: {m.path.name} ({m.status}, profile {m.profile})")
+        print(f"{m.name}: {m.bundle} ({m.status}, profile {m.profile})")
         if args.verbose:
             print(json.dumps({"training_data": m.training_data, "licences": m.licences, "split": m.split,
                               "figures": m.figures}, indent=1))
@@ -232,30 +275,38 @@ def add_parsers(sub: Any) -> None:
 
     e = sub.add_parser("eval", help="image- and object-level metrics of the detector on a labelled set")
     e.add_argument("dataset", help="a labelled set (see ahcc_native.datasets: YOLO, VOC, info/bg, positive/negative, masks)")
-    e.add_argument("--model", help="a bundled model name (ahcc models) or a cascade XML file (default: the pipeline's)")
+    e.add_argument("--model", help="a bundled model's name (ahcc models), a model bundle folder, or a cascade XML file "
+                                   "(default: the default bundled model)")
     e.add_argument("--profile", help="ball colour: auto, a profile name, or a JSON profile (default: the model's)")
     e.add_argument("--part", choices=("test", "train", "all"), default="test",
                    help="which split to score (default test = held out: index %% 5 == 4 per folder)")
     e.add_argument("--ablation", action="store_true", help="the paper's Table 4 rows: cascade; +hsv; +hull; +hough")
-    e.add_argument("--stages", nargs="+", help="stages to run (default all four)")
+    e.add_argument("--stages", nargs="+", help="stages to run (default: the model's)")
     e.add_argument("--report", help="write report.md, PNGs and annotated frames to this folder")
     e.add_argument("--json", help="write the figures as JSON to this file")
     e.add_argument("--limit", type=int, help="score an evenly spaced subset of this many images of the part")
     e.add_argument("--iou", type=float, default=0.5, help="IoU for an object match (default 0.5)")
     e.add_argument("--jobs", type=int, default=1, help="images processed in parallel threads (default 1)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
+    e.add_argument("--allow-seen", action="store_true",
+                   help="score images the model was fitted on (refused by default: such figures are not held out)")
     e.set_defaults(func=cmd_eval)
 
     m = sub.add_parser("models", help="list the bundled models")
     m.add_argument("-v", "--verbose", action="store_true", help="with training data, licences, split and figures")
     m.set_defaults(func=cmd_models)
 
-    c = sub.add_parser("calibrate", help="HSV grid search for the ball-colour profile on a TRAINING split")
+    c = sub.add_parser("calibrate", help="ball and field colour profiles from a TRAINING split: learned from the "
+                                         "labelled pixels (box sets), or the HSV grid search (image-level sets)")
     c.add_argument("dataset", help="a labelled set (see ahcc eval)")
+    c.add_argument("--method", choices=("auto", "labels", "grid"), default="auto",
+                   help="labels: learn from the pixels inside the balls' boxes against the rest; grid: the paper's HSV "
+                        "grid search with the Hough check; auto (default): labels when the set has boxes")
+    c.add_argument("--colour-table", help="with labels: also write the learned colour table (ahcc_native.colour_model)")
     c.add_argument("--ball", choices=("orange", "white"), default="orange", help="which grid to search (default orange)")
     c.add_argument("--max-fp", type=float, default=0.5,
                    help="bound on false positives after Hough: per image (box sets) or fraction of negative images (default 0.5)")
-    c.add_argument("--limit", type=int, default=40, help="use an evenly spaced subset of this many training images (default 40; 0 = all)")
+    c.add_argument("--limit", type=int, default=0, help="use an evenly spaced subset of this many training images (default 0 = all)")
     c.add_argument("--iou", type=float, default=0.5, help="IoU for an object match (default 0.5)")
     c.add_argument("--name", default="calibrated", help="name of the profile (default calibrated)")
     c.add_argument("--json", help="write the profile as JSON (ahcc_native.color.load_profile reads it; --profile of ahcc eval)")

@@ -1,9 +1,11 @@
-"""``ahcc samples`` and ``ahcc train``: opencv_createsamples and opencv_traincascade replacements."""
+"""``ahcc samples``, ``ahcc train`` (opencv_createsamples and opencv_traincascade replacements) and
+``ahcc fit`` (the whole recipe, labelled frames to a model bundle)."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 __all__ = ["add_parsers"]
@@ -30,6 +32,18 @@ def cmd_train(args: argparse.Namespace) -> int:
                       boost=args.boost, threads=args.threads, seed=args.seed, on_error=args.on_error)
     print(json.dumps({"cascade": str(r.cascade), "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
                       "stop": r.stop, "seconds": r.seconds}))
+    return 0
+
+
+def cmd_fit(args: argparse.Namespace) -> int:
+    from .fit import fit
+
+    r = fit(args.datasets, args.out, preset=args.preset, part=args.part, name=args.name, on_error=args.on_error,
+            progress=None if args.quiet else sys.stderr, val_fraction=args.val_fraction, threads=args.threads,
+            seed=args.seed)
+    v = r.validation
+    print(json.dumps({"bundle": str(r.bundle), "seconds": r.seconds, "validation": {k: v.get(k) for k in
+                      ("precision", "recall", "f1", "tp", "fp", "fn")}}))
     return 0
 
 
@@ -70,3 +84,22 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
     t.add_argument("--on-error", choices=("raise", "skip"), default="raise",
                    help="an unreadable or truncated image: stop (raise, default) or report it and leave it out (skip)")
     t.set_defaults(func=cmd_train)
+
+    f = sub.add_parser("fit", help="the whole recipe: labelled frames -> a model bundle (profiles, candidates, cascade, "
+                                   "score, operating point)")
+    f.add_argument("datasets", nargs="+", help="labelled sets (YOLO, VOC, masks or an info file; see ahcc eval)")
+    f.add_argument("--out", required=True, type=Path, help="the bundle folder to write (replaced atomically)")
+    f.add_argument("--val-fraction", type=float, default=None,
+                   help="share of the frames kept for choosing the operating point (default 0.2)")
+    f.add_argument("--threads", type=int, default=None, help="training threads (default: all CPUs)")
+    f.add_argument("--seed", type=int, default=None, help="seeds the validation split and the augmentation (default 0)")
+    f.add_argument("--preset", choices=("default", "fast", "paper"), default="default",
+                   help="default: Haar stumps, 20 stages; fast: 10 stages (a first look); paper: depth-3 trees")
+    f.add_argument("--part", choices=("all", "train", "test"), default="all",
+                   help="which frames of each set (the held-out rule; default all: pass train to keep the "
+                        "held-out part for ahcc eval)")
+    f.add_argument("--name", default=None, help="the model's name (default: the folder's)")
+    f.add_argument("--on-error", choices=("raise", "skip"), default="raise",
+                   help="an unreadable image: stop (raise, default) or report it and leave it out (skip)")
+    f.add_argument("--quiet", action="store_true", help="no progress output")
+    f.set_defaults(func=cmd_fit)

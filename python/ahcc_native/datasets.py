@@ -7,7 +7,8 @@ Layouts (``Dataset.kind``):
     image size). Only the ball class is kept: the index of ``ball`` in ``DIR/classes.txt`` when that
     file exists and names it, else class 0 (or ``ball_class=``). An image without a label file has no
     ball (the Ultralytics convention). Pixel boxes: ``x = round((cx - w/2) W)``, ``w = round(w W)``,
-    likewise for y and h (the rule ``scripts/make_proto_cascade.py`` used), clipped to the image.
+    likewise for y and h (the rule ``scripts/make_proto_cascade.py`` used), clipped to the image; a
+    box with no pixel inside the image is an error (naming the label file and line).
 ``"voc"``
     Pascal VOC XML: ``DIR/Annotations/*.xml`` (images in ``DIR/JPEGImages/``), or ``*.xml`` files in
     ``DIR`` with their images beside them. ``<object>`` entries whose ``<name>`` contains "ball"
@@ -324,8 +325,10 @@ def read_yolo(root: PathLike, ball_class: Optional[int] = None) -> List[Item]:
                 cx, cy, w, h = vals
                 b = _clip_box(int(round((cx - w / 2) * W)), int(round((cy - h / 2) * H)),
                               int(round(w * W)), int(round(h * H)), size)
-                if b is not None:
-                    rows.append(b)
+                if b is None:
+                    raise ValueError(f"{lab}:{n}: the ball box lies outside the {W}x{H} image {img.name} "
+                                     f"({line.strip()!r})")
+                rows.append(b)
         boxes = _boxes(rows)
         items.append(Item(img, boxes, len(boxes) > 0))
     return items

@@ -66,3 +66,25 @@ def hsv_mask(frame: np.ndarray, lower: Sequence[int], upper: Sequence[int]) -> n
     f = check_frame("frame", frame)
     lo, hi = check_bounds(lower, upper)
     return _core.hsv_mask(rows_contiguous(f), lo, hi)
+
+
+def colour_lut_mask(frame: np.ndarray, lut: np.ndarray) -> np.ndarray:
+    """255 where the pixel's BGR cell (``colour_model.colour_cells``) holds a non-zero entry of ``lut``
+    (uint8 (32768,)), else 0."""
+    from ._validate_hsv import check_frame
+
+    f = check_frame("frame", frame)
+    t = np.asarray(lut)
+    if t.dtype != np.uint8 or t.shape != (32768,):
+        raise ValueError(f"lut must be uint8 of shape (32768,), got {t.dtype} {t.shape}")
+    return _core.colour_lut_mask(rows_contiguous(f), np.ascontiguousarray(t))
+
+
+def group_greedy(rects: object, min_neighbors: int, eps: float = 0.2) -> "tuple[np.ndarray, np.ndarray]":
+    """The pipeline's greedy grouping: ``(groups int32 (G, 4), member counts int64 (G,))``; see
+    ``reference.group_rectangles.group_greedy`` for the rule (OpenCV's similarity, no chains)."""
+    r = check_rects("rects", rects)
+    mn = check_int("min_neighbors", min_neighbors, minimum=0)
+    e = check_positive_real("eps", eps)
+    g, c = _core.group_greedy(r, mn, e)
+    return g, c

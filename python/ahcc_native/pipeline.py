@@ -1,33 +1,36 @@
-"""The AHCC pipeline: field hull, ball-colour candidates, masked cascade, Hough-circle check.
+"""The AHCC pipeline: field hull, candidate bands, the cascade where they allow it, Hough, a score.
 
 Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``stages``:
 
-1. ``"hull"``: the field-colour mask (``field``, default ``PROFILES["field"]``) -> :func:`field_hull` (cleanup, largest
-   regions, filled convex hull, ``margin``) = the region of interest. An empty hull (no field in view)
-   means no restriction: the whole frame.
-2. ``"hsv"``: ball-colour mask (``profile``; ``"auto"`` picks indoor/outdoor by median V) AND the
-   region of interest = candidate pixels; 8-connected blobs of at least ``min_blob_area`` pixels are
-   the candidates. Each blob's box grown by half its size (a ball's colour blob may cover only part
-   of the ball, e.g. a patterned ball) is a region: the cascade scans the windows that lie inside a
-   region (as on a crop of it) with sizes ``[max(int(0.75 * shorter side), 2 * min_radius),
-   min(2 * longer side, 2 * max_radius)]`` of that blob, all regions in one pyramid
-   (``Cascade.detect_in_regions``). The candidate mask (``DebugInfo.candidates``) is the union of the
-   grown boxes. No blob, or none whose sizes allow a window: no detection, no cascade call.
+1. ``"hull"``: the field-colour mask (the model's field profile) -> :func:`field_hull` (cleanup,
+   largest regions, filled convex hull, ``margin``) = the region of interest. An empty hull (no field
+   in view) means no restriction: the whole frame.
+2. ``"hsv"``: the candidate mask, by the model's :class:`~ahcc_native.bundle.CandidateRule`: pixels of
+   the ball's colour (``profile``; ``"auto"`` picks indoor/outdoor by median V) and/or pixels not of
+   the field's colour, AND the region of interest. Then the candidate bands
+   (``reference/candidates.py``): for window sizes ``2 min_radius .. 2 max_radius`` in bands of one
+   octave, a grid cell is dense when at least ``density`` of the window around it is candidate; the
+   cascade scans the band's sizes only at window centres on dense cells. Sizes below the cascade's
+   window are scanned on crops of the groups of dense cells enlarged by up to ``enlarge``
+   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame.
    Without ``"hsv"`` the cascade runs on the region of interest (or the whole frame), sizes
-   ``[2 * min_radius, 2 * max_radius]``.
-3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``, regions or mask as above), sorted by
-   ``(w, h, y, x)``, grouped with ``group_rectangles(raw, min_neighbors, 0.2)`` and clipped to the frame; a window's ``neighbours`` is
-   the number of raw windows similar to it (OpenCV's eps=0.2 rule). Without ``"cascade"`` the windows
-   are the candidate blobs' boxes made square (needs ``"hsv"``), neighbours 1.
+   ``[2 min_radius, 2 max_radius]``.
+3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``) of all bands, sorted by ``(w, h, y,
+   x)`` without repeats, grouped with ``group_rectangles(raw, min_neighbors, 0.2)`` and clipped to the
+   frame; a window's ``neighbours`` is the number of raw windows similar to it (OpenCV's eps=0.2
+   rule). Without ``"cascade"`` the windows are the 8-connected blobs of the candidate mask (at least
+   ``min_blob_area`` pixels) made square, neighbours 1.
 4. ``"hough"``: in each window's grey patch (grown by a quarter of the window on each side, clipped),
    ``hough_circles(patch, 1, patch side, hough_param1, hough_param2, w // 4, 3 * w // 4)``; the first
    circle (strongest) whose centre lies inside the window confirms it, others are dropped.
 
-Score: ``neighbours * (1 + support)`` where ``support`` in [0, 1] is the fraction of 64 points on the
+Score: with a learned scorer (the model's ``score``), ``sigmoid(bias + weights . features)`` over the
+ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features``); otherwise
+``neighbours * (1 + support)``, where ``support`` in [0, 1] is the fraction of 64 points on the
 confirming circle that lie on a Canny edge (thresholds ``hough_param1 / 2``, ``hough_param1``, dilated
-3x3) of the patch; without ``"hough"`` the score is ``neighbours``. Detections are sorted by score,
-then by ``(y, x)``; ``cx, cy, r`` are the circle's (frame coordinates) or the window's centre and
-half its width.
+3x3) of the patch, and ``neighbours`` without ``"hough"``. Detections are sorted by score, then by
+``(y, x)``; those below ``min_score`` are dropped and at most ``max_balls`` kept (0: all). ``cx, cy, r``
+are the circle's (frame coordinates) or the window's centre and half its width.
 """
 
 from __future__ import annotations
@@ -35,7 +38,7 @@ from __future__ import annotations
 import math
 import numbers
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union, overload
 
@@ -48,10 +51,17 @@ from .color import HsvProfile, PROFILES, auto_profile, get_profile
 __all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_MODEL", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
-#: The bundled model that ``detect(frame)`` and ``Detector()`` run (see ``ahcc_native.models()``).
-DEFAULT_MODEL_NAME = "orange"
-DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ball_orange.xml"
 GROUP_EPS = 0.2
+
+
+def _default_model_path() -> Path:
+    from .registry import DEFAULT_MODEL_NAME, model_path
+
+    return model_path(DEFAULT_MODEL_NAME)
+
+
+#: The cascade file of the bundled model that ``detect(frame)`` and ``Detector()`` run.
+DEFAULT_MODEL = _default_model_path()
 
 
 @dataclass(frozen=True)
@@ -72,11 +82,13 @@ class Detection:
 class DebugInfo:
     """The intermediate results of one :meth:`Detector.detect` call (uint8 masks are 0/255, (H, W)).
 
-    ``ball_mask``: ball colour (zeros when ``"hsv"`` is off); ``field_mask``: field colour; ``roi``: the
+    ``ball_mask``: ball colour (zeros when not computed); ``field_mask``: field colour; ``roi``: the
     filled hull plus margin (all 255 when ``"hull"`` is off or no field is seen); ``candidates``: the
-    mask the cascade ran with (all 255 when nothing restricts it); ``blobs``: int32 (N, 4) candidate
-    boxes; ``raw_windows``: the cascade's ungrouped windows; ``windows``: grouped windows before the
-    Hough check; ``profile``: the ball-colour profile used.
+    union of the band masks the cascade ran with (all 255 when nothing restricts it; the candidate
+    mask itself without the cascade); ``bands``: ``(min_size, max_size, step, mask)`` per candidate
+    band; ``blobs``: int32 (N, 4) candidate blobs (without the cascade); ``raw_windows``: the cascade's
+    ungrouped windows; ``windows``: grouped windows before the Hough check; ``features``: float64
+    (N, 10) score features of the returned balls; ``profile``: the ball-colour profile used.
     """
 
     profile: HsvProfile
@@ -87,27 +99,36 @@ class DebugInfo:
     blobs: np.ndarray
     raw_windows: np.ndarray
     windows: np.ndarray
+    bands: List[Tuple[int, int, int, np.ndarray]] = field(default_factory=list)
+    features: np.ndarray = field(default_factory=lambda: np.zeros((0, 10)))
 
 
 @dataclass(frozen=True)
 class Kernels:
     """The kernels a pipeline runs on: the native ones, or the NumPy references (reference/pipeline.py)."""
 
-    cascade: Callable[[str], Any]
+    cascade: Callable[..., Any]
     hsv_mask: Callable[[np.ndarray, Tuple[int, int, int], Tuple[int, int, int]], np.ndarray]
     field_hull: Callable[..., np.ndarray]
     hough_circles: Callable[..., np.ndarray]
     bgr_to_gray: Callable[[np.ndarray], np.ndarray]
     group_rectangles: Callable[[np.ndarray, int, float], np.ndarray]
+    resize_linear_exact: Callable[[np.ndarray, Tuple[int, int]], np.ndarray]
+    candidate_bands: Callable[..., List[Tuple[int, int, int, np.ndarray]]]
+    band_boxes: Callable[[np.ndarray, int, int], np.ndarray]
+    colour_lut_mask: Callable[[np.ndarray, np.ndarray], np.ndarray]
+    group_greedy: Callable[..., Tuple[np.ndarray, np.ndarray]]
 
 
 def native_kernels() -> Kernels:
+    from .candidates import band_boxes, candidate_bands
     from .cascade import CascadeClassifier
     from .field import field_hull
     from .hough import hough_circles
-    from .kernels import bgr_to_gray, group_rectangles, hsv_mask
+    from .kernels import bgr_to_gray, colour_lut_mask, group_greedy, group_rectangles, hsv_mask, resize_linear_exact
 
-    return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles)
+    return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles,
+                   resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask, group_greedy)
 
 
 def _real(name: str, v: object, minimum: float, maximum: float = float("inf")) -> float:
@@ -169,21 +190,6 @@ def _circle_support(patch: np.ndarray, cx: float, cy: float, r: float, param1: f
     return hits / 64.0
 
 
-def _sized(raw: np.ndarray, regions: Sequence[Tuple[int, int, int, int, int, int]]) -> np.ndarray:
-    """The raw windows (clipped to the frame, as the engine returns them) that lie inside a blob's
-    box ``[x0, x1) x [y0, y1)`` whose sizes ``[lo, hi]`` admit the window (width and height): what
-    ``Cascade.detect_in_regions`` scans."""
-    if len(raw) == 0:
-        return raw
-    r = raw.astype(np.int64)
-    keep = np.zeros(len(raw), bool)
-    for x0, y0, x1, y1, lo, hi in regions:
-        keep |= ((r[:, 0] >= x0) & (r[:, 1] >= y0) & (r[:, 0] + r[:, 2] <= x1) & (r[:, 1] + r[:, 3] <= y1)
-                 & (r[:, 2] >= lo) & (r[:, 2] <= hi) & (r[:, 3] >= lo) & (r[:, 3] <= hi))
-    out: np.ndarray = raw[keep]
-    return out
-
-
 def _blobs(cand: np.ndarray, min_area: int) -> np.ndarray:
     """8-connected blobs of at least ``min_area`` pixels as (x, y, w, h), sorted by (y, x, w, h)
     (label numbering differs between labelling algorithms; this order does not)."""
@@ -193,97 +199,162 @@ def _blobs(cand: np.ndarray, min_area: int) -> np.ndarray:
     return np.asarray(boxes, np.int32).reshape(-1, 4)
 
 
+def _level_fits(img: Tuple[int, int], win: Tuple[int, int], scale_factor: float, lo: int, hi: int) -> bool:
+    """Whether the cascade pyramid on an ``img`` = (w, h) image has a level whose window width lies in
+    ``[lo, hi]`` (its scale list: factors multiplied in double, sizes rounded from float32)."""
+    f = 1.0
+    while True:
+        if not (win[0] * f <= img[0] + 1.0 and win[1] * f <= img[1] + 1.0):
+            return False
+        if round(win[0] * f) > img[0] or round(win[1] * f) > img[1]:
+            return False
+        ww = int(np.rint(np.float32(win[0]) * np.float32(f)))
+        if ww > hi:
+            return False
+        if ww >= lo:
+            return True
+        f *= scale_factor
+
+
+#: With greedy grouping, a ball that overlaps a better one by this IoU is dropped.
+NMS_IOU = 0.5
+
+
+def _iou(a: Detection, b: Detection) -> float:
+    ix = max(0, min(a.x + a.w, b.x + b.w) - max(a.x, b.x))
+    iy = max(0, min(a.y + a.h, b.y + b.h) - max(a.y, b.y))
+    inter = float(ix * iy)
+    return inter / (float(a.w) * a.h + float(b.w) * b.h - inter)
+
+
+def _lround(v: float) -> int:
+    """C's lround: half away from zero."""
+    return int(math.floor(abs(v) + 0.5)) * (1 if v >= 0 else -1)
+
+
+Options = Dict[str, Any]
+
+
 class Detector:
     """The AHCC ball detector (see the module docstring for the data flow and the score).
 
+    A detector runs a model: a bundled model's name, a model bundle folder, or a bare cascade file
+    (``ahcc_native.bundle``). The model sets every parameter below; an argument that is not None
+    overrides it.
+
     Args:
-        cascade: a cascade XML path, or None for the bundled model ``model``.
-        model: a bundled model's name (``ahcc_native.models()``), or None for the default
-            (``DEFAULT_MODEL_NAME``); not together with ``cascade``.
+        cascade: a cascade XML file, run with the default pipeline parameters (not with ``model``).
         profile: ball colour: ``"auto"`` (indoor/outdoor per frame by median V), a name in
-            ``PROFILES`` or an :class:`HsvProfile`; None means the bundled model's own profile
-            (``"auto"`` with a ``cascade`` file).
+            ``PROFILES`` or an :class:`HsvProfile`.
         stages: a subset of ``("hull", "hsv", "cascade", "hough")`` with ``"cascade"`` or ``"hsv"``.
         tolerance: HSV profile widening (``HsvProfile.widened``), in [0, 1].
         scale_factor, min_neighbors: the cascade's.
-        min_radius, max_radius: plausible ball radii in pixels (the cascade's size limits are twice).
-        num_threads: the cascade's worker threads.
-        margin: the field hull's dilation; min_blob_area: the smallest candidate blob (pixels).
+        min_radius, max_radius: plausible ball radii in pixels (window sizes are twice).
+        num_threads: the cascade's worker threads (default 1).
+        margin: the field hull's dilation; min_blob_area: the smallest blob without the cascade.
         hough_param1, hough_param2: Canny high threshold and accumulator threshold of the Hough check.
-        field: the field colour of the hull stage: a name in ``PROFILES`` or an :class:`HsvProfile`
-            (default ``"field"``); a wrapping hue is allowed.
+        model: a bundled model's name (``ahcc_native.models()``), a bundle folder or its ``model.json``,
+            a cascade XML file, or a ``ModelBundle``; None: the default model.
+        field: the field colour: a name in ``PROFILES`` or an :class:`HsvProfile` (a wrapping hue is allowed).
+        candidates: the candidate rule (``bundle.CandidateRule``).
+        (A model's learned colour table, ``colour_model``, is the ball colour unless ``profile`` is given.)
+        max_balls: at most this many balls per frame (0: no limit); min_score: the score threshold.
+        grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then of
+            two balls overlapping by IoU >= 0.5 only the better one).
     """
 
     def __init__(
         self,
         cascade: Optional[Union[str, "Path"]] = None,
         profile: Optional[Union[str, HsvProfile]] = None,
-        stages: Sequence[str] = STAGES,
-        tolerance: float = 0.0,
-        scale_factor: float = 1.1,
-        min_neighbors: int = 3,
-        min_radius: int = 6,
-        max_radius: int = 160,
+        stages: Optional[Sequence[str]] = None,
+        tolerance: Optional[float] = None,
+        scale_factor: Optional[float] = None,
+        min_neighbors: Optional[int] = None,
+        min_radius: Optional[int] = None,
+        max_radius: Optional[int] = None,
         num_threads: int = 1,
-        margin: int = 16,
-        min_blob_area: int = 12,
-        hough_param1: float = 100.0,
-        hough_param2: float = 15.0,
-        model: Optional[str] = None,
-        field: Union[str, HsvProfile] = "field",
+        margin: Optional[int] = None,
+        min_blob_area: Optional[int] = None,
+        hough_param1: Optional[float] = None,
+        hough_param2: Optional[float] = None,
+        model: Optional[Any] = None,
+        field: Optional[Union[str, HsvProfile]] = None,
+        candidates: Optional[Any] = None,
+        max_balls: Optional[int] = None,
+        min_score: Optional[float] = None,
+        grouping: Optional[str] = None,
         _kernels: Optional[Kernels] = None,
     ) -> None:
+        from .bundle import CandidateRule, ModelBundle, resolve_model
+
         self._native = _kernels is None
         self._k = _kernels if _kernels is not None else native_kernels()
         if cascade is not None and not isinstance(cascade, (str, Path)):
             raise TypeError(f"cascade must be None or a path, got {type(cascade).__name__}")
         if model is not None and cascade is not None:
-            raise ValueError("pass either cascade (a file) or model (a bundled model's name), not both")
-        if cascade is None:
-            from .registry import model_info
-
-            info = model_info(DEFAULT_MODEL_NAME if model is None else model)
-            self.model: Optional[str] = info.name
-            self.cascade_path = str(info.path)
-            if profile is None:
-                profile = info.profile
+            raise ValueError("pass either cascade (a file) or model (a bundled model's name or a bundle), not both")
+        if cascade is not None:
+            if not Path(cascade).is_file():
+                raise FileNotFoundError(f"cascade file {cascade} does not exist")
+            bundle = ModelBundle(Path(cascade).stem, Path(cascade))
         else:
-            self.model = None
-            self.cascade_path = str(cascade)
-        if profile is None:
-            profile = "auto"
+            bundle = resolve_model(model)
+        self.bundle = bundle
+        self.model: Optional[str] = bundle.name if cascade is None else None
+        self.cascade_path = str(bundle.cascade)
+        prm = bundle.params
+
+        def pick(v: Any, key: str) -> Any:
+            return prm[key] if v is None else v
+
+        # the model's learned colour table, unless a profile is asked for
+        self.colour_model = bundle.colour if profile is None else None
+        profile = bundle.ball if profile is None else profile
         if isinstance(profile, str) and profile != "auto":
             get_profile(profile)
         elif not isinstance(profile, (str, HsvProfile)):
             raise TypeError(f"profile must be 'auto', a profile name or an HsvProfile, got {type(profile).__name__}")
         self.profile = profile
-        self.stages = check_stages(stages)
-        self.tolerance = _real("tolerance", tolerance, 0.0, 1.0)
-        self.scale_factor = check_scale_factor("scale_factor", scale_factor)
-        self.min_neighbors = check_int("min_neighbors", min_neighbors, minimum=0)
-        self.min_radius = check_int("min_radius", min_radius, minimum=1)
-        self.max_radius = check_int("max_radius", max_radius, minimum=1)
+        self.stages = check_stages(bundle.stages if stages is None else stages)
+        self.tolerance = _real("tolerance", pick(tolerance, "tolerance"), 0.0, 1.0)
+        self.scale_factor = check_scale_factor("scale_factor", pick(scale_factor, "scale_factor"))
+        self.min_neighbors = check_int("min_neighbors", pick(min_neighbors, "min_neighbors"), minimum=0)
+        self.min_radius = check_int("min_radius", pick(min_radius, "min_radius"), minimum=1)
+        self.max_radius = check_int("max_radius", pick(max_radius, "max_radius"), minimum=1)
         if self.max_radius < self.min_radius:
             raise ValueError(f"max_radius must be >= min_radius ({self.min_radius}), got {self.max_radius}")
         if self.max_radius > 1_000_000:
             raise ValueError(f"max_radius must be <= 1000000, got {self.max_radius}")
         self.num_threads = check_int("num_threads", num_threads, minimum=1)
-        self.margin = check_int("margin", margin, minimum=0)
-        self.min_blob_area = check_int("min_blob_area", min_blob_area, minimum=1)
-        self.hough_param1 = _real("hough_param1", hough_param1, 1.0, 1e6)
-        self.hough_param2 = _real("hough_param2", hough_param2, 1.0, 1e6)
-        if isinstance(field, str):
-            if field not in PROFILES:
-                raise ValueError(f"field: profile {field!r} is unknown; known profiles: {', '.join(sorted(PROFILES))}")
-            self.field = PROFILES[field]
-        elif isinstance(field, HsvProfile):
-            self.field = field
+        self.margin = check_int("margin", pick(margin, "margin"), minimum=0)
+        self.min_blob_area = check_int("min_blob_area", pick(min_blob_area, "min_blob_area"), minimum=1)
+        self.hough_param1 = _real("hough_param1", pick(hough_param1, "hough_param1"), 1.0, 1e6)
+        self.hough_param2 = _real("hough_param2", pick(hough_param2, "hough_param2"), 1.0, 1e6)
+        fld = bundle.field if field is None else field
+        if isinstance(fld, str):
+            if fld not in PROFILES:
+                raise ValueError(f"field: profile {fld!r} is unknown; known profiles: {', '.join(sorted(PROFILES))}")
+            self.field = PROFILES[fld]
+        elif isinstance(fld, HsvProfile):
+            self.field = fld
         else:
-            raise TypeError(f"field must be a profile name or an HsvProfile, got {type(field).__name__}")
-        self._clf = self._k.cascade(self.cascade_path) if "cascade" in self.stages else None
+            raise TypeError(f"field must be a profile name or an HsvProfile, got {type(fld).__name__}")
+        rule = bundle.candidates if candidates is None else candidates
+        if not isinstance(rule, CandidateRule):
+            raise TypeError(f"candidates must be a bundle.CandidateRule, got {type(rule).__name__}")
+        self.candidates = rule
+        self.max_balls = check_int("max_balls", bundle.max_balls if max_balls is None else max_balls, minimum=0)
+        self.min_score = _real("min_score", bundle.min_score if min_score is None else min_score, -1e12, 1e12)
+        self.scorer = bundle.scorer
+        self.grouping = prm["grouping"] if grouping is None else grouping
+        if self.grouping not in ("opencv", "greedy"):
+            raise ValueError(f"grouping must be 'opencv' or 'greedy', got {self.grouping!r}")
+        self._clf = self._k.cascade(self.cascade_path, bundle.cascade_stages) if "cascade" in self.stages else None
 
     def __repr__(self) -> str:
-        return f"Detector({self.cascade_path!r}, profile={self.profile!r}, stages={self.stages!r})"
+        name = self.model if self.model is not None else self.cascade_path
+        return f"Detector({name!r}, profile={self.profile!r}, stages={self.stages!r})"
 
     def ball_profile(self, frame: np.ndarray) -> HsvProfile:
         if isinstance(self.profile, HsvProfile):
@@ -313,13 +384,14 @@ class Detector:
         from . import _core
         from ._layout import rows_contiguous
 
-        fp = self.field
-        st = self.stages
+        fp, st, c, sc = self.field, self.stages, self.candidates, self.scorer
         arr, info = _core.detect_balls(
             rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
-            self.hough_param1, self.hough_param2, debug)
+            self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge,
+            [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
+            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", debug)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:
             return dets
@@ -330,84 +402,162 @@ class Detector:
             return np.full((H, W), fill, np.uint8) if m is None else m
 
         return dets, DebugInfo(prof, mask(info["ball_mask"], 0), mask(info["field_mask"], 0), mask(info["roi"], 255),
-                               mask(info["candidates"], 255), info["blobs"], info["raw_windows"], info["windows"])
+                               mask(info["candidates"], 255), info["blobs"], info["raw_windows"], info["windows"],
+                               [tuple(b) for b in info["bands"]], info["features"])
+
+    def _scan_band(self, gray: np.ndarray, band: Tuple[int, int, int, np.ndarray]) -> List[np.ndarray]:
+        """The raw windows of one candidate band (pipeline.cpp, scan_band)."""
+        assert self._clf is not None
+        s0, s1, step, bmask = band
+        H, W = gray.shape
+        win_w, win_h = self._clf.window_size
+        sf = self.scale_factor
+        out: List[np.ndarray] = []
+        lo, hi = max(s0, win_w), s1
+        if lo <= hi and _level_fits((W, H), (win_w, win_h), sf, lo, hi):
+            out.append(np.asarray(self._clf.detect_multi_scale(gray, sf, 0, (lo, 0), (hi, H), bmask, self.num_threads),
+                                  np.int32).reshape(-1, 4))
+        k = min(self.candidates.enlarge, win_w / s0)
+        top = min(s1, win_w - 1)
+        if not k > 1.0 or top < s0:
+            return out
+        for bx, by, bw, bh in self._k.band_boxes(bmask, step, top // 2 + 2).tolist():
+            uw, uh = _lround(bw * k), _lround(bh * k)
+            mw = top * uw // bw
+            if uw < win_w or uh < win_h or mw < win_w:
+                continue
+            up = self._k.resize_linear_exact(np.ascontiguousarray(gray[by:by + bh, bx:bx + bw]), (uw, uh))
+            rows = by + (np.arange(uh, dtype=np.int64) * bh) // uh
+            cols = bx + (np.arange(uw, dtype=np.int64) * bw) // uw
+            umask = np.ascontiguousarray(bmask[rows][:, cols])
+            if not _level_fits((uw, uh), (win_w, win_h), sf, win_w, mw):
+                continue
+            r = np.asarray(self._clf.detect_multi_scale(up, sf, 0, (win_w, win_h), (mw, uh), umask, self.num_threads),
+                           np.int32).reshape(-1, 4)
+            fx, fy = bw / uw, bh / uh
+            out.append(np.asarray([(bx + _lround(x * fx), by + _lround(y * fy), max(1, _lround(w * fx)),
+                                    max(1, _lround(h * fy))) for x, y, w, h in r.tolist()], np.int32).reshape(-1, 4))
+        return out
 
     def _detect_python(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
         """The same data flow, stage by stage in Python on ``self._k`` (the reference pipeline runs this
         on the NumPy kernels; the native path must give exactly its results)."""
+        from .reference.candidates import score_features
+
         k = self._k
         H, W = img.shape[:2]
         full = np.full((H, W), 255, np.uint8)
         zeros = np.zeros((H, W), np.uint8)
         empty = np.zeros((0, 4), np.int32)
+        st, rule, scored = self.stages, self.candidates, self.scorer is not None
         gray = k.bgr_to_gray(img)
-        green, roi = zeros, full
-        if "hull" in self.stages:
-            fp = self.field
-            green = k.hsv_mask(img, fp.lower, fp.upper)
+        need_field = "hull" in st or ("hsv" in st and (rule.not_field or scored))
+        need_ball = "hsv" in st and (rule.colour or scored)
+        green = k.hsv_mask(img, self.field.lower, self.field.upper) if need_field else None
+        ball = None
+        if need_ball:
+            cm = self.colour_model
+            ball = k.hsv_mask(img, prof.lower, prof.upper) if cm is None else k.colour_lut_mask(img, cm.table)
+        roi: Optional[np.ndarray] = None
+        if "hull" in st:
+            assert green is not None
             hull = k.field_hull(green, self.margin)
             if hull.any():
                 roi = hull
+        cand: Optional[np.ndarray] = roi
+        if "hsv" in st:
+            parts = ([ball] if rule.colour else []) + ([255 - green] if rule.not_field else [])  # type: ignore[operator]
+            c = parts[0] if len(parts) == 1 else (parts[0] | parts[1])
+            cand = c if roi is None else (c & roi)
         lo_s, hi_s = 2 * self.min_radius, 2 * self.max_radius
-        ball, blobs = zeros, empty
-        regions: List[Tuple[int, int, int, int, int, int]] = []  # per blob: box x0, y0, x1, y1 and sizes lo, hi
-        cand: Optional[np.ndarray] = None if roi is full else roi
-        sizes: Optional[Tuple[int, int]] = (lo_s, hi_s)
-        if "hsv" in self.stages:
-            ball = k.hsv_mask(img, prof.lower, prof.upper)
-            cmask = ball if roi is full else cv2.bitwise_and(ball, roi)
-            blobs = _blobs(cmask, self.min_blob_area)
-            cand = np.zeros((H, W), np.uint8)
-            for x, y, w, h in blobs.tolist():
-                gx, gy = (w + 1) // 2, (h + 1) // 2
-                x0, y0, x1, y1 = max(x - gx, 0), max(y - gy, 0), min(x + w + gx, W), min(y + h + gy, H)
-                cand[y0:y1, x0:x1] = 255
-                lo_b, hi_b = max(int(0.75 * min(w, h)), lo_s), min(2 * max(w, h), hi_s)
-                if lo_b <= hi_b:
-                    regions.append((x0, y0, x1, y1, lo_b, hi_b))
-            sizes = (min(r[4] for r in regions), max(r[5] for r in regions)) if regions else None
-        raw = empty
-        if "cascade" in self.stages:
+        bands: List[Tuple[int, int, int, np.ndarray]] = []
+        blobs, raw, windows = empty, empty, empty
+        if "cascade" in st:
             assert self._clf is not None
-            if sizes is None:
-                windows, neigh = empty, np.zeros(0, np.int64)
+            win = self._clf.window_size
+            chunks: List[np.ndarray] = []
+            if "hsv" in st:
+                assert cand is not None
+                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density)
+                for b in bands:
+                    if b[3].any():
+                        chunks += self._scan_band(gray, b)
+            elif _level_fits((W, H), win, self.scale_factor, lo_s, hi_s):
+                chunks.append(np.asarray(self._clf.detect_multi_scale(gray, self.scale_factor, 0, (lo_s, 0), (hi_s, H), cand,
+                                                                      self.num_threads), np.int32).reshape(-1, 4))
+            raw = np.concatenate(chunks) if chunks else empty
+            if len(raw):
+                raw = np.unique(raw, axis=0)
+                raw = raw[np.lexsort((raw[:, 0], raw[:, 1], raw[:, 3], raw[:, 2]))]
+            if self.grouping == "greedy":
+                groups, counts = k.group_greedy(raw, self.min_neighbors, GROUP_EPS)
+                keep = [i for i, g in enumerate(groups.tolist()) if len(_clip(np.asarray([g]), (H, W)))]
+                windows = _clip(groups[keep], (H, W)) if keep else empty
+                neigh = np.asarray(counts, np.int64)[keep]
             else:
-                lo, hi = sizes
-                raw = np.asarray(self._clf.detect_multi_scale(gray, self.scale_factor, 0, (lo, lo), (hi, hi), cand,
-                                                              self.num_threads), np.int32).reshape(-1, 4)
-                if "hsv" in self.stages:
-                    raw = _sized(raw, regions)
-                raw = raw[np.lexsort((raw[:, 0], raw[:, 1], raw[:, 3], raw[:, 2]))] if len(raw) else raw
-                windows = _clip(k.group_rectangles(raw, self.min_neighbors, GROUP_EPS), (H, W)) if len(raw) else empty
+                if len(raw):
+                    windows = _clip(k.group_rectangles(raw, self.min_neighbors, GROUP_EPS), (H, W))
                 neigh = _similar_counts(windows, raw, GROUP_EPS)
         else:
+            assert cand is not None
+            blobs = _blobs(cand, self.min_blob_area)
             sq = []
             for x, y, w, h in blobs.tolist():
                 s = max(w, h)
                 sq.append((x + w // 2 - s // 2, y + h // 2 - s // 2, s, s))
             windows = _clip(np.asarray(sq, np.int32).reshape(-1, 4), (H, W))
             neigh = np.ones(len(windows), np.int64)
-        dets: List[Detection] = []
+        found: List[Tuple[Detection, List[float]]] = []
         for (x, y, w, h), n in zip(windows.tolist(), neigh.tolist()):
-            if "hough" not in self.stages:
-                dets.append(Detection(x, y, w, h, x + w / 2.0, y + h / 2.0, w / 2.0, float(n)))
+            cx, cy, r, support = x + w / 2.0, y + h / 2.0, w / 2.0, 0.0
+            if "hough" in st:
+                m = max(w // 4, 1)
+                px, py = max(x - m, 0), max(y - m, 0)
+                patch = gray[py:min(y + h + m, H), px:min(x + w + m, W)]
+                side = max(patch.shape)
+                circles = k.hough_circles(np.ascontiguousarray(patch), 1.0, float(side), self.hough_param1,
+                                          self.hough_param2, max(w // 4, 1), max(3 * w // 4, 2))
+                hit = None
+                for c_ in np.asarray(circles, np.float32).reshape(-1, 3).tolist():
+                    fx, fy = px + c_[0], py + c_[1]
+                    if x <= fx < x + w and y <= fy < y + h:
+                        hit = (fx, fy, c_)
+                        break
+                if hit is None:
+                    continue
+                support = _circle_support(patch, hit[2][0], hit[2][1], hit[2][2], self.hough_param1)
+                cx, cy, r = float(hit[0]), float(hit[1]), float(hit[2][2])
+            f = score_features((x, y, w, h), int(n), support, gray, ball, green)
+            if self.scorer is not None:
+                z = self.scorer.bias
+                for wk, fk in zip(self.scorer.weights, f):
+                    z += wk * fk
+                score = 1.0 / (1.0 + math.exp(-z))
+            else:
+                score = float(n) * (1.0 + support) if "hough" in st else float(n)
+            found.append((Detection(x, y, w, h, cx, cy, r, score), f))
+        found.sort(key=lambda t: (-t[0].score, t[0].y, t[0].x))
+        kept: List[Tuple[Detection, List[float]]] = []
+        for t in found:
+            if t[0].score < self.min_score:
                 continue
-            m = max(w // 4, 1)
-            px, py = max(x - m, 0), max(y - m, 0)
-            patch = gray[py:min(y + h + m, H), px:min(x + w + m, W)]
-            side = max(patch.shape)
-            circles = k.hough_circles(np.ascontiguousarray(patch), 1.0, float(side), self.hough_param1, self.hough_param2,
-                                      max(w // 4, 1), max(3 * w // 4, 2))
-            for c in np.asarray(circles, np.float32).reshape(-1, 3).tolist():
-                fx, fy = px + c[0], py + c[1]
-                if x <= fx < x + w and y <= fy < y + h:
-                    sup = _circle_support(patch, c[0], c[1], c[2], self.hough_param1)
-                    dets.append(Detection(x, y, w, h, float(fx), float(fy), float(c[2]), float(n) * (1.0 + sup)))
-                    break
-        dets.sort(key=lambda d: (-d.score, d.y, d.x))
+            if self.max_balls and len(kept) >= self.max_balls:
+                break
+            if self.grouping == "greedy" and any(_iou(o[0], t[0]) >= NMS_IOU for o in kept):
+                continue
+            kept.append(t)
+        found = kept
+        dets = [d for d, _ in found]
         if not debug:
             return dets
-        info = DebugInfo(prof, ball, green, roi, cand if cand is not None else full, blobs, raw, windows)
+        shown = cand
+        if "cascade" in st and "hsv" in st:
+            shown = zeros.copy()
+            for b in bands:
+                shown |= b[3]
+        info = DebugInfo(prof, ball if ball is not None else zeros, green if green is not None else zeros,
+                         roi if roi is not None else full, shown if shown is not None else full, blobs, raw, windows,
+                         bands, np.asarray([f for _, f in found], np.float64).reshape(-1, 10))
         return dets, info
 
 

@@ -1,39 +1,43 @@
-"""The bundled ball models: ``models()`` lists them, ``model_path(name)`` gives a model's XML file.
+"""The bundled ball models: ``models()`` lists them, ``model_bundle(name)`` loads one.
 
-The manifest is ``models/models.json``: ``{"models": [entry, ...]}``, each entry with
+Each bundled model is a model bundle (``ahcc_native.bundle``) in ``models/<folder>/``. The index
+``models/models.json`` is ``{"default": name, "models": [entry, ...]}``, each entry with
 
-``name``           the registry name (``"proto"``; ``"orange"`` and ``"white"`` to come);
-``file``           the cascade XML, relative to ``models/``;
-``profile``        the ball-colour profile to run it with (a ``PROFILES`` name or ``"auto"``);
+``name``           the registry name (``"orange"``, ``"msl"``, ``"white"``, ``"proto"``);
+``bundle``         the bundle's folder, relative to ``models/``;
 ``status``         ``"prototype"`` or ``"release"`` (a prototype is not fit for a robot);
 ``training_data``  the sets and what was taken from each;
 ``licences``       the licence of each set (the model is derived from them);
 ``split``          which part of each set was held out from training and tuning;
-``figures``        measured figures, each naming its data, split, date and machine;
+``figures``        figures measured on the held-out parts, each naming its data, split, date and machine;
 ``description``    one paragraph.
 
-``pipeline.DEFAULT_MODEL`` decides what ``detect(frame)`` runs; this registry only describes.
+``models.json``'s ``default`` is what ``detect(frame)`` and ``Detector()`` run.
 """
 
 from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Tuple
 
-__all__ = ["MODELS_DIR", "MANIFEST", "ModelInfo", "models", "model_info", "model_path"]
+__all__ = ["MODELS_DIR", "MANIFEST", "DEFAULT_MODEL_NAME", "ModelInfo", "models", "model_info", "model_path",
+           "model_bundle"]
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"
 MANIFEST = MODELS_DIR / "models.json"
-_REQUIRED = ("name", "file", "profile", "status", "training_data", "licences", "split", "figures")
+_REQUIRED = ("name", "bundle", "status", "training_data", "licences", "split", "figures")
 
 
 @dataclass(frozen=True)
 class ModelInfo:
-    """One manifest entry (see the module docstring); ``path`` is the XML file's absolute path."""
+    """One index entry (see the module docstring): ``bundle`` is the bundle's folder, ``path`` its
+    cascade XML file and ``profile`` the name of its ball-colour profile."""
 
     name: str
+    bundle: Path
     path: Path
     profile: str
     status: str
@@ -45,7 +49,7 @@ class ModelInfo:
     extra: Dict[str, Any] = field(default_factory=dict)
 
 
-def _read(manifest: Path) -> List[ModelInfo]:
+def _read_doc(manifest: Path) -> Dict[str, Any]:
     try:
         doc = json.loads(manifest.read_text())
     except FileNotFoundError:
@@ -54,6 +58,14 @@ def _read(manifest: Path) -> List[ModelInfo]:
         raise ValueError(f"model manifest {manifest}: not valid JSON ({err})") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("models"), list):
         raise ValueError(f"model manifest {manifest}: expected an object with a 'models' list")
+    return doc
+
+
+@lru_cache(maxsize=8)
+def _read_cached(manifest: Path, stamp: Tuple[int, int]) -> Tuple[ModelInfo, ...]:
+    from .bundle import load_bundle
+
+    doc = _read_doc(manifest)
     out: List[ModelInfo] = []
     seen = set()
     for k, entry in enumerate(doc["models"]):
@@ -68,11 +80,32 @@ def _read(manifest: Path) -> List[ModelInfo]:
         if not isinstance(name, str) or not name or name in seen:
             raise ValueError(f"{where}: name must be a unique non-empty string, got {name!r}")
         seen.add(name)
+        folder = (manifest.parent / str(e["bundle"])).resolve()
+        b = load_bundle(folder)
+        prof = b.ball if isinstance(b.ball, str) else b.ball.name
         extra = {key: v for key, v in e.items() if key not in _REQUIRED and key != "description"}
-        out.append(ModelInfo(name, (manifest.parent / str(e["file"])).resolve(), str(e["profile"]), str(e["status"]),
-                             e["training_data"], e["licences"], str(e["split"]), e["figures"],
-                             str(e.get("description", "")), extra))
-    return out
+        out.append(ModelInfo(name, folder, b.cascade, prof, str(e["status"]), e["training_data"], e["licences"],
+                             str(e["split"]), e["figures"], str(e.get("description", "")), extra))
+    return tuple(out)
+
+
+def _read(manifest: Path) -> List[ModelInfo]:
+    try:
+        st = manifest.stat()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"model manifest {manifest} does not exist") from None
+    return list(_read_cached(manifest.resolve(), (st.st_mtime_ns, st.st_size)))
+
+
+def _default_name() -> str:
+    name = _read_doc(MANIFEST).get("default")
+    if not isinstance(name, str):
+        raise ValueError(f"model manifest {MANIFEST}: 'default' must name a model")
+    return name
+
+
+#: The bundled model that ``detect(frame)`` and ``Detector()`` run.
+DEFAULT_MODEL_NAME = _default_name()
 
 
 def models(manifest: Path = MANIFEST) -> List[ModelInfo]:
@@ -100,9 +133,16 @@ def model_path(name: str, manifest: Path = MANIFEST) -> Path:
     """The cascade XML of the bundled model ``name``.
 
     Raises:
-        ValueError: unknown name. FileNotFoundError: the manifest names a file that is missing.
+        ValueError: unknown name. FileNotFoundError: the bundle names a file that is missing.
     """
     m = model_info(name, manifest)
     if not m.path.is_file():
         raise FileNotFoundError(f"model {name!r}: file {m.path} (from {manifest}) does not exist")
     return m.path
+
+
+def model_bundle(name: str, manifest: Path = MANIFEST) -> Any:
+    """The bundled model ``name`` as a ``bundle.ModelBundle`` (its name set to the registry's)."""
+    from .bundle import load_bundle
+
+    return load_bundle(model_info(name, manifest).bundle).with_(name=name)

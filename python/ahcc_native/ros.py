@@ -62,8 +62,8 @@ PARAMS: Dict[str, Tuple[type, Any, str]] = {
     "ball_topic": (str, "/ahcc/ball", "geometry_msgs/PointStamped topic to publish (x, y, z = centre, radius)"),
     "annotated_topic": (str, "", "publish annotated frames on this sensor_msgs/Image topic (empty: off)"),
     "publish_coasting": (bool, True, "also publish the predicted position while the track coasts"),
-    "model": (str, "", "cascade XML file (empty: the bundled model)"),
-    "profile": (str, "auto", "ball colour profile: auto or a name in ahcc_native.PROFILES"),
+    "model": (str, "", "a bundled model's name, a model bundle folder or a cascade XML file (empty: the default model)"),
+    "profile": (str, "", "ball colour profile: auto or a name in ahcc_native.PROFILES (empty: the model's)"),
     "max_coast": (int, 5, "frames a track survives without a detection"),
     "gate": (float, 9.21, "Mahalanobis gate (chi-square, 2 dof)"),
     "max_distance": (float, 0.0, "pixel gate around the prediction (0: off)"),
@@ -286,7 +286,7 @@ def run(args: argparse.Namespace) -> int:
     from .pipeline import Detector
     from .tracker import Tracker
 
-    detector = Detector(cascade=p["model"] or None, profile=p["profile"], num_threads=p["threads"])
+    detector = Detector(model=p["model"] or None, profile=p["profile"] or None, num_threads=p["threads"])
     tracker = Tracker(max_coast=p["max_coast"], gate=p["gate"], max_distance=p["max_distance"] or None)
     node = BallNode(rospy, sensor_msgs, geometry_msgs, detector, tracker, p["image_topic"], p["ball_topic"],
                     p["annotated_topic"], p["publish_coasting"])

@@ -18,4 +18,14 @@ namespace ahcc {
 /// @param eps            similarity tolerance, > 0.
 void group_rectangles(std::vector<cv::Rect>& rects, int min_neighbors, double eps = 0.2);
 
+/// @brief Greedy grouping (the pipeline's, not OpenCV's): no chains of similar windows.
+///
+/// With OpenCV's similarity (above), each window's neighbours are the windows similar to it (itself
+/// included). Windows are taken by neighbour count, most first (ties in input order); a window whose
+/// neighbours still unused number more than `min_neighbors` makes a group of them: their average
+/// (std::lrint of sum / n in double), with n as its count; they are used up. A window with too few
+/// unused neighbours stays available to others. Groups come out in the order they were made.
+/// @param counts  out: the member count of each group.
+std::vector<cv::Rect> group_greedy(const std::vector<cv::Rect>& rects, int min_neighbors, double eps, std::vector<int>& counts);
+
 }  // namespace ahcc

@@ -1,32 +1,59 @@
 #pragma once
 /// @file pipeline.hpp
-/// The AHCC pipeline (the paper's Algorithm 2) in one call: field hull, ball-colour candidates,
-/// masked cascade, Hough-circle check. python/ahcc_native/pipeline.py documents the data flow; its
-/// NumPy/reference path (the same steps on the reference kernels) is the specification this follows.
+/// The AHCC pipeline (the paper's Algorithm 2) in one call: field hull, candidate bands, the cascade
+/// where they allow it (small sizes on enlarged crops), Hough-circle check, a score per ball.
+/// python/ahcc_native/pipeline.py documents the data flow; its reference path (the same steps on
+/// the NumPy kernels) is the specification this follows.
 
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "ahcc/candidates.hpp"
 #include "ahcc/cascade.hpp"
+#include "ahcc/colour_lut.hpp"
 #include "ahcc/field_mask.hpp"
 #include "ahcc/hsv_mask.hpp"
 
 namespace ahcc {
 
+/// Which pixels are candidates (their union), and how a window qualifies (candidates.hpp).
+struct CandidateRule {
+    bool colour = true;       ///< pixels of the ball's colour
+    bool not_field = false;   ///< pixels that are not of the field's colour
+    double density = 0.0;     ///< share of a window's pixels that must be candidates, in [0, 1]
+    double enlarge = 1.0;     ///< windows smaller than the cascade's are scanned on crops enlarged up to this factor (1: never)
+};
+
+/// The learned score of a ball: sigmoid(bias + sum_i weights[i] * feature_i) over score_features().
+struct Scorer {
+    std::vector<double> weights;  ///< kScoreFeatures weights, or empty for the plain score
+    double bias = 0.0;
+};
+
+/// Number of score features (see score_features).
+constexpr int kScoreFeatures = 10;
+
 /// Parameters of detect_balls; the Python Detector validates them.
 struct PipelineParams {
     bool use_hull = true, use_hsv = true, use_cascade = true, use_hough = true;
-    HsvRange ball{};                 ///< the ball-colour profile chosen for this frame
+    HsvRange ball{};                 ///< the ball-colour profile chosen for this frame (when no colour_lut)
+    const uint8_t* colour_lut = nullptr;  ///< a learned ball colour (colour_lut.hpp, kColourLutSize cells), or null
     HsvRange field{};                ///< the field-colour profile
     FieldMaskParams field_params;    ///< the hull's cleanup and margin
-    int min_radius = 6, max_radius = 160;
-    int min_blob_area = 12;
+    CandidateRule candidates;
+    int min_radius = 6, max_radius = 160;  ///< window sizes 2 min_radius .. 2 max_radius
+    int min_blob_area = 12;          ///< without the cascade: the smallest candidate blob (pixels)
     double scale_factor = 1.1;
     int min_neighbors = 3;
     int num_threads = 1;
     double hough_param1 = 100.0, hough_param2 = 15.0;
     double group_eps = 0.2;
+    bool greedy_groups = false;      ///< group_greedy instead of OpenCV's grouping, and the overlap rule below
+    double nms_iou = 0.5;            ///< with greedy groups: a ball overlapping a better one this much (IoU) is dropped
+    Scorer scorer;
+    double min_score = 0.0;          ///< balls scoring below this are dropped
+    int max_balls = 0;               ///< at most this many balls, best first (0: no limit)
 };
 
 /// One ball: the window, the circle (frame coordinates) and the score.
@@ -41,7 +68,9 @@ struct BallDetection {
 struct PipelineDebug {
     cv::Mat ball_mask, field_mask, roi, candidates;
     bool roi_is_full = true, candidates_is_full = true;
+    std::vector<CandidateBand> bands;            ///< with the cascade and "hsv": the candidate bands
     std::vector<cv::Rect> blobs, raw_windows, windows;
+    std::vector<std::vector<double>> features;   ///< per ball of the result: score_features
 };
 
 /// @brief Balls in a BGR frame, best first (score descending, then y, then x; stable).
@@ -56,5 +85,16 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
 /// `patch` (thresholds max(param1 / 2, 1) and param1, L1 gradient) dilated by a 3x3 square; point k is
 /// (round(cx + r cos t), round(cy + r sin t)), t = k * (2 pi / 64), rounded half to even in double.
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1);
+
+/// @brief The score features of window `w` (frame coordinates) with `neighbours` raw windows and
+/// Hough `support`: log(neighbours); the share of ball-colour pixels on 64 points of the window's
+/// inner disc and on 64 points of a ring around it; the same two shares of field-colour pixels;
+/// (mean grey on the disc - mean grey on the ring) / 255; the grey standard deviation on the disc
+/// / 64; log(window width); window centre y / frame height; support. Disc points lie at 0.15,
+/// 0.35, 0.55 and 0.75 of the half width from the centre, ring points at 1.15, 1.3, 1.45 and 1.6,
+/// 16 angles each (t = (k + (ring index odd) / 2) 2 pi / 16), pixel (floor(x), floor(y)); points off
+/// the frame are left out, and a share or mean over no point is 0. An empty mask counts as no pixel set.
+std::vector<double> score_features(const cv::Rect& w, int neighbours, double support, const cv::Mat& gray,
+                                   const cv::Mat& ball_mask, const cv::Mat& field_mask);
 
 }  // namespace ahcc

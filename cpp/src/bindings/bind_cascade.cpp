@@ -129,4 +129,23 @@ void bind_cascade(py::module_& m) {
             return rects_to_array(r);
         },
         py::arg("rects"), py::arg("min_neighbors"), py::arg("eps"));
+    m.def(
+        "group_greedy",
+        [](const py::array& rects, int min_neighbors, double eps) {
+            if (!py::isinstance<py::array_t<int32_t>>(rects) || rects.ndim() != 2 || (rects.shape(0) > 0 && rects.shape(1) != 4))
+                throw py::value_error("rects must be an int32 array of shape (N, 4)");
+            std::vector<int32_t> v = to_vector<int32_t>(rects, "rects");
+            std::vector<cv::Rect> r(v.size() / 4);
+            for (size_t i = 0; i < r.size(); ++i) r[i] = cv::Rect(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
+            std::vector<cv::Rect> out;
+            std::vector<int> counts;
+            {
+                py::gil_scoped_release nogil;
+                out = ahcc::group_greedy(r, min_neighbors, eps, counts);
+            }
+            py::array_t<int64_t> c(static_cast<py::ssize_t>(counts.size()));
+            for (size_t i = 0; i < counts.size(); ++i) c.mutable_at(static_cast<py::ssize_t>(i)) = counts[i];
+            return py::make_tuple(rects_to_array(out), c);
+        },
+        py::arg("rects"), py::arg("min_neighbors"), py::arg("eps"));
 }

@@ -4,6 +4,7 @@
 
 #include <pybind11/stl.h>
 
+#include "ahcc/colour_lut.hpp"
 #include "ahcc/hsv_mask.hpp"
 #include "ahcc/median_value.hpp"
 #include "convert.hpp"
@@ -58,6 +59,21 @@ void bind_color(py::module_& m) {
             return py::make_tuple(out_a, out_b);
         },
         py::arg("frame"), py::arg("lower_a"), py::arg("upper_a"), py::arg("lower_b"), py::arg("upper_b"));
+    m.def(
+        "colour_lut_mask",
+        [](const py::array& frame, const py::array_t<uint8_t, py::array::c_style>& lut) {
+            const cv::Mat c = mat_u8(frame, "frame", 3);
+            if (lut.ndim() != 1 || lut.shape(0) != ahcc::kColourLutSize)
+                throw py::value_error("lut must be a uint8 array of 32768 cells");
+            py::array_t<uint8_t> out({static_cast<py::ssize_t>(c.rows), static_cast<py::ssize_t>(c.cols)});
+            cv::Mat m(c.rows, c.cols, CV_8UC1, out.mutable_data());
+            {
+                py::gil_scoped_release nogil;
+                ahcc::colour_lut_mask(c, lut.data(), m);
+            }
+            return out;
+        },
+        py::arg("frame"), py::arg("lut").noconvert());
     m.def(
         "median_value",
         [](const py::array& frame) {

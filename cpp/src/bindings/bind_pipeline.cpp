@@ -45,7 +45,9 @@ void bind_pipeline(py::module_& m) {
         [](const py::array& frame, const ahcc::Cascade* cascade, bool use_hull, bool use_hsv, bool use_cascade, bool use_hough,
            const Bound& ball_lo, const Bound& ball_hi, const Bound& field_lo, const Bound& field_hi, int margin, int min_radius,
            int max_radius, int min_blob_area, double scale_factor, int min_neighbors, int num_threads, double hough_param1,
-           double hough_param2, bool debug) -> py::tuple {
+           double hough_param2, bool cand_colour, bool cand_not_field, double density, double enlarge,
+           const std::vector<double>& score_weights, double score_bias, double min_score, int max_balls, const py::object& colour_lut,
+           bool greedy_groups, bool debug) -> py::tuple {
             const cv::Mat img = mat_u8(frame, "frame", 3);
             ahcc::PipelineParams p;
             p.use_hull = use_hull, p.use_hsv = use_hsv, p.use_cascade = use_cascade, p.use_hough = use_hough;
@@ -55,6 +57,16 @@ void bind_pipeline(py::module_& m) {
             p.min_radius = min_radius, p.max_radius = max_radius, p.min_blob_area = min_blob_area;
             p.scale_factor = scale_factor, p.min_neighbors = min_neighbors, p.num_threads = num_threads;
             p.hough_param1 = hough_param1, p.hough_param2 = hough_param2;
+            p.candidates.colour = cand_colour, p.candidates.not_field = cand_not_field;
+            p.candidates.density = density, p.candidates.enlarge = enlarge;
+            p.scorer.weights = score_weights, p.scorer.bias = score_bias;
+            p.min_score = min_score, p.max_balls = max_balls, p.greedy_groups = greedy_groups;
+            py::array_t<uint8_t, py::array::c_style> lut;
+            if (!colour_lut.is_none()) {
+                lut = colour_lut.cast<py::array_t<uint8_t, py::array::c_style>>();
+                if (lut.ndim() != 1 || lut.shape(0) != ahcc::kColourLutSize) throw py::value_error("colour_lut must hold 32768 cells");
+                p.colour_lut = lut.data();
+            }
             std::vector<ahcc::BallDetection> dets;
             ahcc::PipelineDebug info;
             {
@@ -75,13 +87,48 @@ void bind_pipeline(py::module_& m) {
             d["field_mask"] = mask_or_none(info.field_mask);
             d["roi"] = info.roi_is_full ? py::none() : mask_or_none(info.roi);
             d["candidates"] = info.candidates_is_full ? py::none() : mask_or_none(info.candidates);
+            py::list bands;
+            for (const ahcc::CandidateBand& b : info.bands) bands.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(b.mask)));
+            d["bands"] = bands;
             d["blobs"] = rects_to_array(info.blobs);
             d["raw_windows"] = rects_to_array(info.raw_windows);
             d["windows"] = rects_to_array(info.windows);
+            py::array_t<double> feats({static_cast<py::ssize_t>(info.features.size()), static_cast<py::ssize_t>(ahcc::kScoreFeatures)});
+            auto fv = feats.mutable_unchecked<2>();
+            for (size_t i = 0; i < info.features.size(); ++i)
+                for (int k = 0; k < ahcc::kScoreFeatures; ++k) fv(static_cast<py::ssize_t>(i), k) = info.features[i][static_cast<size_t>(k)];
+            d["features"] = feats;
             return py::make_tuple(out, d).cast<py::tuple>();
         },
         py::arg("frame"), py::arg("cascade").none(true), py::arg("use_hull"), py::arg("use_hsv"), py::arg("use_cascade"),
         py::arg("use_hough"), py::arg("ball_lower"), py::arg("ball_upper"), py::arg("field_lower"), py::arg("field_upper"),
         py::arg("margin"), py::arg("min_radius"), py::arg("max_radius"), py::arg("min_blob_area"), py::arg("scale_factor"),
-        py::arg("min_neighbors"), py::arg("num_threads"), py::arg("hough_param1"), py::arg("hough_param2"), py::arg("debug"));
+        py::arg("min_neighbors"), py::arg("num_threads"), py::arg("hough_param1"), py::arg("hough_param2"),
+        py::arg("cand_colour"), py::arg("cand_not_field"), py::arg("density"), py::arg("enlarge"), py::arg("score_weights"),
+        py::arg("score_bias"), py::arg("min_score"), py::arg("max_balls"), py::arg("colour_lut").none(true),
+        py::arg("greedy_groups"), py::arg("debug"));
+    m.def(
+        "candidate_bands",
+        [](const py::array& cand, int min_size, int max_size, double density) {
+            const cv::Mat c = mat_u8(cand, "cand", 1);
+            std::vector<ahcc::CandidateBand> bands;
+            {
+                py::gil_scoped_release nogil;
+                bands = ahcc::candidate_bands(c, min_size, max_size, density);
+            }
+            py::list out;
+            for (const ahcc::CandidateBand& b : bands) out.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(b.mask)));
+            return out;
+        },
+        py::arg("cand"), py::arg("min_size"), py::arg("max_size"), py::arg("density"));
+    m.def(
+        "band_boxes",
+        [](const py::array& mask, int step, int grow) {
+            ahcc::CandidateBand b;
+            b.mask = mat_u8(mask, "mask", 1);
+            if (step < 1) throw py::value_error("step must be >= 1");
+            b.step = step;
+            return rects_to_array(ahcc::band_boxes(b, grow));
+        },
+        py::arg("mask"), py::arg("step"), py::arg("grow"));
 }

@@ -231,10 +231,13 @@ class CascadeClassifier:
 
     Args:
         path: an OpenCV cascade XML file (new traincascade layout or old haartraining layout).
+        stages: only the first ``stages`` stages (None: all), as ``ahcc_native.CascadeClassifier``.
     """
 
-    def __init__(self, path: "str | os.PathLike[str]") -> None:
+    def __init__(self, path: "str | os.PathLike[str]", stages: Optional[int] = None) -> None:
         m = load_cascade(path)
+        if stages is not None:
+            m = m.truncated(stages)
         self._m: CascadeModel = m
         self._stage_first_tree = np.concatenate([[0], np.cumsum(m.stage_tree_counts)[:-1]]).astype(np.int64)
         self._tree_first_node = np.concatenate([[0], np.cumsum(m.tree_node_counts)[:-1]]).astype(np.int64)

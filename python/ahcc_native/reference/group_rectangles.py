@@ -132,3 +132,30 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
         if not inside:
             kept.append((x1, y1, w1, h1))
     return np.asarray(kept, np.int32).reshape(-1, 4)
+
+
+def group_greedy(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> "tuple[np.ndarray, np.ndarray]":
+    """The pipeline's greedy grouping (``cpp/include/ahcc/group_rectangles.hpp``, group_greedy):
+    ``(groups int32 (G, 4), counts int64 (G,))``.
+
+    Neighbours of a rectangle: those similar to it (``_similar``, itself included). Rectangles are
+    taken by neighbour count, most first, ties in input order; one whose unused neighbours number
+    more than ``min_neighbors`` makes a group: their average, ``rint(sum / n)`` per coordinate, and
+    they are used up; one with too few stays available.
+    """
+    r = np.asarray(rects, np.int64).reshape(-1, 4)
+    n = len(r)
+    nb = [np.flatnonzero(_similar(r, i, np.arange(n), eps)) for i in range(n)]
+    order = sorted(range(n), key=lambda i: -len(nb[i]))
+    used = np.zeros(n, bool)
+    out, counts = [], []
+    for i in order:
+        if used[i]:
+            continue
+        m = nb[i][~used[nb[i]]]
+        if len(m) <= min_neighbors:
+            continue
+        used[nb[i]] = True
+        out.append(np.rint(r[m].sum(axis=0) / len(m)).astype(np.int64))
+        counts.append(len(m))
+    return np.asarray(out, np.int32).reshape(-1, 4), np.asarray(counts, np.int64)

@@ -2,7 +2,8 @@
 
 The stage logic is shared (``ahcc_native.pipeline``); only the kernels differ: the reference
 cascade (NumPy), ``reference.hsv_mask``, ``reference.field_mask.field_hull``, ``reference.hough_circles``,
-``reference.bgr_to_gray`` and ``reference.group_rectangles``. The tests hold the native detector to
+``reference.bgr_to_gray``, ``reference.group_rectangles``, ``reference.resize_linear_exact`` and
+``reference.candidates``. The tests hold the native detector to
 this one exactly.
 """
 
@@ -13,18 +14,21 @@ from typing import Any, List
 import numpy as np
 
 from ..pipeline import Detection, Detector as _Detector, Kernels
+from .candidates import band_boxes, candidate_bands
 from .cascade import CascadeClassifier
+from .colour_lut import colour_lut_mask
 from .field_mask import field_hull
-from .group_rectangles import group_rectangles
+from .group_rectangles import group_greedy, group_rectangles
 from .hough import hough_circles
 from .hsv_mask import hsv_mask
-from .resize import bgr_to_gray
+from .resize import bgr_to_gray, resize_linear_exact
 
 __all__ = ["Detector", "detect", "reference_kernels"]
 
 
 def reference_kernels() -> Kernels:
-    return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles)
+    return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles,
+                   resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask, group_greedy)
 
 
 class Detector(_Detector):

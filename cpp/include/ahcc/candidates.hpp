@@ -1,0 +1,43 @@
+#pragma once
+/// @file candidates.hpp
+/// Candidate bands: where, and at which window sizes, the ball cascade is worth running.
+///
+/// A window is a candidate when at least a share `density` of its pixels lies on the candidate
+/// mask (ball colour, or not field colour). Measured per size band on a grid, this keeps a ball
+/// whose colour falls apart into pieces (a patterned ball's panels) and a ball that touches a robot
+/// or a line, and drops long thin structures at the sizes where they fill little of a window.
+/// python/ahcc_native/reference/candidates.py is the NumPy specification of the same rules.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace ahcc {
+
+/// One size band: windows of `min_size` .. `max_size` pixels (inclusive) may be scanned where
+/// `mask` is non-zero at their centre. The mask is decided cell by cell on a grid of `step` pixels.
+struct CandidateBand {
+    int min_size = 0, max_size = 0;
+    int step = 1;
+    cv::Mat mask;   ///< CV_8UC1 0 / 255 of the frame's size
+    int cells = 0;  ///< dense cells (0: nothing to scan in this band)
+};
+
+/// @brief The bands of a candidate mask.
+///
+/// Bands: [s, min(2 s - 1, max_size)] for s = min_size, 2 min_size, 4 min_size, ... <= max_size.
+/// Step g = max(1, s / 4). Cell (i, j) spans columns [j g, min((j + 1) g, W)) and rows likewise;
+/// its centre is (min(j g + g / 2, W - 1), min(i g + g / 2, H - 1)). The density window of a cell
+/// is the s x s square whose top-left corner is (cx - s / 2, cy - s / 2), clipped to the frame; the
+/// cell is dense when the window holds n > 0 candidate pixels and n >= density * area (in double).
+/// @param cand     CV_8UC1, non-zero = candidate; rows may be strided.
+/// @param density  in [0, 1].
+/// @throws std::invalid_argument on a wrong type, sizes < 1 or min_size > max_size, or density outside [0, 1].
+std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density);
+
+/// @brief Boxes of the 8-connected groups of dense cells of a band (cells as pixel rectangles,
+/// clipped to the frame), each grown by `grow` pixels on every side and clipped, then boxes that
+/// overlap merged until none do; sorted by (y, x).
+std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow);
+
+}  // namespace ahcc

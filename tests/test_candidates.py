@@ -1,0 +1,93 @@
+"""Candidate bands and band boxes: native == NumPy reference, the rules on hand-made masks, bad input."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from ahcc_native import candidates as native
+from ahcc_native.reference import candidates as ref
+from support import SAMPLES
+
+
+def _blobs(h: int, w: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    m = np.zeros((h, w), np.uint8)
+    for _ in range(6):
+        cv2.circle(m, (int(rng.integers(0, w)), int(rng.integers(0, h))), int(rng.integers(1, 12)), 255, -1)
+    cv2.line(m, (0, int(rng.integers(0, h))), (w - 1, int(rng.integers(0, h))), 255, 1)
+    return m
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (7, 5), (33, 47), (61, 80), (120, 97)])
+@pytest.mark.parametrize("sizes", [(1, 1), (4, 9), (6, 50), (12, 400), (3, 3)])
+@pytest.mark.parametrize("density", [0.0, 0.1, 0.35, 1.0])
+def test_bands_equal_reference(shape: tuple, sizes: tuple, density: float) -> None:
+    m = _blobs(*shape, seed=shape[0] * 7 + sizes[0])
+    a = native.candidate_bands(m, sizes[0], sizes[1], density)
+    b = ref.candidate_bands(m, sizes[0], sizes[1], density)
+    assert [x[:3] for x in a] == [x[:3] for x in b] and len(a) >= 1
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x[3], y[3])
+
+
+def test_bands_on_a_real_frame_and_strided_views() -> None:
+    img = cv2.imread(str(SAMPLES / "orange_ball" / "68.jpg"))
+    m = cv2.inRange(cv2.cvtColor(img, cv2.COLOR_BGR2HSV), (0, 100, 100), (25, 255, 255))
+    view = m[3:-2, 5:-1]
+    a = native.candidate_bands(view, 8, 200, 0.1)
+    b = ref.candidate_bands(np.ascontiguousarray(view), 8, 200, 0.1)
+    assert [x[:3] for x in a] == [(8, 15, 2), (16, 31, 4), (32, 63, 8), (64, 127, 16), (128, 200, 32)]
+    assert any(x[3].any() for x in a)
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x[3], y[3])
+        for grow in (0, 5, 40):
+            np.testing.assert_array_equal(native.band_boxes(x[3], x[2], grow), ref.band_boxes(y[3], y[2], grow))
+
+
+def test_band_rules_by_hand() -> None:
+    # a 10x10 square of candidates in a 64x64 frame; band [8, 15] has step 2 and measures 8x8 windows
+    m = np.zeros((64, 64), np.uint8)
+    m[20:30, 20:30] = 255
+    (lo, hi, step, mask), = native.candidate_bands(m, 8, 15, 1.0)
+    assert (lo, hi, step) == (8, 15, 2)
+    # a cell is dense at density 1 when its whole 8x8 window lies in the square: centres 24..25
+    ys, xs = np.nonzero(mask)
+    assert (ys.min(), ys.max(), xs.min(), xs.max()) == (24, 25, 24, 25)
+    # density 0: any window touching the square; the 8x8 window of centre c spans [c - 4, c + 4)
+    (_, _, _, any_mask), = native.candidate_bands(m, 8, 15, 0.0)
+    ys, xs = np.nonzero(any_mask)
+    assert (ys.min(), ys.max()) == (16, 33)
+    # a one-pixel line fills 1/8 of an 8x8 window and 1/32 of a 32x32 one
+    line = np.zeros((64, 64), np.uint8)
+    line[32, :] = 255
+    bands = native.candidate_bands(line, 8, 40, 0.1)
+    assert [b[:2] for b in bands] == [(8, 15), (16, 31), (32, 40)]
+    assert bands[0][3].any() and not bands[2][3].any()
+
+
+def test_band_boxes_merge_and_grow() -> None:
+    mask = np.zeros((40, 60), np.uint8)
+    mask[0:4, 0:4] = 255      # two groups of cells whose grown boxes overlap ...
+    mask[8:12, 8:12] = 255
+    mask[30:32, 50:52] = 255  # ... and one apart
+    boxes = native.band_boxes(mask, 2, 3)
+    assert boxes.tolist() == [[0, 0, 15, 15], [47, 27, 8, 8]]
+    np.testing.assert_array_equal(boxes, ref.band_boxes(mask, 2, 3))
+
+
+def test_bad_arguments() -> None:
+    m = np.zeros((10, 10), np.uint8)
+    with pytest.raises(TypeError, match="cand must have dtype uint8"):
+        native.candidate_bands(m.astype(np.float32), 4, 8, 0.1)
+    with pytest.raises(ValueError, match="max_size must be >= min_size"):
+        native.candidate_bands(m, 8, 4, 0.1)
+    with pytest.raises(ValueError, match="min_size must be >= 1"):
+        native.candidate_bands(m, 0, 4, 0.1)
+    with pytest.raises(ValueError, match=r"density must be in \[0, 1\]"):
+        native.candidate_bands(m, 4, 8, 1.5)
+    with pytest.raises(TypeError, match="density must be a real number"):
+        native.candidate_bands(m, 4, 8, "0.1")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="step must be >= 1"):
+        native.band_boxes(m, 0, 2)

@@ -1,0 +1,130 @@
+"""``ahcc fit``: the whole recipe on rendered scenes (quick preset), its bundle, and bad input."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+import ahcc_native as an
+from ahcc_native import bundle as B
+from ahcc_native.cli import main
+from ahcc_native.fit import ball_free_rects, fit, fit_split
+from ahcc_native.synth import generate
+
+
+@pytest.fixture(scope="module")
+def scenes(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    root = tmp_path_factory.mktemp("scenes") / "white"
+    generate(root, 48, "white", seed=5, size=(240, 180), negatives=0.15)
+    return root
+
+
+@pytest.fixture(scope="module")
+def fitted(scenes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("fit") / "model"
+    fit([scenes], out, preset="fast", threads=1, progress=None, stages=6, stage_choices=2)
+    return out
+
+
+def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
+    b = B.load_bundle(fitted)
+    assert b.name == "model" and b.cascade.is_file() and b.params["grouping"] == "greedy"
+    assert 1 <= (b.cascade_stages or 0) <= 6 and b.max_balls >= 1
+    v = b.record["validation"]
+    assert {"precision", "recall", "f1", "split"} <= set(v) and "validation part" in v["split"]
+    names = B.read_trained_on(b)
+    assert sorted(names.values()) == sorted(p.name for p in (scenes / "images").iterdir())
+    assert (fitted / "report.md").read_text().startswith("# Model `model`")
+    assert not (fitted.parent / "model.work").exists()
+    assert [p.name for p in fitted.parent.iterdir()] == ["model"]
+    dets = an.Detector(model=str(fitted)).detect(cv2.imread(str(next((scenes / "images").iterdir()))))
+    assert all(isinstance(d, an.Detection) for d in dets) and len(dets) <= b.max_balls
+    data = b.record["data"]
+    assert data["sets"][0]["frames"] == 48 and data["sets"][0]["part"] == "all"
+
+
+def test_eval_refuses_frames_the_model_was_fitted_on(fitted: Path, scenes: Path, capsys: pytest.CaptureFixture) -> None:
+    assert main(["eval", str(scenes), "--model", str(fitted), "--part", "all", "--no-progress"]) == 2
+    assert "were used to fit model model" in capsys.readouterr().err
+    assert main(["eval", str(scenes), "--model", str(fitted), "--part", "all", "--no-progress", "--allow-seen", "--limit", "6"]) == 0
+    assert "not held-out figures" in capsys.readouterr().out
+
+
+def test_split_is_seeded_and_order_free(scenes: Path) -> None:
+    items = an.datasets.load(scenes).items
+    a = fit_split(items, 0.25, 3)
+    b = fit_split(list(reversed(items)), 0.25, 3)
+    assert {i.path for i in a[1]} == {i.path for i in b[1]} and len(a[1]) == 12
+    assert {i.path for i in fit_split(items, 0.25, 4)[1]} != {i.path for i in a[1]}
+
+
+def test_ball_free_rects_avoid_every_ball() -> None:
+    boxes = np.array([[10, 10, 20, 20], [60, 40, 10, 10]])
+    rects = ball_free_rects(100, 80, boxes, 0.5, 8)
+    assert rects
+    for x0, y0, x1, y1 in rects:
+        for x, y, w, h in boxes.tolist():
+            m = int(np.ceil(0.5 * max(w, h)))
+            assert x1 <= x - m or x0 >= x + w + m or y1 <= y - m or y0 >= y + h + m
+    cover = np.zeros((80, 100), bool)
+    for x0, y0, x1, y1 in rects:
+        cover[y0:y1, x0:x1] = True
+    assert cover.mean() > 0.5
+
+
+def _copy(scenes: Path, tmp_path: Path) -> Path:
+    d = tmp_path / "set"
+    shutil.copytree(scenes, d)
+    return d
+
+
+def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    # no labelled ball
+    empty = _copy(scenes, tmp_path)
+    for f in (empty / "labels").iterdir():
+        f.write_text("")
+    with pytest.raises(ValueError, match="no labelled ball"):
+        fit([empty], out, preset="fast", progress=None)
+    shutil.rmtree(empty)
+    # a box outside its image
+    bad = _copy(scenes, tmp_path)
+    lab = next(f for f in sorted((bad / "labels").iterdir()) if f.read_text().strip())
+    lab.write_text("0 1.4 1.4 0.2 0.2\n")
+    with pytest.raises(ValueError, match=rf"{lab.stem}.txt:1: the ball box lies outside the 240x180 image"):
+        fit([bad], out, preset="fast", progress=None)
+    shutil.rmtree(bad)
+    # an unreadable image
+    bad = _copy(scenes, tmp_path)
+    img = sorted((bad / "images").iterdir())[3]
+    img.write_bytes(img.read_bytes()[:200])
+    with pytest.raises(ValueError, match=img.name):
+        fit([bad], out, preset="fast", progress=None)
+    assert not out.exists() and not (tmp_path / "out.work").exists()
+    # not a box set; bad options
+    posneg = tmp_path / "posneg"
+    for sub in ("positive", "negative"):
+        (posneg / sub).mkdir(parents=True)
+        shutil.copy(sorted((scenes / "images").iterdir())[0], posneg / sub / "a.png")
+    with pytest.raises(ValueError, match="no ball boxes"):
+        fit([posneg], out, progress=None)
+    with pytest.raises(ValueError, match="val_fraction"):
+        fit([scenes], out, val_fraction=0.9, progress=None)
+    with pytest.raises(TypeError, match="unknown fit option"):
+        fit([scenes], out, colour="red", progress=None)
+    with pytest.raises(ValueError, match="preset"):
+        fit([scenes], out, preset="huge", progress=None)
+    assert not out.exists()
+
+
+def test_cli_fit_reports_json(scenes: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    assert main(["fit", str(scenes), "--out", str(tmp_path / "m"), "--preset", "fast", "--threads", "1", "--quiet",
+                 "--val-fraction", "0.25"]) == 0
+    doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert doc["bundle"] == str(tmp_path / "m") and "f1" in doc["validation"]
+    assert B.load_bundle(tmp_path / "m").record["fit"]["options"]["val_fraction"] == 0.25
