@@ -32,6 +32,25 @@ def test_bands_equal_reference(shape: tuple, sizes: tuple, density: float) -> No
         np.testing.assert_array_equal(x[3], y[3])
 
 
+@pytest.mark.parametrize("cap", [1.0, 500.0, 4000.0, 1e9])
+@pytest.mark.parametrize("window, sf", [(24, 1.1), (12, 1.25)])
+def test_capped_bands_equal_reference_and_keep_the_densest(cap: float, window: int, sf: float) -> None:
+    m = _blobs(90, 120, seed=11)
+    a = native.candidate_bands(m, 6, 80, 0.05, window, sf, cap)
+    b = ref.candidate_bands(m, 6, 80, 0.05, window, sf, cap)
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x[3], y[3])
+    full = native.candidate_bands(m, 6, 80, 0.05)
+    cost = sum(ref.band_cell_windows(lo, hi, g, window, sf) * ((mk[::g, ::g] > 0).sum()) for lo, hi, g, mk in a)
+    assert cost <= cap + 1e-6 or cap == 1e9
+    for (lo, hi, g, mk), (_, _, _, fm) in zip(a, full):
+        assert not (mk & ~fm).any()  # a subset of the uncapped cells
+    if cap == 1e9:
+        assert all(np.array_equal(x[3], y[3]) for x, y in zip(a, full))
+    elif cap == 500.0:
+        assert sum((x[3] > 0).sum() for x in a) < sum((y[3] > 0).sum() for y in full)
+
+
 def test_bands_on_a_real_frame_and_strided_views() -> None:
     img = cv2.imread(str(SAMPLES / "orange_ball" / "68.jpg"))
     m = cv2.inRange(cv2.cvtColor(img, cv2.COLOR_BGR2HSV), (0, 100, 100), (25, 255, 255))

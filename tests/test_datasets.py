@@ -179,6 +179,23 @@ def test_voc_generated(tmp_path: Path) -> None:
     assert ds.load(tmp_path / "flat").kind == "voc"
 
 
+def test_voc_as_published(tmp_path: Path) -> None:
+    """Public VOC sets: <filename> without the extension, ball-free frames without an XML file."""
+    for name in ("frame0000_imageset_432.jpg", "frame0001_imageset_432.JPG", "empty_7.jpg"):
+        _img(tmp_path / name)
+    _voc(tmp_path / "frame0000_imageset_432.xml", "frame0000_imageset_432", ["ball:11,6,20,25"])
+    _voc(tmp_path / "frame0001_imageset_432.xml", "frame0001_imageset_432", ["ball:2,3,9,9", "goalpost:1,1,2,2"])
+    d = ds.load(tmp_path)
+    by = {it.path.name: it for it in d.items}
+    assert d.kind == "voc" and set(by) == {"frame0000_imageset_432.jpg", "frame0001_imageset_432.JPG", "empty_7.jpg"}
+    assert by["frame0000_imageset_432.jpg"].boxes.tolist() == [[10, 5, 10, 20]]
+    assert by["frame0001_imageset_432.JPG"].boxes.tolist() == [[1, 2, 8, 7]]
+    assert by["empty_7.jpg"].label is False and len(by["empty_7.jpg"].boxes) == 0
+    _voc(tmp_path / "lost.xml", "lost_frame", ["ball:1,1,3,3"])
+    with pytest.raises(FileNotFoundError, match=r"lost.xml: image .*lost_frame .*tried the extensions"):
+        ds.load(tmp_path)
+
+
 def test_voc_errors(tmp_path: Path) -> None:
     (tmp_path / "bad.xml").write_text("<annotation><filename>")
     with pytest.raises(ValueError, match="bad.xml: not a well-formed VOC XML"):

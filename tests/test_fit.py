@@ -20,32 +20,35 @@ from ahcc_native.synth import generate
 @pytest.fixture(scope="module")
 def scenes(tmp_path_factory: pytest.TempPathFactory) -> Path:
     root = tmp_path_factory.mktemp("scenes") / "white"
-    generate(root, 48, "white", seed=5, size=(240, 180), negatives=0.15)
+    generate(root, 40, "white", seed=5, size=(200, 150), negatives=0.15)
     return root
 
 
 @pytest.fixture(scope="module")
 def fitted(scenes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("fit") / "model"
-    fit([scenes], out, preset="fast", threads=1, progress=None, stages=6, stage_choices=2)
+    fit([scenes], out, preset="fast", threads=1, progress=None, stages=4, stage_choices=2, score_frames=30,
+        bootstrap_stages=2)
     return out
 
 
 def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     b = B.load_bundle(fitted)
     assert b.name == "model" and b.cascade.is_file() and b.params["grouping"] == "greedy"
-    assert 1 <= (b.cascade_stages or 0) <= 6 and b.max_balls >= 1
+    assert 1 <= (b.cascade_stages or 0) <= 4 and b.max_balls >= 1
     v = b.record["validation"]
     assert {"precision", "recall", "f1", "split"} <= set(v) and "validation part" in v["split"]
     names = B.read_trained_on(b)
     assert sorted(names.values()) == sorted(p.name for p in (scenes / "images").iterdir())
     assert (fitted / "report.md").read_text().startswith("# Model `model`")
+    boot = b.record["fit"]["bootstrap"]
+    assert boot["probe_stages"] == 2 and boot["hard_negatives"] >= 1  # the bootstrapping round ran
     assert not (fitted.parent / "model.work").exists()
     assert [p.name for p in fitted.parent.iterdir()] == ["model"]
     dets = an.Detector(model=str(fitted)).detect(cv2.imread(str(next((scenes / "images").iterdir()))))
     assert all(isinstance(d, an.Detection) for d in dets) and len(dets) <= b.max_balls
     data = b.record["data"]
-    assert data["sets"][0]["frames"] == 48 and data["sets"][0]["part"] == "all"
+    assert data["sets"][0]["frames"] == 40 and data["sets"][0]["part"] == "all"
 
 
 def test_eval_refuses_frames_the_model_was_fitted_on(fitted: Path, scenes: Path, capsys: pytest.CaptureFixture) -> None:
@@ -59,7 +62,7 @@ def test_split_is_seeded_and_order_free(scenes: Path) -> None:
     items = an.datasets.load(scenes).items
     a = fit_split(items, 0.25, 3)
     b = fit_split(list(reversed(items)), 0.25, 3)
-    assert {i.path for i in a[1]} == {i.path for i in b[1]} and len(a[1]) == 12
+    assert {i.path for i in a[1]} == {i.path for i in b[1]} and len(a[1]) == 10
     assert {i.path for i in fit_split(items, 0.25, 4)[1]} != {i.path for i in a[1]}
 
 
@@ -96,7 +99,7 @@ def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
     bad = _copy(scenes, tmp_path)
     lab = next(f for f in sorted((bad / "labels").iterdir()) if f.read_text().strip())
     lab.write_text("0 1.4 1.4 0.2 0.2\n")
-    with pytest.raises(ValueError, match=rf"{lab.stem}.txt:1: the ball box lies outside the 240x180 image"):
+    with pytest.raises(ValueError, match=rf"{lab.stem}.txt:1: the ball box lies outside the 200x150 image"):
         fit([bad], out, preset="fast", progress=None)
     shutil.rmtree(bad)
     # an unreadable image
@@ -122,8 +125,9 @@ def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
     assert not out.exists()
 
 
-def test_cli_fit_reports_json(scenes: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    assert main(["fit", str(scenes), "--out", str(tmp_path / "m"), "--preset", "fast", "--threads", "1", "--quiet",
+def test_cli_fit_reports_json(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    small = generate(tmp_path / "s", 16, "orange", seed=2, size=(160, 120), negatives=0.1)
+    assert main(["fit", str(small), "--out", str(tmp_path / "m"), "--preset", "fast", "--threads", "1", "--quiet",
                  "--val-fraction", "0.25"]) == 0
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["bundle"] == str(tmp_path / "m") and "f1" in doc["validation"]

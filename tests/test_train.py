@@ -322,6 +322,16 @@ def test_other_parameters_in_out_are_refused(fast_run: Tuple[Path, train.TrainRe
         train.train_cascade(pos, backgrounds(), out, progress=None, **dict(FAST, max_weak=9))  # type: ignore[arg-type]
 
 
+def test_time_budget_stops_between_stages(tmp_path: Path) -> None:
+    """No stage starts once the budget is spent: with 0 s, one stage is trained and the stop says why."""
+    win = 12
+    pos = synthetic_balls(120, win, 3)
+    r = train.train_cascade(pos, backgrounds()[:4], tmp_path, threads=1, progress=None, stages=3, width=win, height=win,
+                            num_pos=100, num_neg=200, max_weak=6, time_budget_s=0.0)
+    assert len(r.stages) == 1 and r.stop.startswith("time budget") and "before stage 1" in r.stop
+    assert an.CascadeClassifier(tmp_path / "cascade.xml").num_stages == 1
+
+
 @needs_cv2_cascade
 @pytest.mark.parametrize("opts", [
     dict(feature="LBP"),

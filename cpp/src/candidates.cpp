@@ -4,6 +4,7 @@
 #include "ahcc/candidates.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -31,40 +32,90 @@ std::vector<uint32_t> mask_integral(const cv::Mat& m) {
 
 }  // namespace
 
-std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density) {
+double band_cell_windows(int min_size, int max_size, int step, const BandBudget& budget) {
+    double per_pixel = 0.0;
+    for (double s = min_size; s <= max_size; s *= budget.scale_factor) {
+        const double st = std::max(s < 2.0 * budget.window ? 2.0 * s / budget.window : s / budget.window, 1.0);
+        per_pixel += 1.0 / (st * st);
+    }
+    return static_cast<double>(step) * step * per_pixel;
+}
+
+std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density,
+                                           const BandBudget* budget) {
     if (cand.type() != CV_8UC1 || cand.empty()) throw std::invalid_argument("candidate mask must be a non-empty uint8 (H, W) image");
     if (min_size < 1 || max_size < min_size) throw std::invalid_argument("candidate sizes must satisfy 1 <= min_size <= max_size");
     if (!(density >= 0.0 && density <= 1.0)) throw std::invalid_argument("density must be in [0, 1]");
+    const bool capped = budget && budget->max_windows > 0.0;
+    if (capped && (budget->window < 1 || !(budget->scale_factor > 1.0))) throw std::invalid_argument("band budget: bad window or scale factor");
     const int H = cand.rows, W = cand.cols;
     const std::vector<uint32_t> S = mask_integral(cand);
     const size_t stride = static_cast<size_t>(W) + 1;
     const auto at = [&](int y, int x) { return S[static_cast<size_t>(y) * stride + static_cast<size_t>(x)]; };
+    struct Cell {
+        double density;
+        int index;  // row-major over the band's grid
+    };
     std::vector<CandidateBand> out;
+    std::vector<std::vector<Cell>> dense;
     for (long s = min_size; s <= max_size; s *= 2) {
         CandidateBand b;
         b.min_size = static_cast<int>(s);
         b.max_size = static_cast<int>(std::min<long>(2 * s - 1, max_size));
         const int g = std::max(1, static_cast<int>(s / 4));
         b.step = g;
-        b.mask = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
+        const int gw = (W + g - 1) / g;
         const int half = static_cast<int>(s / 2);
-        for (int y0c = 0; y0c < H; y0c += g) {
+        std::vector<Cell> cells;
+        for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
             const int cy = std::min(y0c + g / 2, H - 1);
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
-            const int y1c = std::min(y0c + g, H);
-            for (int x0c = 0; x0c < W; x0c += g) {
+            for (int j = 0, x0c = 0; x0c < W; ++j, x0c += g) {
                 const int cx = std::min(x0c + g / 2, W - 1);
                 const int wx0 = std::max(cx - half, 0), wx1 = static_cast<int>(std::min<long>(cx - half + s, W));
                 const uint32_t n = at(wy1, wx1) - at(wy0, wx1) - at(wy1, wx0) + at(wy0, wx0);
                 const double area = static_cast<double>(wx1 - wx0) * static_cast<double>(wy1 - wy0);
                 if (n == 0 || static_cast<double>(n) < density * area) continue;
-                ++b.cells;
-                const int x1c = std::min(x0c + g, W);
-                for (int y = y0c; y < y1c; ++y) std::fill(b.mask.ptr<uint8_t>(y) + x0c, b.mask.ptr<uint8_t>(y) + x1c, uint8_t{255});
+                cells.push_back(Cell{static_cast<double>(n) / area, i * gw + j});
             }
         }
         out.push_back(std::move(b));
+        dense.push_back(std::move(cells));
         if (s > max_size / 2) break;  // the next band would start past max_size (and s * 2 may overflow)
+    }
+    if (capped) {
+        // water-filling of the budget over the bands, in order of need
+        const size_t nb = out.size();
+        std::vector<double> need(nb), cost(nb);
+        for (size_t k = 0; k < nb; ++k) {
+            cost[k] = band_cell_windows(out[k].min_size, out[k].max_size, out[k].step, *budget);
+            need[k] = cost[k] * static_cast<double>(dense[k].size());
+        }
+        std::vector<size_t> order(nb);
+        for (size_t k = 0; k < nb; ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return need[a] < need[b]; });
+        double left = budget->max_windows;
+        for (size_t r = 0; r < nb; ++r) {
+            const size_t k = order[r];
+            const double share = std::min(need[k], left / static_cast<double>(nb - r));
+            left -= share;
+            const size_t keep = static_cast<size_t>(std::floor(share / cost[k] + 1e-9));
+            std::vector<Cell>& cells = dense[k];
+            if (keep >= cells.size()) continue;
+            std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.density > b.density; });
+            cells.resize(keep);
+        }
+    }
+    for (size_t k = 0; k < out.size(); ++k) {
+        CandidateBand& b = out[k];
+        const int g = b.step, gw = (W + g - 1) / g;
+        b.mask = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
+        b.cells = static_cast<int>(dense[k].size());
+        for (const Cell& c : dense[k]) {
+            const int y0c = (c.index / gw) * g, x0c = (c.index % gw) * g;
+            const int y1c = std::min(y0c + g, H), x1c = std::min(x0c + g, W);
+            for (int y = y0c; y < y1c; ++y) std::fill(b.mask.ptr<uint8_t>(y) + x0c, b.mask.ptr<uint8_t>(y) + x1c, uint8_t{255});
+        }
     }
     return out;
 }

@@ -105,7 +105,18 @@ void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand&
     const double k = std::min(p.candidates.enlarge, static_cast<double>(win.width) / band.min_size);
     const int top = std::min(band.max_size, win.width - 1);  // largest size the crops serve
     if (!(k > 1.0) || top < band.min_size) return;
-    for (const cv::Rect& b : band_boxes(band, top / 2 + 2)) {
+    // Enlarged crops are for small, separate groups of candidates (far balls): a group's box longer
+    // than 12 times the largest size served is left out, and the boxes taken smallest first add up to
+    // at most a quarter of the frame (enlarging a big area costs more than the rest of the frame).
+    std::vector<cv::Rect> boxes;
+    for (const cv::Rect& b : band_boxes(band, top / 2 + 2))
+        if (std::max(b.width, b.height) <= 12 * top) boxes.push_back(b);
+    std::stable_sort(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
+    const long budget = static_cast<long>(gray.rows) * gray.cols / 4;
+    long used = 0;
+    for (const cv::Rect& b : boxes) {
+        if (used + b.area() > budget) break;
+        used += b.area();
         const int uw = static_cast<int>(std::lround(b.width * k)), uh = static_cast<int>(std::lround(b.height * k));
         const int mw = static_cast<int>(static_cast<long>(top) * uw / b.width);  // `top` in crop pixels
         if (uw < win.width || uh < win.height || mw < win.width) continue;
@@ -193,8 +204,9 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     if (p.use_cascade && !cascade) throw std::invalid_argument("the cascade stage needs a cascade");
     const CandidateRule& rule = p.candidates;
     if (p.use_hsv && !rule.colour && !rule.not_field) throw std::invalid_argument("the candidate rule must take colour or not-field pixels");
-    if (!(rule.density >= 0.0 && rule.density <= 1.0) || !(rule.enlarge >= 1.0 && rule.enlarge <= 8.0))
-        throw std::invalid_argument("candidate density must be in [0, 1] and enlarge in [1, 8]");
+    if (!(rule.density >= 0.0 && rule.density <= 1.0) || !(rule.enlarge >= 1.0 && rule.enlarge <= 8.0) ||
+        !(rule.max_windows >= 0.0))
+        throw std::invalid_argument("candidate density must be in [0, 1], enlarge in [1, 8] and max_windows >= 0");
     const bool scored = !p.scorer.weights.empty();
     if (scored && p.scorer.weights.size() != static_cast<size_t>(kScoreFeatures))
         throw std::invalid_argument("the scorer needs " + std::to_string(kScoreFeatures) + " weights");
@@ -240,7 +252,8 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     if (p.use_cascade) {
         const cv::Size win = cascade->window_size();
         if (p.use_hsv) {
-            bands = candidate_bands(cand, lo_s, hi_s, rule.density);
+            const BandBudget budget{win.width, p.scale_factor, rule.max_windows};
+            bands = candidate_bands(cand, lo_s, hi_s, rule.density, &budget);
             for (const CandidateBand& b : bands)
                 if (b.cells) scan_band(*cascade, gray, b, p, raw);
         } else if (level_fits(gray.size(), win, p.scale_factor, lo_s, hi_s)) {

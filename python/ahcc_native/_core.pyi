@@ -107,6 +107,7 @@ def detect_balls(
     cand_not_field: bool,
     density: float,
     enlarge: float,
+    max_windows: float,
     score_weights: List[float],
     score_bias: float,
     min_score: float,
@@ -116,7 +117,8 @@ def detect_balls(
     debug: bool,
 ) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...
 def candidate_bands(
-    cand: npt.NDArray[np.uint8], min_size: int, max_size: int, density: float
+    cand: npt.NDArray[np.uint8], min_size: int, max_size: int, density: float, window: int = ...,
+    scale_factor: float = ..., max_windows: float = ...
 ) -> List[Tuple[int, int, int, npt.NDArray[np.uint8]]]: ...
 def band_boxes(mask: npt.NDArray[np.uint8], step: int, grow: int) -> npt.NDArray[np.int32]: ...
 

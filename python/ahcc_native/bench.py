@@ -130,8 +130,15 @@ def _method(name: str, cascade: Optional[str]) -> Callable[[np.ndarray], Any]:
         from .baseline import cv2_ahcc, cv2_classifier
         from .color import auto_profile
 
-        # the model's cascade file, all of its stages (cv2 cannot cut a cascade)
-        clf = cv2_classifier(str(resolve_model(cascade).cascade))
+        b = resolve_model(cascade)
+        xml = str(b.cascade)
+        if b.cascade_stages is not None:  # cv2 cannot cut a cascade: a cut copy
+            import tempfile
+
+            from .cascade_model import truncate_file
+
+            xml = truncate_file(b.cascade, Path(tempfile.mkdtemp(prefix="ahcc_bench_")) / "cascade.xml", b.cascade_stages)
+        clf = cv2_classifier(xml)
         scan = "masked" if name == "cv2_ahcc" else "crops"
         return lambda f: cv2_ahcc(f, clf, auto_profile(f), scan=scan)
     raise ValueError(f"method must be one of {', '.join(METHODS)}, got {name!r}")

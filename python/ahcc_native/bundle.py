@@ -79,13 +79,15 @@ class CandidateRule:
     patterned balls); the candidates are their union, inside the field hull when the hull stage runs.
     A window is scanned when at least ``density`` of its pixels (measured per size band on a grid) are
     candidates. Windows smaller than the cascade's window are scanned on crops enlarged up to
-    ``enlarge`` times (1: not at all).
+    ``enlarge`` times (1: not at all). ``max_windows`` caps the cascade windows a frame may cost (the
+    densest cells are kept; 0: no cap), so that a frame full of candidate colour stays fast.
     """
 
     colour: bool = True
     not_field: bool = False
     density: float = 0.05
     enlarge: float = 1.0
+    max_windows: float = 0.0
 
     def __post_init__(self) -> None:
         for k in ("colour", "not_field"):
@@ -93,14 +95,15 @@ class CandidateRule:
                 raise TypeError(f"candidates.{k} must be a bool, got {type(getattr(self, k)).__name__}")
         if not (self.colour or self.not_field):
             raise ValueError("candidates: colour or not_field must be true (no pixel would be a candidate)")
-        for k, lo, hi in (("density", 0.0, 1.0), ("enlarge", 1.0, 8.0)):
+        for k, lo, hi in (("density", 0.0, 1.0), ("enlarge", 1.0, 8.0), ("max_windows", 0.0, 1e9)):
             v = getattr(self, k)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not (lo <= float(v) <= hi):
                 raise ValueError(f"candidates.{k} must be a number in [{lo}, {hi}], got {v!r}")
             object.__setattr__(self, k, float(v))
 
     def as_dict(self) -> Dict[str, Any]:
-        return {"colour": self.colour, "not_field": self.not_field, "density": self.density, "enlarge": self.enlarge}
+        return {"colour": self.colour, "not_field": self.not_field, "density": self.density, "enlarge": self.enlarge,
+                "max_windows": self.max_windows}
 
 
 @dataclass(frozen=True)
@@ -213,7 +216,7 @@ def load_bundle(path: PathLike) -> ModelBundle:
     assert isinstance(fld, HsvProfile)
     cand = need("candidates", dict)
     try:
-        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge") if k in cand})
+        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge", "max_windows") if k in cand})
     except (TypeError, ValueError) as e:
         raise BundleError(f"{w}: candidates: {e}") from None
     pipe = need("pipeline", dict)
@@ -371,13 +374,15 @@ def resolve_model(model: Union[str, PathLike, ModelBundle, None]) -> ModelBundle
     if isinstance(model, ModelBundle):
         return model
     if model is None:
-        return model_bundle(DEFAULT_MODEL_NAME)
+        default: ModelBundle = model_bundle(DEFAULT_MODEL_NAME)
+        return default
     if not isinstance(model, (str, os.PathLike)):
         raise TypeError(f"model must be a bundled model's name or a path, got {type(model).__name__}")
     s = os.fspath(model)
     known = [m.name for m in models()]
     if isinstance(model, str) and s in known:
-        return model_bundle(s)
+        named: ModelBundle = model_bundle(s)
+        return named
     p = Path(s)
     if p.is_dir() or p.suffix.lower() == ".json":
         return load_bundle(p)

@@ -223,7 +223,7 @@ def _box_sums(c: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     return out
 
 
-def _profile_of(name: str, b: Sequence[int]) -> HsvProfile:
+def _profile_of(name: str, b: Any) -> HsvProfile:
     h0, h1, s0, s1, v0, v1 = (int(v) for v in b)
     lo_h, hi_h = (h0 % _NH) * _HQ, (h1 % _NH) * _HQ + _HQ - 1
     if h1 - h0 + 1 >= _NH:
@@ -315,7 +315,7 @@ def learn_profiles(items: Sequence[Any], frames: Optional[Sequence[np.ndarray]] 
     best = pick(target)
     kind = "white" if boxes[best, 6] else "coloured"
     ball = _profile_of(f"{name}_ball", boxes[best, :6])
-    alts = []
+    alts: List[Tuple[HsvProfile, float, float]] = []
     for goal in ALTERNATIVE_TARGETS:
         j = pick(goal)
         if j != best and all(_profile_of("", boxes[j, :6]).lower != a[0].lower or _profile_of("", boxes[j, :6]).upper

@@ -32,11 +32,22 @@ def check_band_args(cand: object, min_size: object, max_size: object, density: o
     return c, lo, hi, d
 
 
-def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float) -> List[Band]:
+def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float, window: int = 24,
+                    scale_factor: float = 1.1, max_windows: float = 0.0) -> List[Band]:
     """``[(min_size, max_size, step, mask), ...]``: per size band, the 0/255 mask of window centres whose
-    grid cell is dense (at least ``density`` of the window around it is non-zero in ``cand``)."""
+    grid cell is dense (at least ``density`` of the window around it is non-zero in ``cand``); with
+    ``max_windows`` > 0, the bands' estimated cascade windows (for a ``window``-pixel cascade at
+    ``scale_factor``) are capped there, each band over its share keeping its densest cells
+    (``reference/candidates.py`` states the rules)."""
     c, lo, hi, d = check_band_args(cand, min_size, max_size, density)
-    return [(int(a), int(b), int(g), m) for a, b, g, m in _core.candidate_bands(rows_contiguous(c), lo, hi, d)]
+    w = check_int("window", window, minimum=1)
+    sf = float(scale_factor)
+    if not sf > 1.0:
+        raise ValueError(f"scale_factor must be > 1, got {scale_factor!r}")
+    mw = float(max_windows)
+    if not mw >= 0.0:
+        raise ValueError(f"max_windows must be >= 0, got {max_windows!r}")
+    return [(int(a), int(b), int(g), m) for a, b, g, m in _core.candidate_bands(rows_contiguous(c), lo, hi, d, w, sf, mw)]
 
 
 def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:

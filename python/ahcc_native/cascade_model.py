@@ -504,3 +504,31 @@ def load_cascade(path: "str | os.PathLike[str]") -> CascadeModel:
     if top.get("type_id") == "opencv-haar-classifier" or (top.find("size") is not None and top.find("stageType") is None):
         return _parse_old(ctx, top, where)
     return _parse_new(ctx, top, where)
+
+
+def truncate_file(src: "str | os.PathLike[str]", dst: "str | os.PathLike[str]", stages: int) -> str:
+    """Write the cascade of ``src`` (new traincascade layout) cut after ``stages`` stages to ``dst``, for
+    tools that cannot cut a cascade themselves (``cv2.CascadeClassifier``); features are kept as they are.
+    Returns ``dst``.
+
+    Raises:
+        CascadeError: ``src`` is not a new-layout cascade file. ValueError: ``stages`` < 1.
+    """
+    if isinstance(stages, bool) or not isinstance(stages, int) or stages < 1:
+        raise ValueError(f"stages must be an int >= 1, got {stages!r}")
+    path = os.fspath(src)
+    try:
+        tree = ET.parse(path)
+    except ET.ParseError as e:
+        raise CascadeError(f"{path}: not a well-formed XML file ({e})") from None
+    casc = tree.getroot().find("cascade")
+    seq = casc.find("stages") if casc is not None else None
+    num = casc.find("stageNum") if casc is not None else None
+    if casc is None or seq is None or num is None:
+        raise CascadeError(f"{path}: <cascade>: not a new-layout cascade (stages and stageNum are needed)")
+    kids = [k for k in seq if isinstance(k.tag, str)]
+    for k in kids[stages:]:
+        seq.remove(k)
+    num.text = str(min(stages, len(kids)))
+    tree.write(os.fspath(dst), xml_declaration=True, encoding="utf-8")
+    return os.fspath(dst)

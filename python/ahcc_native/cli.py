@@ -67,21 +67,22 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
     from . import Detector
     from .data import sample_frames
-    from .pipeline import DEFAULT_MODEL
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cv2.setNumThreads(1)
-    det = Detector()
-    print(f"AHCC pipeline demo: model {det.model} ({DEFAULT_MODEL.name}), stages {'+'.join(det.stages)}, OpenCV {cv2.__version__}")
+    det = Detector(model=args.model)
+    colour = "learned colour table" if det.colour_model is not None else f"profile {det.profile}"
+    print(f"AHCC pipeline demo: model {det.model} ({det.bundle.path or det.cascade_path}), stages {'+'.join(det.stages)}, "
+          f"{colour}, OpenCV {cv2.__version__}")
     panel_done = False
     for f in sample_frames():
         img = _read(str(f))
         dets, info = det.detect(img, debug=True)
         ms = _median_ms(lambda: det.detect(img), 3)
         name = f"{f.parent.name}/{f.name}" if f.parent.name != "samples" else f.name
-        print(f"  {name}: {img.shape[1]}x{img.shape[0]}, profile {info.profile.name}, {len(info.blobs)} blobs, "
-              f"{len(info.windows)} windows, {len(dets)} balls {[(d.x, d.y, d.w, d.h, round(d.score, 1)) for d in dets[:3]]}, "
+        print(f"  {name}: {img.shape[1]}x{img.shape[0]}, searched {100 * (info.candidates > 0).mean():.1f} % of the frame, "
+              f"{len(info.windows)} windows, {len(dets)} balls {[(d.x, d.y, d.w, d.h, round(d.score, 2)) for d in dets[:3]]}, "
               f"{ms:.1f} ms")
         from .pipeline import draw, panel
 
@@ -98,6 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     d = sub.add_parser("demo", help="run on the bundled sample frames and write annotated images")
     d.add_argument("--out", default="out/demo", help="folder for the annotated images (default out/demo)")
+    d.add_argument("--model", default=None, help="a bundled model's name or a bundle folder (default: the default model)")
     d.set_defaults(func=cmd_demo)
     c = sub.add_parser("cascade", help="run an OpenCV cascade XML file on images (one JSON line per image)")
     c.add_argument("cascade", help="cascade XML file (OpenCV's new or old layout)")

@@ -14,7 +14,8 @@ Layouts (``Dataset.kind``):
     ``DIR`` with their images beside them. ``<object>`` entries whose ``<name>`` contains "ball"
     (case-insensitive; or ``names=``) are balls. VOC boxes are 1-based and inclusive (the VOC devkit's
     rule): ``x = xmin - 1``, ``w = xmax - xmin + 1``. The image is ``<filename>`` beside the XML (or in
-    ``JPEGImages/``).
+    ``JPEGImages/``); a ``<filename>`` without an image extension (as public sets write it) is looked up
+    with each extension. Images of the folder that no annotation names are ball-free frames.
 ``"info"``
     An OpenCV ``opencv_createsamples`` info file (a file, not a folder): ``path n x y w h [x y w h ...]``
     per line, paths relative to the info file's folder. Empty lines and lines starting with ``#`` are
@@ -342,8 +343,24 @@ def _is_ball(name: str, names: Optional[Sequence[str]]) -> bool:
     return name in names
 
 
+def _voc_image(x: Path, img_dir: Path, fn: str) -> Path:
+    """The image an annotation names: ``<filename>`` in the image folder or beside the XML; public sets
+    often write it without the extension, so a name without one is also tried with each image
+    suffix (lower and upper case)."""
+    names = [fn]
+    if not Path(fn).suffix or Path(fn).suffix.lower() not in IMAGE_SUFFIXES:
+        names += [fn + suf for suf in IMAGE_SUFFIXES] + [fn + suf.upper() for suf in IMAGE_SUFFIXES]
+    for folder in (img_dir, x.parent):
+        for n in names:
+            if _is_file(folder / n):
+                return folder / n
+    raise FileNotFoundError(f"{x}: image {img_dir / fn} (annotation/filename) does not exist"
+                            + ("" if len(names) == 1 else f" (tried the extensions {', '.join(IMAGE_SUFFIXES)})"))
+
+
 def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item]:
-    """Items of a VOC set: a folder (``Annotations/`` or ``*.xml`` in it) or one XML file."""
+    """Items of a VOC set: a folder (``Annotations/`` or ``*.xml`` in it) or one XML file. In a folder,
+    images that no annotation names are ball-free frames (public sets publish those without XML)."""
     path = Path(path)
     if path.is_file():
         xmls, img_dir = [path], path.parent
@@ -363,11 +380,7 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
         fn = root.findtext("filename")
         if not fn:
             raise ValueError(f"{x}: annotation/filename is missing")
-        img = img_dir / fn.strip()
-        if not _is_file(img) and _is_file(x.parent / fn.strip()):
-            img = x.parent / fn.strip()
-        if not _is_file(img):
-            raise FileNotFoundError(f"{x}: image {img} (annotation/filename) does not exist")
+        img = _voc_image(x, img_dir, fn.strip())
         rows = []
         for k, obj in enumerate(root.findall("object")):
             if not _is_ball((obj.findtext("name") or "").strip(), names):
@@ -388,6 +401,13 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
             rows.append((x0 - 1, y0 - 1, x1 - x0 + 1, y1 - y0 + 1))
         boxes = _boxes(rows)
         items.append(Item(img, boxes, len(boxes) > 0))
+    if not path.is_file():
+        named = {it.path.resolve() for it in items}
+        for folder in sorted({img_dir, *(x.parent for x in xmls)}):
+            for f in _images(folder):
+                if f.resolve() not in named:
+                    items.append(Item(f, _none(), False))
+                    named.add(f.resolve())
     return items
 
 

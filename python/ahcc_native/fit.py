@@ -11,21 +11,27 @@
    frames (``calibrate.learn_profiles``).
 3. **Sizes.** The window sizes span the labelled balls (``0.8 x`` the smallest to ``1.25 x`` the
    largest); when balls smaller than the cascade's window are common (more than 2 %), windows below
-   it are scanned on enlarged crops (``enlarge`` up to 3).
+   it are scanned on enlarged crops (``enlarge`` up to ``max_enlarge``, 2: down to 12 pixels for the
+   24-pixel window; smaller balls are left out, they cost the most to scan).
 4. **Candidates.** For each rule (ball colour, not field colour, both; inside the field hull or
    not) and each learned ball profile (the most selective boxes at several recall targets), the
    candidate recall (balls whose centre lies on the band of their size), the searched share of the
    frame and the estimated number of windows per frame are measured on the fitting frames at several
-   densities; the best recall within ``window_budget`` windows is kept (then the fewest windows).
+   densities; the best recall within ``window_budget`` windows is kept (then the fewest windows). In
+   the bundle, no frame may ask for more than ``FRAME_CAP`` (2) times the budget: a frame full of
+   candidate colour keeps its densest cells.
 5. **Cascade.** Positives: every labelled ball of the fitting frames, cropped to the window, more
    copies with the paper's augmentation (rotation +-20 deg, flip, brightness and contrast +-15 %,
    noise, scale 0.8-1.2). Negatives: the ball-free fitting frames and the ball-free parts of every
    labelled fitting frame, cut to where the candidate rule sends the cascade (the distractors it
    will meet: lines, robot feet, goal posts, shoes). ``ahcc_native.train`` trains it (resumable: the
    work folder ``<out>.work`` keeps finished stages until the bundle is written).
-6. **Bootstrapping and score.** The pipeline runs on fitting frames; its windows that match no ball
-   are the hard negatives of a learned score (a logistic regression over ``bundle.SCORE_FEATURES``
-   against the windows that do match a ball).
+6. **Bootstrapping and score.** Before the cascade proper, a short cascade (``bootstrap_stages``, 10)
+   is trained the same way and the pipeline runs with it on fitting frames: its windows that match no
+   ball (IoU < 0.2, centre outside every box) join the background images, spread through them, as
+   hard negatives. After the cascade, the pipeline runs on fitting frames again; its windows that
+   match no ball are the negatives of a learned score (a logistic regression over
+   ``bundle.SCORE_FEATURES`` against the windows that do match a ball).
 7. **Operating point.** On the validation frames: the cascade's stage count, ``min_neighbors``, the
    Hough check on or off, ``max_balls`` and ``min_score`` that give the best F1 among the points with
    precision >= ``min_precision`` (0.95), or the best F1 when none reaches it.
@@ -51,6 +57,8 @@ __all__ = ["FitOptions", "FitResult", "PRESETS", "fit", "ball_free_rects", "fit_
 
 PathLike = Union[str, "os.PathLike[str]"]
 DENSITIES = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
+#: A frame's candidate bands may cost at most this times the window budget (the densest cells are kept).
+FRAME_CAP = 2.0
 #: Thresholds of the learned colour table tried for the candidates (ball probability x 255).
 COLOUR_THRESHOLDS = (128, 180, 217, 230, 242)
 
@@ -66,18 +74,21 @@ class FitOptions:
     mode: str = "BASIC"
     max_depth: int = 1
     num_neg: int = 3000
-    min_positives: int = 2000
+    min_positives: int = 3000
     max_positives: int = 6000
     min_hit_rate: float = 0.995
     max_false_alarm: float = 0.5
-    max_enlarge: float = 3.0
+    max_enlarge: float = 2.0          # windows down to half the cascade's (smaller balls cost most to scan)
     min_precision: float = 0.95
-    scale_factor: float = 1.1
+    scale_factor: float = 1.2         # the pyramid step (1.1 scans twice the windows for little more recall)
     stage_choices: int = 8            # stage counts tried: the last this many
     neighbour_choices: Tuple[int, ...] = (1, 2, 3, 4)
     score_frames: int = 400           # fitting frames the score is learned on
     candidate_frames: int = 300       # fitting frames the candidate rule is chosen on
     window_budget: float = 60000.0    # windows per frame the candidate rule may cost (about 6 ms here)
+    cascade_seconds: float = 1200.0   # no cascade stage is started after this (the last stages mine longest)
+    bootstrap_stages: int = 10        # the bootstrapping round's short cascade (0: no round)
+    max_hard_negatives: int = 4000
     threads: Optional[int] = None
     seed: int = 0
 
@@ -95,7 +106,7 @@ PRESETS: Dict[str, Dict[str, Any]] = {
     "default": {},
     # a quick model (tests, a first look at a new set)
     "fast": dict(stages=10, num_neg=1000, min_positives=500, max_positives=1500, stage_choices=4, score_frames=150,
-                 candidate_frames=100),
+                 candidate_frames=100, bootstrap_stages=0),
     # the paper's cascade: depth-3 trees (hours)
     "paper": dict(max_depth=3, num_neg=4996, min_positives=1020),
 }
@@ -178,7 +189,7 @@ def _load_sets(paths: Sequence[PathLike], part: str) -> List[_Set]:
 
     out = []
     for p in paths:
-        ds = datasets.load(p)
+        ds = datasets.load(Path(p))
         if ds.kind in ("bg", "posneg"):
             raise ValueError(f"dataset {p} ({ds.kind}) has no ball boxes: ahcc fit needs labelled balls "
                              "(YOLO, VOC, masks or an info file)")
@@ -391,7 +402,8 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
         pick = min(table, key=lambda t: t["windows"])
     prof = colours[int(pick["profile"])]
     what = f"box {prof.lower}..{prof.upper}" if hasattr(prof, "lower") else f"colour table >= {prof.threshold}"
-    rule = CandidateRule(bool(pick["colour"]), bool(pick["not_field"]), float(pick["density"]), base.candidates.enlarge)
+    rule = CandidateRule(bool(pick["colour"]), bool(pick["not_field"]), float(pick["density"]), base.candidates.enlarge,
+                         FRAME_CAP * budget)
     log(f"candidates: {'colour' if rule.colour else ''}{'+' if rule.colour and rule.not_field else ''}"
         f"{'not-field' if rule.not_field else ''}{' in the hull' if pick['hull'] else ''}, ball {what}, "
         f"density {rule.density}: recall {pick['recall']:.3f} (best of all {max(t['recall'] for t in table):.3f}), "
@@ -440,6 +452,56 @@ def _negatives(items: Sequence[Any], base: Any, use_hull: bool, window: int, log
     return bgs, {"background_images": len(bgs), "background_pixels": pixels}
 
 
+def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log) -> List[np.ndarray]:
+    """Grey crops (the window grown by a quarter on each side) of the probe pipeline's windows that
+    match no ball on fitting frames: IoU below 0.2 with every ball and the centre outside every box."""
+    from .datasets import read_image
+    from .evaluate import iou_matrix
+    from .kernels import bgr_to_gray
+    from .pipeline import Detector
+
+    det = Detector(model=probe.with_(stages=tuple(s for s in probe.stages if s != "hough"), scorer=None, max_balls=0,
+                                     min_score=-1e12, params=dict(probe.params, min_neighbors=1)))
+    out: List[np.ndarray] = []
+    sel = _subset(items, max(1, opt.max_hard_negatives // 4))
+    for it in log.bar(sel, "bootstrapping"):
+        img = read_image(it.path)
+        dets = det.detect(img)
+        if not dets:
+            continue
+        grey = bgr_to_gray(img)
+        H, W = grey.shape
+        boxes = np.asarray([(d.x, d.y, d.w, d.h) for d in dets], np.float64)
+        iou = iou_matrix(boxes, it.boxes) if len(it.boxes) else np.zeros((len(dets), 0))
+        for k, d in enumerate(dets):
+            cx, cy = d.x + d.w / 2.0, d.y + d.h / 2.0
+            inside = any(x <= cx < x + w and y <= cy < y + h for x, y, w, h in it.boxes.tolist())
+            if inside or (iou.shape[1] and iou[k].max() >= 0.2):
+                continue
+            m = max(1, d.w // 4)
+            x0, y0, x1, y1 = max(d.x - m, 0), max(d.y - m, 0), min(d.x + d.w + m, W), min(d.y + d.h + m, H)
+            if x1 - x0 >= opt.window and y1 - y0 >= opt.window:
+                out.append(np.ascontiguousarray(grey[y0:y1, x0:x1]))
+        if len(out) >= opt.max_hard_negatives:
+            break
+    return out[:opt.max_hard_negatives]
+
+
+def _interleave(base: List[np.ndarray], extra: List[np.ndarray]) -> List[np.ndarray]:
+    """``extra`` spread evenly through ``base`` (the trainer mines background images in list order)."""
+    if not extra:
+        return list(base)
+    out: List[np.ndarray] = []
+    step = len(base) / len(extra)
+    j = 0
+    for k, e in enumerate(extra):
+        while j < len(base) and j < (k + 1) * step:
+            out.append(base[j])
+            j += 1
+        out.append(e)
+    return out + base[j:]
+
+
 def _logistic(X: np.ndarray, y: np.ndarray, l2: float = 1.0, iters: int = 60) -> Tuple[np.ndarray, float]:
     """Weights and bias of an L2-regularised logistic regression (Newton steps) on standardised
     features, returned for the raw features."""
@@ -468,6 +530,19 @@ def _run(detector: Any, frames: Sequence[np.ndarray]) -> List[Tuple[np.ndarray, 
         dets, info = detector.detect(img, debug=True)
         out.append((np.asarray([(d.x, d.y, d.w, d.h) for d in dets], np.int32).reshape(-1, 4),
                     np.asarray([d.score for d in dets], np.float64), info.features))
+    return out
+
+
+def _keep_neighbours(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
+                     mn: int) -> List[Tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """The windows of each run with more than ``mn`` neighbours (feature 0 is their log)."""
+    out = []
+    for bx, sc, f in runs:
+        if len(f):
+            k = f[:, 0] > math.log(mn) + 1e-9
+            out.append((bx[k], sc[k], f[k]))
+        else:
+            out.append((bx, sc, f))
     return out
 
 
@@ -576,7 +651,10 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         good.append(it)
     items = _check_boxes(good)
     fit_items, val_items = fit_split(items, opt.val_fraction, opt.seed)
-    nb = lambda its: sum(len(it.boxes) for it in its)  # noqa: E731
+
+    def nb(its: Sequence[Any]) -> int:
+        return sum(len(it.boxes) for it in its)
+
     if nb(fit_items) == 0 or nb(val_items) == 0:
         raise ValueError(f"too few labelled balls to fit and validate: {nb(fit_items)} in the fitting part, "
                          f"{nb(val_items)} in the validation part (val_fraction {opt.val_fraction})")
@@ -630,9 +708,24 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     bgs, neg_fig = _negatives(fit_items, base, use_hull, opt.window, log)
     log(f"cascade: {len(pos)} positives from {n_boxes} balls, {neg_fig['background_images']} background images "
         f"({neg_fig['background_pixels'] / 1e6:.1f} M pixels)")
+    t_cascade = time.perf_counter()
+    boot_fig: Dict[str, Any] = {}
+    if opt.bootstrap_stages:
+        # the bootstrapping round: a short cascade, the pipeline with it on fitting frames, and its
+        # windows that match no ball become background images of the cascade proper
+        probe = train_cascade(pos, bgs, work / "probe", stages=opt.bootstrap_stages, feature=opt.feature, mode=opt.mode,
+                              width=opt.window, height=opt.window, max_depth=opt.max_depth,
+                              num_neg=max(500, opt.num_neg // 3), min_hit_rate=opt.min_hit_rate,
+                              max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress)
+        hard = _hard_negatives(fit_items, base.with_(cascade=probe.cascade, cascade_stages=None), opt, log)
+        bgs = _interleave(bgs, hard)
+        boot_fig = {"probe_stages": len(probe.stages), "hard_negatives": len(hard)}
+        log(f"bootstrapping: a {len(probe.stages)}-stage cascade's {len(hard)} false windows on fitting frames join the "
+            "negatives")
     tr = train_cascade(pos, bgs, work / "cascade", stages=opt.stages, feature=opt.feature, mode=opt.mode, width=opt.window,
                        height=opt.window, max_depth=opt.max_depth, num_neg=opt.num_neg, min_hit_rate=opt.min_hit_rate,
-                       max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress)
+                       max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress,
+                       time_budget_s=max(60.0, opt.cascade_seconds - (time.perf_counter() - t_cascade)))
     n_stages = len(tr.stages)
     log(f"cascade: {n_stages} stages in {tr.seconds:.0f} s ({tr.stop})")
     casc = tr.cascade
@@ -658,9 +751,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
             for mn in opt.neighbour_choices:
                 # min_neighbors mn keeps the groups of more than mn windows: approximated here by the
                 # neighbour count (feature 0); the chosen point is run again exactly below
-                keep = lambda r: [(bx[f[:, 0] > math.log(mn) + 1e-9], sc[f[:, 0] > math.log(mn) + 1e-9],  # noqa: E731
-                                   f[f[:, 0] > math.log(mn) + 1e-9]) if len(f) else (bx, sc, f) for bx, sc, f in r]
-                frm, vrm = keep(fr), keep(vr)
+                frm, vrm = _keep_neighbours(fr, mn), _keep_neighbours(vr, mn)
                 X = [f for (_, _, f) in frm if len(f)]
                 Y = [match(it.boxes, bx, sc)[0] for (bx, sc, f), it in zip(frm, score_items) if len(f)]
                 weights, bias = None, 0.0
@@ -685,7 +776,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                                        "meets_precision") if k in exact})
     log(f"exact run of that point: validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, "
         f"F1 {best['f1']:.3f} at min_score {best['min_score']:.4f}")
-    validation = {"split": f"validation part of the fitted frames ({len(val_items)} frames, {nb(val_items)} balls; "
+    validation: Dict[str, Any] = {"split": f"validation part of the fitted frames ({len(val_items)} frames, "
+                                              f"{nb(val_items)} balls; "
                            f"seeded hash of file names, seed {opt.seed}, fraction {opt.val_fraction})",
                   "level": "object", "iou": 0.5, **{k: best[k] for k in ("precision", "recall", "f1", "tp", "fp", "fn",
                                                                           "fp_per_image") if k in best},
@@ -704,7 +796,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                        "split": f"the {part!r} frames of each set; validation: {validation['split']}"},
               "validation": validation,
               "fit": {"preset": preset, "options": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(opt).items()},
-                      "profiles": lp.as_dict(), "sizes": size_fig, "negatives": neg_fig,
+                      "profiles": lp.as_dict(), "sizes": size_fig, "negatives": neg_fig, "bootstrap": boot_fig,
                       "cascade": {"stages_trained": n_stages, "stop": tr.stop, "seconds": tr.seconds,
                                   "positives": int(len(pos))},
                       "seconds": seconds, "version": __version__},

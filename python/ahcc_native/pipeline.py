@@ -12,7 +12,8 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
    octave, a grid cell is dense when at least ``density`` of the window around it is candidate; the
    cascade scans the band's sizes only at window centres on dense cells. Sizes below the cascade's
    window are scanned on crops of the groups of dense cells enlarged by up to ``enlarge``
-   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame.
+   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame: only groups whose box is at most
+   12 times the largest size served on its longer side, smallest first, up to a quarter of the frame.
    Without ``"hsv"`` the cascade runs on the region of interest (or the whole frame), sizes
    ``[2 min_radius, 2 max_radius]``.
 3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``) of all bands, sorted by ``(w, h, y,
@@ -389,7 +390,7 @@ class Detector:
             rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
-            self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge,
+            self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
             [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
             None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", debug)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
@@ -421,7 +422,13 @@ class Detector:
         top = min(s1, win_w - 1)
         if not k > 1.0 or top < s0:
             return out
-        for bx, by, bw, bh in self._k.band_boxes(bmask, step, top // 2 + 2).tolist():
+        boxes = [b for b in self._k.band_boxes(bmask, step, top // 2 + 2).tolist() if max(b[2], b[3]) <= 12 * top]
+        boxes.sort(key=lambda b: b[2] * b[3])
+        budget, used = H * W // 4, 0
+        for bx, by, bw, bh in boxes:
+            if used + bw * bh > budget:
+                break
+            used += bw * bh
             uw, uh = _lround(bw * k), _lround(bh * k)
             mw = top * uw // bw
             if uw < win_w or uh < win_h or mw < win_w:
@@ -466,7 +473,13 @@ class Detector:
                 roi = hull
         cand: Optional[np.ndarray] = roi
         if "hsv" in st:
-            parts = ([ball] if rule.colour else []) + ([255 - green] if rule.not_field else [])  # type: ignore[operator]
+            parts: List[np.ndarray] = []
+            if rule.colour:
+                assert ball is not None
+                parts.append(ball)
+            if rule.not_field:
+                assert green is not None
+                parts.append(255 - green)
             c = parts[0] if len(parts) == 1 else (parts[0] | parts[1])
             cand = c if roi is None else (c & roi)
         lo_s, hi_s = 2 * self.min_radius, 2 * self.max_radius
@@ -478,7 +491,7 @@ class Detector:
             chunks: List[np.ndarray] = []
             if "hsv" in st:
                 assert cand is not None
-                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density)
+                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density, win[0], self.scale_factor, rule.max_windows)
                 for b in bands:
                     if b[3].any():
                         chunks += self._scan_band(gray, b)

@@ -414,7 +414,8 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
                   max_depth: Optional[int] = None, max_weak: Optional[int] = None, num_pos: Optional[int] = None,
                   num_neg: Optional[int] = None, boost: Optional[str] = None, threads: Optional[int] = None,
                   seed: int = 0, progress: Optional[TextIO] = sys.stderr,
-                  on_stage: Optional[Callable[[StageReport], None]] = None, on_error: str = "raise") -> TrainResult:
+                  on_stage: Optional[Callable[[StageReport], None]] = None, on_error: str = "raise",
+                  time_budget_s: Optional[float] = None) -> TrainResult:
     """Train a cascade into the folder ``out`` (resuming a run found there); see the module docstring.
 
     Args:
@@ -428,6 +429,8 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
         progress: where the per-stage progress bar and the summary go (None: silent).
         on_error: an input image that is missing, truncated or undecodable: ``"raise"`` (default)
             stops with its name; ``"skip"`` leaves it out and reports it (on ``progress``, or stderr).
+        time_budget_s: no new stage is started after this many seconds of this call (None: no limit);
+            the stages done so far are the cascade (``stop`` says so).
 
     Returns:
         TrainResult with the cascade path, per-stage figures and why training stopped.
@@ -492,6 +495,9 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
     min_acceptance = p.max_false_alarm ** p.stages / p.max_depth
     stop = f"{p.stages} stages trained"
     for k in range(len(done), p.stages):
+        if time_budget_s is not None and done and time.perf_counter() - t_start > time_budget_s:
+            stop = f"time budget: {time.perf_counter() - t_start:.0f} s > {time_budget_s:.0f} s before stage {k}"
+            break
         bar.start(k)
         t0 = time.perf_counter()
         ok = np.flatnonzero(trainer.passes(positives))

@@ -23,6 +23,21 @@ struct CandidateBand {
     int cells = 0;  ///< dense cells (0: nothing to scan in this band)
 };
 
+/// A cap on the windows a frame's bands may ask of the cascade (so that no frame costs much more than
+/// the model's budget): the estimated windows of a dense cell of band [s0, s1] with grid step g are
+/// g^2 * sum over s = s0, s0 f, s0 f^2, ... <= s1 of 1 / max(1, step(s))^2, step(s) = 2 s / window
+/// below twice the window, s / window above (the scan step in frame pixels). The budget is shared out
+/// by water-filling: bands in order of need (then band order) each get min(need, left / bands left);
+/// a band over its share keeps its densest cells (n / area in double, descending; ties by cell index).
+struct BandBudget {
+    int window = 24;
+    double scale_factor = 1.1;
+    double max_windows = 0.0;  ///< 0: no cap
+};
+
+/// @brief The estimated windows of one dense cell of a band (BandBudget).
+double band_cell_windows(int min_size, int max_size, int step, const BandBudget& budget);
+
 /// @brief The bands of a candidate mask.
 ///
 /// Bands: [s, min(2 s - 1, max_size)] for s = min_size, 2 min_size, 4 min_size, ... <= max_size.
@@ -32,8 +47,10 @@ struct CandidateBand {
 /// cell is dense when the window holds n > 0 candidate pixels and n >= density * area (in double).
 /// @param cand     CV_8UC1, non-zero = candidate; rows may be strided.
 /// @param density  in [0, 1].
+/// @param budget   when not null and max_windows > 0: the cap above.
 /// @throws std::invalid_argument on a wrong type, sizes < 1 or min_size > max_size, or density outside [0, 1].
-std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density);
+std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density,
+                                           const BandBudget* budget = nullptr);
 
 /// @brief Boxes of the 8-connected groups of dense cells of a band (cells as pixel rectangles,
 /// clipped to the frame), each grown by `grow` pixels on every side and clipped, then boxes that

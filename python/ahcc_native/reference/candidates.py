@@ -10,6 +10,13 @@ min(i g + g // 2, H - 1))``. Its density window is the ``s x s`` square whose to
 ``n > 0`` candidate pixels and ``n >= density * area`` (compared in float64). The band's mask is 255
 on the pixels of its dense cells.
 
+The cap (``max_windows`` > 0): a dense cell of band ``[s0, s1]`` with step ``g`` costs about
+``g^2 * sum(1 / max(1, step(s))^2)`` windows over ``s = s0, s0 f, s0 f^2, ... <= s1`` (``f`` the scale
+factor; ``step(s) = 2 s / window`` below twice the window, ``s / window`` above). The budget is shared
+out by water-filling: bands in order of need (stable), each taking ``min(need, left / bands left)``;
+a band over its share keeps its ``floor(share / cost + 1e-9)`` densest cells (``n / area`` descending,
+ties in row-major cell order).
+
 Band boxes: 8-connected groups of dense cells, each as the box of its cells (clipped to the frame)
 grown by ``grow`` pixels on every side and clipped; boxes that overlap are merged (the first pair
 found, scanning pairs in order, until none overlaps), then sorted by ``(y, x)``.
@@ -27,7 +34,19 @@ __all__ = ["candidate_bands", "band_boxes", "score_features"]
 Band = Tuple[int, int, int, np.ndarray]
 
 
-def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float) -> List[Band]:
+def band_cell_windows(min_size: int, max_size: int, step: int, window: int, scale_factor: float) -> float:
+    """The estimated windows of one dense cell of a band (module docstring, the cap)."""
+    per_pixel = 0.0
+    s = float(min_size)
+    while s <= max_size:
+        st = max(2.0 * s / window if s < 2.0 * window else s / window, 1.0)
+        per_pixel += 1.0 / (st * st)
+        s *= scale_factor
+    return float(step) * step * per_pixel
+
+
+def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float, window: int = 24,
+                    scale_factor: float = 1.1, max_windows: float = 0.0) -> List[Band]:
     """``[(min_size, max_size, step, mask), ...]`` of a uint8 (H, W) candidate mask (module docstring)."""
     if min_size < 1 or max_size < min_size:
         raise ValueError("candidate sizes must satisfy 1 <= min_size <= max_size")
@@ -36,7 +55,7 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
     H, W = cand.shape
     S = np.zeros((H + 1, W + 1), np.int64)
     S[1:, 1:] = (cand != 0).astype(np.int64).cumsum(0).cumsum(1)
-    out: List[Band] = []
+    bands, dense = [], []
     s = min_size
     while s <= max_size:
         g = max(1, s // 4)
@@ -46,10 +65,30 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
         wy0, wy1 = np.maximum(cy - s // 2, 0), np.minimum(cy - s // 2 + s, H)
         n = S[wy1][:, wx1] - S[wy0][:, wx1] - S[wy1][:, wx0] + S[wy0][:, wx0]
         area = (wy1 - wy0).astype(np.float64)[:, None] * (wx1 - wx0).astype(np.float64)[None, :]
-        dense = (n > 0) & (n.astype(np.float64) >= density * area)
-        mask = np.repeat(np.repeat(dense, g, axis=0), g, axis=1)[:H, :W].astype(np.uint8) * 255
-        out.append((s, min(2 * s - 1, max_size), g, mask))
+        ok = (n > 0) & (n.astype(np.float64) >= density * area)
+        idx = np.flatnonzero(ok.ravel())
+        dense.append((idx, (n.astype(np.float64) / area).ravel()[idx], ok.shape))
+        bands.append((s, min(2 * s - 1, max_size), g))
         s *= 2
+    if max_windows > 0:
+        cost = [band_cell_windows(lo, hi, g, window, scale_factor) for lo, hi, g in bands]
+        need = [c * len(d[0]) for c, d in zip(cost, dense)]
+        left = float(max_windows)
+        order = sorted(range(len(bands)), key=lambda k: need[k])
+        for r, k in enumerate(order):
+            share = min(need[k], left / (len(bands) - r))
+            left -= share
+            keep = int(math.floor(share / cost[k] + 1e-9))
+            idx, dens, shape = dense[k]
+            if keep < len(idx):
+                o = np.argsort(-dens, kind="stable")[:keep]
+                dense[k] = (idx[o], dens[o], shape)
+    out: List[Band] = []
+    for (lo, hi, g), (idx, _, shape) in zip(bands, dense):
+        grid = np.zeros(shape[0] * shape[1], bool)
+        grid[idx] = True
+        mask = np.repeat(np.repeat(grid.reshape(shape), g, axis=0), g, axis=1)[:H, :W].astype(np.uint8) * 255
+        out.append((lo, hi, g, mask))
     return out
 
 
