@@ -58,8 +58,9 @@ test-cv5: setup
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
 
-# Retrain the ball cascade (the paper's preset, seeded, shared/data training split) and remake the
-# bundled orange and white models with their held-out figures (scripts/make_models.py). About an hour here.
+# Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
+# robocup_msl training splits) and measure every bundled model on the held-out frames (index % 5 == 4)
+# into models/models.json (scripts/make_models.py). About 45 minutes here.
 models: setup
 	$(PY) scripts/make_models.py
 
@@ -83,9 +84,10 @@ SAN_TESTS ?= tests
 # CI's subset: everything but the NumPy-reference sweep (test_reference), the ROS subprocess tests
 # (their frame-rate assertions assume an uninstrumented node: under ASan one missed its 90 % of frames
 # received when the second core was busy) and the two 22-cascade OpenCV sweeps of test_cascade (the
-# same engine code runs in test_cascade's other tests on real photos). The whole suite
+# same engine code runs in test_cascade's other tests on real photos), and test_fit (ahcc fit's whole
+# recipe, minutes of cascade training: the trainer's native code runs under ASan in test_train). The whole suite
 # (make test-sanitize) takes about 30 minutes here, twice the subset.
-SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py \
+SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py \
   -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").

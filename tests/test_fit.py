@@ -40,7 +40,16 @@ def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     assert {"precision", "recall", "f1", "split"} <= set(v) and "validation part" in v["split"]
     names = B.read_trained_on(b)
     assert sorted(names.values()) == sorted(p.name for p in (scenes / "images").iterdir())
-    assert (fitted / "report.md").read_text().startswith("# Model `model`")
+    report = (fitted / "report.md").read_text()
+    assert report.startswith("# Model model: validation")
+    # the report's figures at the operating point are the bundle's validation figures (the same frames, run again)
+    assert f"| {v['tp']} | {v['fp']} | {v['fn']} | {100 * v['precision']:.1f} | {100 * v['recall']:.1f} |" in report
+    ablation = report.split("## Ablation")[1].split("## ")[0]
+    assert [ln.split("|")[1].strip() for ln in ablation.splitlines() if ln.startswith("| ") and "%" not in ln] == [
+        "cascade", "hsv + cascade", "hull + hsv + cascade", "hull + hsv + cascade + hough"]
+    assert "## Operating points tried (validation)" in report and "## Log" in report
+    for png in ("confusion.png", "pr_curve.png"):
+        assert (fitted / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     boot = b.record["fit"]["bootstrap"]
     assert boot["probe_stages"] == 2 and boot["hard_negatives"] >= 1  # the bootstrapping round ran
     assert not (fitted.parent / "model.work").exists()

@@ -162,9 +162,24 @@ def test_hough_only_keeps_confirmed_windows() -> None:
         assert d.x <= d.cx < d.x + d.w and d.y <= d.cy < d.y + d.h
 
 
+def test_hough_on_wide_windows_runs_decimated_and_finds_the_circle() -> None:
+    """A window wider than HOUGH_WINDOW (here a 97-pixel blob) is checked on every 2nd pixel of its
+    patch: the circle still comes back at the ball, in frame coordinates, and the one-call C++
+    pipeline, the Python data flow on the native kernels and the NumPy reference agree."""
+    from ahcc_native.pipeline import HOUGH_WINDOW, native_kernels
+
+    img = synthetic_frame(240, 320)  # ball centre (192, 144), radius 48
+    kw = dict(model="proto", stages=("hsv", "hough"), min_radius=2, max_radius=80)
+    dets = an.Detector(**kw).detect(img)
+    assert dets and dets[0].w > HOUGH_WINDOW
+    d = dets[0]
+    assert abs(d.cx - 192) <= 4 and abs(d.cy - 144) <= 4 and 40 <= d.r <= 56, d
+    assert dets == an.Detector(**kw, _kernels=native_kernels()).detect(img) == ref.Detector(**kw).detect(img)
+
+
 def test_hsv_without_cascade_uses_blobs() -> None:
     img = synthetic_frame(90, 120)
-    dets = an.Detector(stages=("hsv",), min_radius=2).detect(img)
+    dets = an.Detector(model="proto", stages=("hsv",), min_radius=2).detect(img)
     assert dets and dets[0].w >= 10
 
 

@@ -15,11 +15,11 @@ from ahcc_native.pipeline import DEFAULT_MODEL
 def test_bundled_manifest() -> None:
     ms = an.models()
     names = [m.name for m in ms]
-    assert {"orange", "white", "proto"} <= set(names) and len(set(names)) == len(names)
+    assert {"orange", "msl", "white", "proto"} <= set(names) and len(set(names)) == len(names)
     proto = registry.model_info("proto")
     assert proto.status == "prototype" and proto.path.is_file()
     assert an.model_path("orange") == DEFAULT_MODEL.resolve()
-    assert registry.model_info("white").profile == "white" and registry.model_info("orange").profile == "auto"
+    assert registry.model_info("white").profile == "white" and registry.model_info("orange").profile == "orange_ball"  # learned by ahcc fit
     assert set(proto.licences) == {"orange_ball", "robocup_msl", "soccer_posneg"}
     assert "index % 5 == 4" in proto.split
     for m in ms:

@@ -1,8 +1,8 @@
 """The ROS 1 node end to end: a real rosmaster on 127.0.0.1, the node as a subprocess, real frames.
 
-Frames (data: held-out robocup_msl frames, index % 5 == 4 in name order, YOLO labels). The default
-model (``orange``) is weak on these: its best detection lies inside the labelled ball box in 20 of the
-151 held-out frames with one ball (measured 2026-12-12). The test publishes the first five of those
+Frames (data: held-out robocup_msl frames, index % 5 == 4 in name order, YOLO labels), model ``msl``
+(``ahcc fit`` on the robocup_msl training split). Its best detection lies inside the labelled ball box
+in 72 of the 128 held-out frames with one ball (measured 2026-12-18). The test publishes five of those
 and says so; it does not use frames where the model misses, because this test checks the node, not
 the model (models.json has the model's figures). Each frame is published ``REPEAT`` times (a still camera),
 more than ``--max-coast`` + 1, so the track has moved to the new scene by its last copy.
@@ -25,7 +25,7 @@ pytestmark = pytest.mark.skipif(_reason is not None, reason=_reason or "")
 
 MSL = SHARED_DATA / "robocup_msl"
 FRAMES = ["20190606_r2_cam3_20190606_204352", "20190606_r4_cam0_20190606_211950", "20220715_r7_cam0_20220715_174616",
-          "20220715_r7_cam2_20220715_171331", "20220715_r7_cam2_20220715_172230"]
+          "20220715_r7_cam2_20220715_171331", "20220715_r7_cam0_20220715_171335"]
 REPEAT = 4
 MAX_COAST = 2
 TOPICS = {"image_topic": "/camera/image_raw", "ball_topic": "/ahcc/ball", "ack_topic": "/ahcc/annotated"}
@@ -80,7 +80,7 @@ def test_positions_against_labels_malformed_and_shutdown(master: RosMaster) -> N
     # the same scene as rgb8 gives the same answer; mono8 is decoded and processed (no colour: no ball expected)
     items.append({"path": path[FRAMES[-1]], "repeat": 1, "tag": "rgb8", "encoding": "rgb8"})
     items.append({"path": path[FRAMES[-1]], "repeat": 1, "tag": "mono8", "encoding": "mono8"})
-    node = _node(master)
+    node = _node(master, "--model", "msl")
     try:
         result = run_probe(master, dict(TOPICS, mode="lockstep", timeout=20.0, frames=items))
     finally:

@@ -183,6 +183,24 @@ std::vector<double> score_features(const cv::Rect& w, int neighbours, double sup
             support};
 }
 
+namespace {
+
+// The Hough check's widest window at full resolution; wider ones are checked on every f-th pixel.
+constexpr int kHoughWindow = 64;
+
+// Every f-th pixel of every f-th row of a grey image, from (0, 0).
+cv::Mat every_nth(const cv::Mat& src, int f) {
+    cv::Mat out((src.rows + f - 1) / f, (src.cols + f - 1) / f, CV_8UC1);
+    for (int i = 0; i < out.rows; ++i) {
+        const uint8_t* s = src.ptr<uint8_t>(i * f);
+        uint8_t* d = out.ptr<uint8_t>(i);
+        for (int j = 0; j < out.cols; ++j) d[j] = s[j * f];
+    }
+    return out;
+}
+
+}  // namespace
+
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1) {
     cv::Mat edges;
     cv::Canny(patch, edges, std::max(param1 / 2.0, 1.0), param1);
@@ -310,16 +328,20 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         if (p.use_hough) {
             const int m = std::max(w / 4, 1);
             const int px = std::max(x - m, 0), py = std::max(y - m, 0);
-            const cv::Mat patch = gray(cv::Rect(px, py, std::min(x + w + m, W) - px, std::min(y + h + m, H) - py));
+            const cv::Mat full = gray(cv::Rect(px, py, std::min(x + w + m, W) - px, std::min(y + h + m, H) - py));
+            // windows wider than kHoughWindow are checked on every f-th pixel of their patch (the
+            // vote grows with the patch's area times its radii: a 320-pixel window took a second)
+            const int f = (w + kHoughWindow - 1) / kHoughWindow, ws = w / f;
+            const cv::Mat patch = f == 1 ? full : every_nth(full, f);
             const int side = std::max(patch.rows, patch.cols);
             const std::vector<cv::Vec3f> circles = hough_circles(patch, 1.0, static_cast<double>(side), p.hough_param1,
-                                                                 p.hough_param2, std::max(w / 4, 1), std::max(3 * w / 4, 2));
+                                                                 p.hough_param2, std::max(ws / 4, 1), std::max(3 * ws / 4, 2));
             bool found = false;
             for (const cv::Vec3f& c : circles) {
-                const double fx = px + static_cast<double>(c[0]), fy = py + static_cast<double>(c[1]);
+                const double fx = px + static_cast<double>(c[0]) * f, fy = py + static_cast<double>(c[1]) * f;
                 if (x <= fx && fx < x + w && y <= fy && fy < y + h) {
                     support = circle_support(patch, c[0], c[1], c[2], p.hough_param1);
-                    cx = fx, cy = fy, r = static_cast<double>(c[2]);
+                    cx = fx, cy = fy, r = static_cast<double>(c[2]) * f;
                     found = true;
                     break;
                 }

@@ -1,8 +1,9 @@
 """``ahcc calibrate``: the paper's HSV grid search for the ball-colour profile, on a TRAINING split.
 
 For every profile of a grid, the pipeline runs without the cascade (``stages = hull, hsv, hough``:
-colour candidates inside the field hull, each confirmed by the Hough check) on the training images,
-and two figures are taken:
+colour candidates inside the field hull, each confirmed by the Hough check; the pipeline's default
+parameters, no model's colour table, learned score or operating point) on the training images, and
+two figures are taken:
 
 * recall: on sets with boxes, the fraction of labelled balls matched one-to-one by a confirmed
   candidate whose centre lies inside the ball's box (``evaluate.match(rule="centre")``; a colour blob
@@ -80,7 +81,12 @@ def score_profile(profile: HsvProfile, frames: Sequence[np.ndarray], items: Sequ
                   rule: str = "centre", **detector_options: Any) -> Tuple[float, float]:
     """``(recall, false positives)`` of one profile on the frames (see the module docstring)."""
     from .pipeline import Detector
+    from .registry import model_path
 
+    if "model" not in detector_options and "cascade" not in detector_options:
+        # the paper's plain pipeline: no model's colour table, learned score or operating point (the
+        # cascade file is not run: the stages leave it out)
+        detector_options = dict(detector_options, cascade=str(model_path("proto")))
     det = Detector(profile=profile, stages=STAGES, **detector_options)
     dets = [det.detect(f) for f in frames]
     boxed = any(len(it.boxes) for it in items)

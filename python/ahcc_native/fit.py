@@ -802,8 +802,9 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                       "seconds": seconds, "version": __version__},
               "trained_on": "trained_on.txt"}
     final = final.with_(record=record)
-    report = _report(final, validation, log.lines)
-    path = write_bundle(outdir, final, {"trained_on.txt": trained.encode(), "report.md": report.encode()})
+    files = validation_report(final, val_items, work / "report", _report(final, validation, log.lines))
+    log(f"report: validation PR curve, confusion matrix and ablation ({len(val_items)} frames)")
+    path = write_bundle(outdir, final, {"trained_on.txt": trained.encode(), **files})
     import shutil
 
     shutil.rmtree(work, ignore_errors=True)
@@ -826,3 +827,51 @@ def _report(b: Any, validation: Dict[str, Any], lines: Sequence[str]) -> str:
                    f"{c['min_score']:.4f} | {100 * c['precision']:.1f} | {100 * c['recall']:.1f} | {100 * c['f1']:.1f} |")
     out += ["", "## Log", "", "```"] + list(lines) + ["```", ""]
     return "\n".join(out)
+
+
+def validation_report(bundle: Any, val_items: Sequence[Any], scratch: Path, fit_text: str = "") -> Dict[str, bytes]:
+    """The bundle's ``report.md`` (and ``confusion.png``, ``pr_curve.png`` when matplotlib is
+    installed) on its validation frames: the figures at the operating point, the image-level confusion
+    matrix, the PR curve over the score (the same model with ``min_score`` lifted, so the whole curve
+    shows), the ablation (the paper's Table 4 rows, each with the bundle's other settings), then
+    ``fit_text`` (the operating points tried and the log). Returns file name -> bytes."""
+    import shutil
+
+    from .cli_tools import ABLATION
+    from .evaluate import run, summarise
+    from .pipeline import Detector
+    from .report import ablation_table, write_report
+
+    def summary_of(b: Any) -> Tuple[Dict[str, Any], List[Any]]:
+        recs = run(val_items, Detector(model=b).detect, show_progress=False)
+        return summarise(recs), recs
+
+    at_point, records = summary_of(bundle)
+    open_summary, _ = summary_of(bundle.with_(min_score=-1e12))
+    at_point["_object_metrics"] = open_summary.get("_object_metrics")
+    rows = [{"stages": st, "summary": summary_of(bundle.with_(stages=st))[0]} for st in ABLATION]
+    header = {"frames": f"the validation part of the fitted frames ({len(val_items)}), never used to fit the cascade "
+                        "or the score", "model": bundle.name,
+              "operating point": f"{bundle.cascade_stages} stages, stages {' + '.join(bundle.stages)}, min_neighbors "
+                                 f"{bundle.params['min_neighbors']}, max_balls {bundle.max_balls}, min_score "
+                                 f"{bundle.min_score:.4f}",
+              "PR curve": "over the score, min_score lifted",
+              "ablation": "the bundle with only those stages (without the colour stage the learned score's colour "
+                          "features are zero, so its threshold may drop every window)"}
+    shutil.rmtree(scratch, ignore_errors=True)
+    scratch.mkdir(parents=True)
+    files: Dict[str, bytes] = {}
+    try:
+        write_report(scratch, f"Model {bundle.name}: validation", header, at_point, records, rows, n_frames=0)
+        for name in ("confusion.png", "pr_curve.png"):
+            if (scratch / name).is_file():
+                files[name] = (scratch / name).read_bytes()
+        text = (scratch / "report.md").read_text()
+        text = text.replace("## Frames\n\nLabelled balls blue; detections green (match) or red (false alarm).\n\n", "")
+    except ImportError:  # no matplotlib: the tables without the pictures
+        from .report import metrics_table
+
+        text = "\n".join([f"# Model {bundle.name}: validation", ""] + [f"- {k}: {v}" for k, v in header.items()] + [""]
+                          + metrics_table(at_point) + ["## Ablation (the paper's Table 4)", ""] + ablation_table(rows))
+    files["report.md"] = (text.rstrip("\n") + "\n\n" + fit_text).encode()
+    return files

@@ -23,7 +23,11 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
    ``min_blob_area`` pixels) made square, neighbours 1.
 4. ``"hough"``: in each window's grey patch (grown by a quarter of the window on each side, clipped),
    ``hough_circles(patch, 1, patch side, hough_param1, hough_param2, w // 4, 3 * w // 4)``; the first
-   circle (strongest) whose centre lies inside the window confirms it, others are dropped.
+   circle (strongest) whose centre lies inside the window confirms it, others are dropped. A window
+   wider than ``HOUGH_WINDOW`` (64) pixels is checked on every ``f``-th pixel of every ``f``-th row of
+   its patch, ``f = ceil(w / 64)``, with ``w // f`` in place of ``w`` and the circle scaled back by
+   ``f`` (the vote's cost grows with the patch's area times its radii: one 320-pixel window took a
+   second at full resolution).
 
 Score: with a learned scorer (the model's ``score``), ``sigmoid(bias + weights . features)`` over the
 ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features``); otherwise
@@ -53,6 +57,7 @@ __all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_M
 
 STAGES = ("hull", "hsv", "cascade", "hough")
 GROUP_EPS = 0.2
+HOUGH_WINDOW = 64  # the Hough check's widest window at full resolution (cpp/src/pipeline.cpp kHoughWindow)
 
 
 def _default_model_path() -> Path:
@@ -526,20 +531,22 @@ class Detector:
             if "hough" in st:
                 m = max(w // 4, 1)
                 px, py = max(x - m, 0), max(y - m, 0)
-                patch = gray[py:min(y + h + m, H), px:min(x + w + m, W)]
+                fd = -(-w // HOUGH_WINDOW)  # wider windows: every fd-th pixel of the patch
+                ws = w // fd
+                patch = np.ascontiguousarray(gray[py:min(y + h + m, H), px:min(x + w + m, W)][::fd, ::fd])
                 side = max(patch.shape)
-                circles = k.hough_circles(np.ascontiguousarray(patch), 1.0, float(side), self.hough_param1,
-                                          self.hough_param2, max(w // 4, 1), max(3 * w // 4, 2))
+                circles = k.hough_circles(patch, 1.0, float(side), self.hough_param1,
+                                          self.hough_param2, max(ws // 4, 1), max(3 * ws // 4, 2))
                 hit = None
                 for c_ in np.asarray(circles, np.float32).reshape(-1, 3).tolist():
-                    fx, fy = px + c_[0], py + c_[1]
+                    fx, fy = px + float(c_[0]) * fd, py + float(c_[1]) * fd
                     if x <= fx < x + w and y <= fy < y + h:
                         hit = (fx, fy, c_)
                         break
                 if hit is None:
                     continue
                 support = _circle_support(patch, hit[2][0], hit[2][1], hit[2][2], self.hough_param1)
-                cx, cy, r = float(hit[0]), float(hit[1]), float(hit[2][2])
+                cx, cy, r = float(hit[0]), float(hit[1]), float(hit[2][2]) * fd
             f = score_features((x, y, w, h), int(n), support, gray, ball, green)
             if self.scorer is not None:
                 z = self.scorer.bias
