@@ -94,8 +94,15 @@ def test_cli_calibrate_from_labels(tmp_path: Path, capsys: pytest.CaptureFixture
     assert "profiles learned from the labelled pixels of 8 of 8 frames" in text
     ball, fld = load_profile(js), load_profile(tmp_path / "ball_field.json")
     assert ball.name == "w_ball" and fld.name == "w_field"
-    assert ball.upper[1] <= 160 and ball.lower[2] >= 64  # white panels: low saturation, bright
-    assert json.loads(js.read_text())["method"] == "labels"
+    # the box keeps the balls, is bright (white panels) and leaves the turf out: which box wins (low
+    # saturation, or every hue but the turf's) depends on how the OpenCV build renders the scenes
+    doc = json.loads(js.read_text())
+    assert doc["method"] == "labels" and doc["learned"]["recall"] >= 0.985 and doc["learned"]["background"] <= 0.3
+    assert ball.lower[2] >= 64
+    turf = tuple((lo + hi) // 2 for lo, hi in zip(fld.lower, fld.upper))
+    hue_in = (ball.lower[0] <= turf[0] <= ball.upper[0] if ball.lower[0] <= ball.upper[0]
+              else turf[0] >= ball.lower[0] or turf[0] <= ball.upper[0])
+    assert not (hue_in and all(ball.lower[k] <= turf[k] <= ball.upper[k] for k in (1, 2))), (ball, fld)
     assert lut.stat().st_size == 32768
     # an image-level set has no labelled pixels
     (tmp_path / "pn" / "positive").mkdir(parents=True)
