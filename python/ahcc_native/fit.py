@@ -808,7 +808,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     import shutil
 
     shutil.rmtree(work, ignore_errors=True)
-    log(f"model bundle written to {path} ({seconds:.0f} s)")
+    log(f"model bundle written to {path} ({time.perf_counter() - t0:.0f} s)")
     return FitResult(path, validation, seconds, log.lines)
 
 
