@@ -85,9 +85,10 @@ SAN_TESTS ?= tests
 # (their frame-rate assertions assume an uninstrumented node: under ASan one missed its 90 % of frames
 # received when the second core was busy) and the two 22-cascade OpenCV sweeps of test_cascade (the
 # same engine code runs in test_cascade's other tests on real photos), and test_fit (ahcc fit's whole
-# recipe, minutes of cascade training: the trainer's native code runs under ASan in test_train). The whole suite
+# recipe, minutes of cascade training: the trainer's native code runs under ASan in test_train) and
+# test_synth (rendered scenes: NumPy and cv2 only, none of our native code). The whole suite
 # (make test-sanitize) takes about 30 minutes here, twice the subset.
-SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py \
+SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py --ignore=tests/test_synth.py \
   -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").

@@ -70,7 +70,9 @@ def test_equals_opencv_on_real_photos(name: str) -> None:
             assert a.dtype == np.int32 and a.shape[1:] == (4,)
             assert rect_set(a) == rect_set(b), f"{name} on {img_name} with {sf, mn, mins, maxs}"
             checked += len(b)
-    assert checked >= 0
+    # the licence-plate cascade rejects every window of these photos, even without grouping; its
+    # stages are compared on windows that pass them in test_truncated_cascades_equal_opencv
+    assert checked > 0 or name == "haarcascade_russian_plate_number.xml", f"{name} found nothing: an empty comparison"
 
 
 @needs_cv2_cascade

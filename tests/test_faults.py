@@ -58,7 +58,7 @@ def bad_set(tmp_path: Path) -> Tuple[Path, List[str]]:
 
 def test_truncated_files_are_refused_by_name(bad_set: Tuple[Path, List[str]]) -> None:
     info, bad = bad_set
-    assert cv2.imread(str(info.parent / "cut.jpg")) is not None or True  # OpenCV may decode it: we must not
+    # OpenCV may decode a truncated file (grey where the data stops); our reader must refuse it by name
     for name, why in (("cut.jpg", "no JPEG end-of-image marker"), ("cut.png", "no PNG IEND chunk")):
         with pytest.raises(ValueError, match=rf"{name} cannot be read: truncated \({why}\)"):
             datasets.read_image(info.parent / name)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import zlib
+
 import cv2
 import numpy as np
 import pytest
@@ -35,7 +37,7 @@ def cv2_morph(src: np.ndarray, k: np.ndarray, dilate: bool) -> np.ndarray:
 @pytest.mark.parametrize("shape", [(1, 1), (1, 17), (13, 1), (23, 37), (64, 90)])
 def test_random_masks(name: str, dilate: bool, shape: tuple) -> None:
     k = KERNELS[name]
-    rng = np.random.default_rng(hash((name, dilate, shape)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(repr((name, dilate, shape)).encode()))  # the same every run (hash() is salted)
     for density in (0.05, 0.5, 0.95):
         src = ((rng.random(shape) < density) * 255).astype(np.uint8)
         want = cv2_morph(src, k, dilate)

@@ -82,9 +82,13 @@ def test_detects_orange_ball_on_sample_frames() -> None:
 @pytest.mark.parametrize("seed", [0, 1])
 def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
     img = synthetic_frame(48 + 7 * seed, 64 + 5 * seed, seed)
-    kw = dict(stages=stages, min_neighbors=1, min_radius=4, min_blob_area=4)
+    # the proto model: its plain orange profile and cascade find this frame's ball (the default model's
+    # learned colour table does not), so there is something to compare
+    kw = dict(stages=stages, min_neighbors=1, min_radius=4, min_blob_area=4, model="proto")
     a, ia = an.Detector(**kw).detect(img, debug=True)
     b, ib = ref.Detector(**kw).detect(img, debug=True)
+    assert len(ia.windows) > 0, "nothing reached the last stage: the comparison would be empty"
+    assert a or "hough" in stages, "no detection without the Hough check"
     assert a == b
     for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
         np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)

@@ -116,3 +116,103 @@ def test_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert len(list((tmp_path / "s" / "images").iterdir())) == 2
     assert main(["synth", "--out", str(tmp_path / "s"), "--n", "0"]) == 2
     assert "n must be >= 1" in capsys.readouterr().err
+
+
+def _mask_box(mask: np.ndarray) -> tuple:
+    ys, xs = np.nonzero(mask)
+    return (int(xs.min()), int(ys.min()), int(xs.max()) + 1 - int(xs.min()), int(ys.max()) + 1 - int(ys.min()))
+
+
+def _real_frame(seed: int) -> synth.Backdrop:
+    """A stand-in for a real frame: a rendered field scene with one ball, as a backdrop."""
+    img, boxes = synth.render_scene(np.random.default_rng([seed, 99]), "white", background="field", max_balls=1)
+    return synth.Backdrop(img, tuple(boxes))
+
+
+@pytest.mark.parametrize("pattern", synth.PATTERNS)
+@pytest.mark.parametrize("layout", ["field", "clutter", "real"])
+def test_labels_are_the_rendered_balls(pattern: str, layout: str) -> None:
+    """Every layout option: each label's edges are those of its ball's rendered disc (to 2 px: a blur moves the half-alpha contour), balls a
+    backdrop already shows stay first, and the patterns differ in the pixels they give the ball."""
+    rendered = 0
+    for i in range(8):
+        rng = np.random.default_rng([31, i])
+        backdrop = _real_frame(i) if layout == "real" else None
+        img, boxes, masks = synth.render_scene(rng, "white", background=None if backdrop else layout, pattern=pattern,
+                                               backdrop=backdrop, max_balls=3, with_masks=True)
+        kept = list(backdrop.boxes) if backdrop else []
+        assert boxes[:len(kept)] == kept and len(boxes) == len(kept) + len(masks)
+        for box, mask in zip(boxes[len(kept):], masks):
+            got = _mask_box(mask)
+            edges = (box[0], box[1], box[0] + box[2], box[1] + box[3])
+            mask_edges = (got[0], got[1], got[0] + got[2], got[1] + got[3])
+            assert all(abs(a - b) <= 2 for a, b in zip(edges, mask_edges)), (box, got)
+            assert all(not (box[0] < kx + kw and kx < box[0] + box[2] and box[1] < ky + kh and ky < box[1] + box[3])
+                       for kx, ky, kw, kh in kept), "a new ball covers a ball the backdrop shows"
+            rendered += 1
+    assert rendered >= 8
+
+
+def test_patterns_dress_the_ball_differently() -> None:
+    def ball(pattern: str, seed: int) -> np.ndarray:
+        rng = np.random.default_rng(seed)
+        patch, alpha = synth._sphere(rng, 40.0, (240.0, 240.0, 240.0), True, np.array([0.0, 0.0, 1.0]), pattern)
+        return patch[alpha > 0.99]
+
+    for seed in range(3):
+        plain, pent, modern, col = (ball(p, seed) for p in ("plain", "pentagons", "modern", "coloured"))
+        assert (plain.max(axis=1) < 50).mean() < 0.01  # nothing dark on a plain ball
+        assert 0.05 < (pent.max(axis=1) < 50).mean() < 0.5  # black pentagons
+        assert (modern.max(axis=1) < 50).mean() > 0.03  # dark patches and bands
+        sat = col.max(axis=1) - col.min(axis=1)
+        assert (sat > 60).mean() > 0.05 > ((pent.max(axis=1) - pent.min(axis=1)) > 60).mean()  # coloured patches
+
+
+def test_backgrounds_render_into_real_frames_and_keep_their_balls(tmp_path: Path) -> None:
+    real = synth.generate(tmp_path / "real", 10, "white", seed=2, negatives=0.3)
+    frames = synth.backdrops([real], "train")
+    assert len(frames) == 8  # the held-out rule leaves out 2 of 10
+    out = synth.generate(tmp_path / "s", 16, "white", seed=4, patterns=("modern", "plain"), backgrounds=frames,
+                         real_share=1.0)
+    d = ds.load(out)
+    assert len(d.items) == 16 and sum(len(it.boxes) for it in d.items) > 16
+    # the defaults draw the same scenes as before backgrounds and patterns existed
+    a = synth.generate(tmp_path / "a", 2, "white", seed=4)
+    b = synth.generate(tmp_path / "b", 2, "white", seed=4, patterns=("pentagons",), backgrounds=(), real_share=0.3)
+    for name in sorted(p.name for p in (a / "images").iterdir()):
+        assert (a / "images" / name).read_bytes() == (b / "images" / name).read_bytes()
+    # a crop of a real frame keeps a ball only when at least half of it is inside, clipped to the frame
+    img = np.full((300, 400, 3), 90, np.uint8)
+    bd = synth._crop_backdrop(np.random.default_rng(0), img, np.array([[-10, 100, 40, 40], [150, 120, 30, 30]]), (640, 480))
+    assert bd.image.shape == (480, 640, 3)
+    for x, y, w, h in bd.boxes:
+        assert x >= 0 and y >= 0 and x + w <= 640 and y + h <= 480 and w > 20 and h > 20
+    # image-level positives have balls without boxes: never a backdrop
+    pos = tmp_path / "pn"
+    (pos / "positive").mkdir(parents=True)
+    (pos / "negative").mkdir()
+    for k in range(5):
+        cv2.imwrite(str(pos / "positive" / f"p{k}.jpg"), img)
+        cv2.imwrite(str(pos / "negative" / f"n{k}.jpg"), img)
+    assert sorted(p.parent.name for p, _ in synth.backdrops([pos])) == ["negative"] * 4
+
+
+def test_sheet_and_new_arguments(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = synth.generate(tmp_path / "s", 12, "white", seed=6, negatives=0.0)
+    png = synth.sheet(out, tmp_path / "sheet.png", scenes=4, balls=8, tile=48)
+    pic = cv2.imread(str(png))
+    assert pic is not None and pic.shape[1] == 8 * 48 and pic.shape[0] >= 2 * 96 + 48
+    with pytest.raises(ValueError, match="pattern must be one of"):
+        synth.render_scene(np.random.default_rng(0), "white", pattern="stars")
+    with pytest.raises(ValueError, match="patterns must be a non-empty subset"):
+        synth.generate(tmp_path / "x", 1, "white", patterns=())
+    with pytest.raises(ValueError, match="real_share must be in"):
+        synth.generate(tmp_path / "x", 1, "white", real_share=1.5)
+    with pytest.raises(ValueError, match=r"backdrop.image must be uint8 \(480, 640, 3\)"):
+        synth.render_scene(np.random.default_rng(0), backdrop=synth.Backdrop(np.zeros((10, 10, 3), np.uint8)))
+    assert main(["synth", "--out", str(tmp_path / "c"), "--n", "3", "--ball", "white", "--patterns", "modern",
+                 "--backgrounds", str(out), "--real-share", "1", "--sheet", str(tmp_path / "c.png"), "--no-progress"]) == 0
+    said = capsys.readouterr().out
+    assert "100% of them into 10 real frames" in said and (tmp_path / "c.png").is_file()
+    assert main(["synth", "--out", str(out), "--n", "0", "--sheet", str(tmp_path / "only.png")]) == 0
+    assert (tmp_path / "only.png").is_file()

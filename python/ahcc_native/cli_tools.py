@@ -78,10 +78,19 @@ def _print_summary(s: Dict[str, Any]) -> None:
 
 
 def cmd_synth(args: argparse.Namespace) -> int:
-    from .synth import generate
+    from .synth import backdrops, generate, sheet
 
-    out = generate(args.out, args.n, args.ball, args.seed, (args.width, args.height), args.negatives)
-    print(f"{args.n} {args.ball}-ball scenes (seed {args.seed}) written to {out}/images, YOLO labels in {out}/labels")
+    if args.n == 0 and args.sheet:  # only the sheet of an existing folder
+        print(f"picture sheet of {args.out} written to {sheet(args.out, args.sheet)}")
+        return 0
+    real = backdrops(args.backgrounds, "train") if args.backgrounds else ()
+    out = generate(args.out, args.n, args.ball, args.seed, (args.width, args.height), args.negatives,
+                   patterns=args.patterns, backgrounds=real, real_share=args.real_share,
+                   show_progress=not args.no_progress)
+    where = f", {args.real_share:.0%} of them into {len(real)} real frames" if real else ""
+    print(f"{args.n} {args.ball}-ball scenes (seed {args.seed}{where}) written to {out}/images, YOLO labels in {out}/labels")
+    if args.sheet:
+        print(f"picture sheet: {sheet(out, args.sheet)}")
     return 0
 
 
@@ -271,6 +280,16 @@ def add_parsers(sub: Any) -> None:
     s.add_argument("--negatives", type=float, default=0.15, help="fraction of scenes without a ball (default 0.15)")
     s.add_argument("--width", type=int, default=640)
     s.add_argument("--height", type=int, default=480)
+    s.add_argument("--patterns", nargs="+", default=["pentagons"], metavar="PATTERN",
+                   help="what white balls wear, drawn per scene: pentagons, modern, coloured, plain (default pentagons)")
+    s.add_argument("--backgrounds", nargs="+", default=[], metavar="DATASET",
+                   help="labelled sets whose training-split frames (index %% 5 != 4) the balls are rendered into; "
+                        "their labelled balls stay labels")
+    s.add_argument("--real-share", type=float, default=0.7,
+                   help="share of the scenes rendered into a real frame when --backgrounds is given (default 0.7)")
+    s.add_argument("--sheet", metavar="PNG", help="also write a picture sheet (frames and ball crops) to this file; "
+                                                  "with --n 0, only the sheet of the --out folder")
+    s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_synth)
 
     e = sub.add_parser("eval", help="image- and object-level metrics of the detector on a labelled set")

@@ -29,15 +29,19 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import List, Optional, Tuple, Union
+from dataclasses import dataclass
+from typing import Any, List, Optional, Sequence, Tuple, Union
 
 import cv2
 import numpy as np
 
-__all__ = ["BALLS", "BACKGROUNDS", "render_scene", "generate"]
+__all__ = ["BALLS", "BACKGROUNDS", "PATTERNS", "Backdrop", "backdrops", "render_scene", "generate", "sheet"]
 
 BALLS = ("orange", "white")
 BACKGROUNDS = ("field", "clutter")
+#: what a white ball wears: a 32-panel ball's black pentagons, a modern design's few large patches
+#: and curved bands, coloured pentagons, or nothing
+PATTERNS = ("pentagons", "modern", "coloured", "plain")
 Box = Tuple[int, int, int, int]
 
 
@@ -121,9 +125,39 @@ def _rotation(rng: np.random.Generator) -> np.ndarray:
     return out
 
 
+def _panels(rng: np.random.Generator, normal: np.ndarray, pattern: str) -> np.ndarray:
+    """Where a white ball of ``pattern`` is dark: a bool map over the sphere's ``normal`` grid (H, W, 3)."""
+    flat = normal.reshape(-1, 3)
+    rot = _rotation(rng)
+    if pattern in ("pentagons", "coloured"):  # the 12 pentagons of a 32-panel ball
+        centres = _icosahedron() @ rot.T
+        near = (flat @ centres.T).max(axis=1)
+        dots: np.ndarray = (near > math.cos(rng.uniform(0.28, 0.36))).reshape(normal.shape[:2])
+        return dots
+    if pattern == "modern":  # a few large curved patches and bands, as on 6- to 20-panel designs
+        dark = np.zeros(len(flat), bool)
+        for _ in range(int(rng.integers(3, 7))):
+            centre = rot @ rng.standard_normal(3)
+            centre /= np.linalg.norm(centre)
+            dark |= flat @ centre > math.cos(rng.uniform(0.2, 0.5))
+        for _ in range(int(rng.integers(0, 3))):  # a curved band along part of a great circle
+            axis = rng.standard_normal(3)
+            axis /= np.linalg.norm(axis)
+            along = rng.standard_normal(3)
+            along -= axis * (along @ axis)
+            along /= np.linalg.norm(along)
+            dark |= (np.abs(flat @ axis) < rng.uniform(0.05, 0.15)) & (flat @ along > rng.uniform(-0.2, 0.5))
+        return dark.reshape(normal.shape[:2])
+    return np.zeros(normal.shape[:2], bool)  # plain
+
+
 def _sphere(rng: np.random.Generator, r: float, colour: Tuple[float, float, float], white: bool,
-            light: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-    """A shaded sphere patch (float32 BGR, side ``2 * ceil(r) + 2``) and its alpha (float32 0..1)."""
+            light: np.ndarray, pattern: str = "pentagons") -> Tuple[np.ndarray, np.ndarray]:
+    """A shaded sphere patch (float32 BGR, side ``2 * ceil(r) + 2``) and its alpha (float32 0..1).
+
+    A ``white`` sphere carries ``pattern`` (one of PATTERNS): black pentagons, modern patches,
+    coloured pentagons or none.
+    """
     ss = 4
     side = 2 * int(math.ceil(r)) + 2
     n = side * ss
@@ -141,11 +175,11 @@ def _sphere(rng: np.random.Generator, r: float, colour: Tuple[float, float, floa
     albedo = np.empty((n, n, 3))
     albedo[:] = colour
     if white:
-        rot = _rotation(rng)
-        centres = _icosahedron() @ rot.T
-        near = (normal.reshape(-1, 3) @ centres.T).max(axis=1).reshape(n, n)
-        patch = near > math.cos(rng.uniform(0.28, 0.36))
-        albedo[patch] = rng.uniform(15, 45)
+        patch = _panels(rng, normal, pattern)
+        if pattern == "coloured":
+            albedo[patch] = _hsv_to_bgr(rng.uniform(0, 180), rng.uniform(150, 255), rng.uniform(60, 200))
+        else:
+            albedo[patch] = rng.uniform(15, 45)
     shade = ambient + (1 - ambient) * diffuse
     img = albedo * shade[..., None] + 255.0 * spec[..., None] * inside[..., None]
     img[~inside] = 0
@@ -228,52 +262,104 @@ def _occlude(rng: np.random.Generator, img: np.ndarray, cx: float, cy: float, r:
     cv2.fillConvexPoly(img, pts, (g, g, g + rng.uniform(0, 20)), cv2.LINE_AA)
 
 
+@dataclass(frozen=True)
+class Backdrop:
+    """A real frame to render balls into: BGR uint8 ``image`` at the scene's size and the ball
+    ``boxes`` it already shows (``x, y, w, h``), which stay labels and which new balls keep clear of."""
+
+    image: np.ndarray
+    boxes: Tuple[Box, ...] = ()
+
+
+def _field_points(img: np.ndarray) -> np.ndarray:
+    """(N, 2) ``x, y`` of the pixels of ``img`` (BGR uint8) inside the ``field`` profile, eroded a little."""
+    hsv = cv2.cvtColor(img, cv2.COLOR_BGR2HSV)
+    green = cv2.inRange(hsv, np.array((35, 50, 40), np.uint8), np.array((85, 255, 255), np.uint8))
+    green = cv2.erode(green, np.ones((9, 9), np.uint8))
+    ys, xs = np.nonzero(green[::4, ::4])
+    return np.stack([xs * 4, ys * 4], axis=1)
+
+
+def _overlaps(box: Tuple[float, float, float, float], others: Sequence[Box]) -> bool:
+    x0, y0, x1, y1 = box
+    return any(x0 < ox + ow and ox < x1 and y0 < oy + oh and oy < y1 for ox, oy, ow, oh in others)
+
+
 def render_scene(rng: np.random.Generator, ball: str = "orange", size: Tuple[int, int] = (640, 480),
                  background: Optional[str] = None, max_balls: int = 2, min_r: float = 6.0, max_r: float = 70.0,
-                 negative: bool = False) -> Tuple[np.ndarray, List[Box]]:
+                 negative: bool = False, pattern: str = "pentagons", backdrop: Optional[Backdrop] = None,
+                 with_masks: bool = False) -> Any:
     """One scene: a BGR uint8 (H, W, 3) image and its ball boxes ``(x, y, w, h)`` (see the module docstring).
 
-    ``background`` None picks field (70 %) or clutter; ``negative=True`` draws no ball.
+    ``background`` None picks field (70 %) or clutter; ``negative=True`` draws no ball. ``pattern``
+    (one of PATTERNS) dresses white balls. With a ``backdrop`` the scene is that real frame (its size
+    must be ``size``): new balls go on its field-coloured pixels where it has some, clear of the balls
+    it already shows, and those balls come first among the boxes. ``with_masks=True`` returns a third
+    element: per rendered ball, the bool (H, W) mask of its disc before any occlusion (kept balls have
+    none), the ground truth that the labels are checked against.
     """
     if ball not in BALLS:
         raise ValueError(f"ball must be one of {', '.join(BALLS)}, got {ball!r}")
     if background is not None and background not in BACKGROUNDS:
         raise ValueError(f"background must be None or one of {', '.join(BACKGROUNDS)}, got {background!r}")
+    if pattern not in PATTERNS:
+        raise ValueError(f"pattern must be one of {', '.join(PATTERNS)}, got {pattern!r}")
     W, H = int(size[0]), int(size[1])
     if W < 32 or H < 32:
         raise ValueError(f"size must be at least (32, 32), got {size!r}")
     if not 1.0 <= min_r <= max_r:
         raise ValueError(f"need 1 <= min_r <= max_r, got min_r={min_r!r}, max_r={max_r!r}")
-    bg = background or ("field" if rng.random() < 0.7 else "clutter")
-    if bg == "field":
-        img, horizon = _field(rng, W, H)
+    if backdrop is not None:
+        if backdrop.image.dtype != np.uint8 or backdrop.image.shape != (H, W, 3):
+            raise ValueError(f"backdrop.image must be uint8 ({H}, {W}, 3), got {backdrop.image.dtype} {backdrop.image.shape}")
+        bg, horizon = "real", 0
+        img: np.ndarray = backdrop.image.astype(np.float32)
+        spots = _field_points(backdrop.image)
     else:
-        img, horizon = _clutter(rng, W, H), 0
+        bg = background or ("field" if rng.random() < 0.7 else "clutter")
+        if bg == "field":
+            img, horizon = _field(rng, W, H)
+        else:
+            img, horizon = _clutter(rng, W, H), 0
     la = rng.uniform(0, 2 * np.pi)
     light = np.array([math.cos(la) * 0.6, -abs(math.sin(la)) * 0.6 - 0.2, 0.75])
     light /= np.linalg.norm(light)
-    for _ in range(int(rng.integers(1, 5))):
+    for _ in range(int(rng.integers(1, 5)) if bg != "real" else int(rng.integers(0, 3))):
         _distractor(rng, img, ball, light)
-    boxes: List[Box] = []
+    kept: List[Box] = list(backdrop.boxes) if backdrop is not None else []
+    boxes: List[Box] = list(kept)
+    masks: List[np.ndarray] = []
     n_balls = 0 if negative else int(rng.integers(1, max_balls + 1)) if max_balls > 1 else 1
     for _ in range(n_balls):
         r = float(np.exp(rng.uniform(np.log(min_r), np.log(max_r))))
-        cy = rng.uniform(horizon, H)
-        if bg == "field" and horizon < H:  # farther up the field, smaller
-            r = max(min_r, r * (0.4 + 0.6 * (cy - horizon) / (H - horizon)))
-        cx = rng.uniform(0, W)
+        if bg == "real":
+            if len(spots):
+                cx, cy = (float(v) + rng.uniform(0, 4) for v in spots[int(rng.integers(0, len(spots)))])
+            else:
+                cx, cy = rng.uniform(0, W), rng.uniform(0, H)
+            r = max(min_r, r * (0.4 + 0.6 * cy / H))  # higher in the frame, farther away
+        else:
+            cy = rng.uniform(horizon, H)
+            if bg == "field" and horizon < H:  # farther up the field, smaller
+                r = max(min_r, r * (0.4 + 0.6 * (cy - horizon) / (H - horizon)))
+            cx = rng.uniform(0, W)
         x0, y0, x1, y1 = cx - r, cy - r, cx + r, cy + r
         vis = (min(x1, W) - max(x0, 0)) * (min(y1, H) - max(y0, 0)) / (4 * r * r)
-        if vis < 0.5:
+        if vis < 0.5 or _overlaps((x0, y0, x1, y1), boxes):
             continue
-        if bg == "field":  # a soft contact shadow
+        if bg != "clutter":  # a soft contact shadow
             ell = np.zeros((H, W), np.float32)
             cv2.ellipse(ell, (int(cx + r * 0.2), int(cy + r * 0.85)), (int(r * 1.0), max(int(r * 0.3), 1)), 0, 0, 360, 1.0, -1)
             sh = cv2.GaussianBlur(ell, (0, 0), max(r * 0.2, 1.0))
             img *= (1.0 - 0.45 * sh)[..., None]
-        patch, alpha = _sphere(rng, r, _ball_colour(rng, ball), ball == "white", light)
+        patch, alpha = _sphere(rng, r, _ball_colour(rng, ball), ball == "white", light, pattern)
         patch, alpha = _blur(rng, patch, alpha)
-        _composite(img, patch, alpha, int(round(cx)) - patch.shape[1] // 2, int(round(cy)) - patch.shape[0] // 2)
+        px0, py0 = int(round(cx)) - patch.shape[1] // 2, int(round(cy)) - patch.shape[0] // 2
+        _composite(img, patch, alpha, px0, py0)
+        if with_masks:
+            m = np.zeros((H, W), np.float32)
+            _composite(m[..., None], np.ones(alpha.shape + (1,), np.float32), alpha, px0, py0)
+            masks.append(m >= 0.5)
         if rng.random() < 0.25:
             _occlude(rng, img, cx, cy, r)
         bx0, by0 = max(int(round(x0)), 0), max(int(round(y0)), 0)
@@ -284,17 +370,75 @@ def render_scene(rng: np.random.Generator, ball: str = "orange", size: Tuple[int
     img += rng.standard_normal(img.shape).astype(np.float32) * rng.uniform(1.0, 6.0)
     if rng.random() < 0.2:
         img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.5, 1.2))
-    return np.clip(img + 0.5, 0, 255).astype(np.uint8), boxes
+    out = np.clip(img + 0.5, 0, 255).astype(np.uint8)
+    return (out, boxes, masks) if with_masks else (out, boxes)
+
+
+def backdrops(datasets: Sequence[Union[str, Path]], part: str = "train") -> List[Tuple[Path, np.ndarray]]:
+    """The real frames that ``generate(backgrounds=...)`` may render into: ``(path, boxes)`` of the
+    ``part`` split of every labelled set in ``datasets`` (see ``ahcc_native.datasets.load``).
+
+    A frame's labelled balls stay labels of the scenes made from it. Frames that show a ball without
+    boxes (image-level positives) are left out: their balls would become unlabelled "background".
+    """
+    from .datasets import load
+
+    out: List[Tuple[Path, np.ndarray]] = []
+    for d in datasets:
+        for it in load(d).part(part):
+            if len(it.boxes) == 0 and it.label is not False:
+                continue
+            out.append((it.path, it.boxes))
+    if not out:
+        raise ValueError(f"backgrounds: no usable frame in the {part} split of {', '.join(map(str, datasets))}")
+    return out
+
+
+def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray, size: Tuple[int, int]) -> Backdrop:
+    """A random crop of ``img`` at the scene's aspect (60-100 % of the largest), resized to ``size``,
+    mirrored half the time; the balls more than half inside it stay, clipped."""
+    W, H = size
+    ih, iw = img.shape[:2]
+    cw = min(iw, ih * W / H)
+    scale = rng.uniform(0.6, 1.0)
+    cw, ch = cw * scale, cw * scale * H / W
+    x0, y0 = rng.uniform(0, iw - cw), rng.uniform(0, ih - ch)
+    fx = W / cw
+    m = np.array([[fx, 0, -x0 * fx], [0, fx, -y0 * fx]], np.float64)
+    flip = bool(rng.random() < 0.5)
+    if flip:
+        m = np.array([[-1, 0, W], [0, 1, 0]], np.float64) @ np.vstack([m, [0, 0, 1]])
+    frame = cv2.warpAffine(img, m, (W, H), flags=cv2.INTER_AREA if fx < 1 else cv2.INTER_LINEAR,
+                           borderMode=cv2.BORDER_REFLECT)
+    kept: List[Box] = []
+    for bx, by, bw, bh in np.asarray(boxes).reshape(-1, 4).tolist():
+        xs = sorted(((bx - x0) * fx, (bx + bw - x0) * fx))
+        if flip:
+            xs = sorted((W - xs[1], W - xs[0]))
+        ys = ((by - y0) * fx, (by + bh - y0) * fx)
+        cx0, cy0, cx1, cy1 = max(xs[0], 0), max(ys[0], 0), min(xs[1], W), min(ys[1], H)
+        area = (xs[1] - xs[0]) * (ys[1] - ys[0])
+        if cx1 > cx0 and cy1 > cy0 and (cx1 - cx0) * (cy1 - cy0) >= 0.5 * area:
+            kept.append((int(round(cx0)), int(round(cy0)), int(round(cx1 - cx0)), int(round(cy1 - cy0))))
+    return Backdrop(np.ascontiguousarray(frame), tuple(kept))
 
 
 def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0, size: Tuple[int, int] = (640, 480),
-             negatives: float = 0.15, quality: int = 92) -> Path:
+             negatives: float = 0.15, quality: int = 92, patterns: Sequence[str] = ("pentagons",),
+             backgrounds: Sequence[Tuple[Union[str, Path], np.ndarray]] = (), real_share: float = 0.7,
+             show_progress: bool = False) -> Path:
     """Write ``n`` scenes as ``out/images/synth_<ball>_<seed>_<i>.jpg`` + ``out/labels/*.txt`` + ``classes.txt``.
 
     A fraction ``negatives`` of the scenes (every scene whose own generator draws below it) has no
-    ball. Returns ``out``.
+    rendered ball. White balls wear one of ``patterns`` (see PATTERNS), drawn per scene. With
+    ``backgrounds`` (``(path, boxes)`` pairs, see ``backdrops``) a share ``real_share`` of the scenes
+    renders into a random crop of one of those real frames, keeping the balls it shows as labels.
+    These choices come from a second generator ``default_rng([seed, i, 1])``, so the defaults give
+    the same scenes as before they existed. Returns ``out``.
     """
     from ._validate import check_int
+    from .datasets import read_image
+    from .evaluate import progress
 
     n = check_int("n", n, minimum=1)
     seed = check_int("seed", seed, minimum=0)
@@ -302,18 +446,84 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
         raise ValueError(f"ball must be one of {', '.join(BALLS)}, got {ball!r}")
     if not 0.0 <= float(negatives) <= 1.0:
         raise ValueError(f"negatives must be in [0, 1], got {negatives!r}")
+    if not 0.0 <= float(real_share) <= 1.0:
+        raise ValueError(f"real_share must be in [0, 1], got {real_share!r}")
+    patterns = tuple(patterns)
+    bad = [q for q in patterns if q not in PATTERNS]
+    if not patterns or bad:
+        raise ValueError(f"patterns must be a non-empty subset of {', '.join(PATTERNS)}, got {list(patterns)!r}")
     root = Path(out)
     (root / "images").mkdir(parents=True, exist_ok=True)
     (root / "labels").mkdir(parents=True, exist_ok=True)
     (root / "classes.txt").write_text("ball\n")
     W, H = int(size[0]), int(size[1])
-    for i in range(n):
+    steps: Any = range(n)
+    if show_progress:
+        steps = progress(steps, desc="synth", total=n)
+    for i in steps:
         rng = np.random.default_rng([seed, i])
+        pick = np.random.default_rng([seed, i, 1])
         neg = bool(rng.random() < negatives)
-        img, boxes = render_scene(rng, ball, (W, H), negative=neg)
+        pattern = patterns[int(pick.integers(0, len(patterns)))] if len(patterns) > 1 else patterns[0]
+        backdrop = None
+        if backgrounds and pick.random() < real_share:
+            path, bxs = backgrounds[int(pick.integers(0, len(backgrounds)))]
+            backdrop = _crop_backdrop(pick, read_image(path), bxs, (W, H))
+        img, boxes = render_scene(rng, ball, (W, H), negative=neg, pattern=pattern, backdrop=backdrop)
         stem = f"synth_{ball}_{seed}_{i:05d}"
         if not cv2.imwrite(str(root / "images" / (stem + ".jpg")), img, [cv2.IMWRITE_JPEG_QUALITY, int(quality)]):
             raise ValueError(f"out: cannot write {root / 'images' / (stem + '.jpg')}")
         lines = [f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}" for x, y, w, h in boxes]
         (root / "labels" / (stem + ".txt")).write_text("".join(ln + "\n" for ln in lines))
     return root
+
+
+def sheet(root: Union[str, Path], out: Union[str, Path], scenes: int = 8, balls: int = 48, tile: int = 72) -> Path:
+    """A picture sheet of a labelled set (``root``, any layout ``datasets.load`` reads) for a person
+    to look at: ``scenes`` whole frames with their boxes drawn, then ``balls`` crops around labelled
+    balls (the box with a quarter of margin), all at ``tile`` px. Written to ``out`` (PNG or JPEG)."""
+    from .datasets import load, read_image
+
+    items = load(root).items
+    if not items:
+        raise ValueError(f"root: no images in {root}")
+    cols = 8
+    thumbs: List[np.ndarray] = []
+    for it in items[:: max(1, len(items) // max(scenes, 1))][:scenes]:
+        img = read_image(it.path).copy()
+        for x, y, w, h in it.boxes.tolist():
+            cv2.rectangle(img, (x, y), (x + w - 1, y + h - 1), (0, 0, 255), 2)
+        th = tile * 2
+        thumbs.append(cv2.resize(img, (th * img.shape[1] // img.shape[0], th), interpolation=cv2.INTER_AREA))
+    crops: List[np.ndarray] = []
+    with_balls = [it for it in items if len(it.boxes)]
+    for it in with_balls[:: max(1, len(with_balls) // max(balls, 1))]:
+        img = read_image(it.path)
+        for x, y, w, h in it.boxes.tolist()[:1]:
+            m = max(w, h) // 4 + 2
+            c = img[max(y - m, 0):y + h + m, max(x - m, 0):x + w + m]
+            crops.append(cv2.resize(c, (tile, tile), interpolation=cv2.INTER_AREA if c.shape[0] > tile else cv2.INTER_LINEAR))
+        if len(crops) >= balls:
+            break
+    width = cols * tile
+    rows: List[np.ndarray] = []
+    line: List[np.ndarray] = []
+    for t in thumbs:
+        if sum(x.shape[1] for x in line) + t.shape[1] > width and line:
+            rows.append(_pad_row(line, width))
+            line = []
+        line.append(t[:, :width])
+    if line:
+        rows.append(_pad_row(line, width))
+    for k in range(0, len(crops), cols):
+        rows.append(_pad_row(crops[k:k + cols], width))
+    path = Path(out)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(str(path), np.vstack(rows)):
+        raise ValueError(f"out: cannot write {path} (use .png or .jpg)")
+    return path
+
+
+def _pad_row(tiles: Sequence[np.ndarray], width: int) -> np.ndarray:
+    row = np.hstack(list(tiles))
+    return cv2.copyMakeBorder(row, 0, 0, 0, width - row.shape[1], cv2.BORDER_CONSTANT, value=(40, 40, 40))
