@@ -31,7 +31,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
-	  pytest pytest-benchmark hypothesis scikit-image mypy rosbags matplotlib atheris
+	  pytest pytest-benchmark pytest-xdist hypothesis scikit-image mypy rosbags matplotlib atheris
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.
@@ -46,17 +46,22 @@ setup: $(VENV)/.installed
 demo: setup
 	$(VENV)/bin/ahcc demo --out out/demo
 
+# The tests run in two processes (pytest-xdist, one per core); the ROS tests, which start a node
+# and count the frames it answers in time, run alone after them.
+XDIST ?= -n 2
 test: setup
 	$(PY) -m mypy
-	$(PY) -m pytest tests -q
+	$(PY) -m pytest tests -q $(XDIST) --ignore=tests/test_ros.py
+	$(PY) -m pytest tests/test_ros.py -q
 	$(PY) -m pytest bench -q --benchmark-disable -m "not ratio"
 
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
-	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest hypothesis scikit-image rosbags matplotlib
+	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest pytest-xdist hypothesis scikit-image rosbags matplotlib
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
-	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider
+	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
+	$(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
 # robocup_msl training splits) and measure every bundled model on the held-out frames (index % 5 == 4)
@@ -77,7 +82,7 @@ clean:
 # test-sanitize: a second venv (.venv-san, the same packages as .venv) with the wheel built with
 # -DAHCC_SANITIZE=ON (-fsanitize=address,undefined) in build/san, and the test suite run with gcc's
 # libasan preloaded into the (uninstrumented) Python. LeakSanitizer is off for the Python process
-# (CPython and NumPy keep interned objects until exit); leaks are measured by bench/test_bench_leaks.py
+# (CPython and NumPy keep interned objects until exit); leaks are measured by bench/test_bench_hardening.py
 # and the valgrind run of `make valgrind`. SAN_TESTS picks what runs (default: the whole suite).
 SAN_VENV ?= .venv-san
 SAN_TESTS ?= tests
@@ -120,7 +125,7 @@ test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
 
 test-sanitize-ci: $(SAN_VENV)/.installed
-	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider $(XDIST)
 
 # Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
 # each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the

@@ -156,7 +156,7 @@ def test_missing_file(load: Callable[[Any], Any], tmp_path: Path) -> None:
         load(str(p))
 
 
-@pytest.mark.parametrize("bad", [None, 42, 1.5, ["a.xml"], object()], ids=repr)
+@pytest.mark.parametrize("bad", [None, 42, 1.5, ["a.xml"], object()], ids=lambda v: type(v).__name__ if type(v) is object else repr(v))
 def test_path_of_wrong_type(load: Callable[[Any], Any], bad: Any) -> None:
     with pytest.raises(TypeError, match="path"):
         load(bad)

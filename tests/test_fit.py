@@ -141,3 +141,51 @@ def test_cli_fit_reports_json(tmp_path: Path, capsys: pytest.CaptureFixture) -> 
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["bundle"] == str(tmp_path / "m") and "f1" in doc["validation"]
     assert B.load_bundle(tmp_path / "m").record["fit"]["options"]["val_fraction"] == 0.25
+
+
+def test_init_adapts_a_model_without_training(fitted: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """``init``: the start model's cascade is kept byte for byte; colours, candidates, score and the
+    operating point are learned from the new frames (here orange balls, where the start saw white)."""
+    new = generate(tmp_path / "orange", 24, "orange", seed=8, size=(200, 150), negatives=0.1)
+    assert main(["fit", str(new), "--out", str(tmp_path / "a"), "--init", str(fitted), "--preset", "fast",
+                 "--threads", "1", "--quiet"]) == 0
+    doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    a, start = B.load_bundle(tmp_path / "a"), B.load_bundle(fitted)
+    assert a.cascade.read_bytes() == start.cascade.read_bytes()
+    casc = a.record["fit"]["cascade"]
+    assert casc["stages_trained"] == 0 and casc["init"] == "model" and "kept from model" in casc["stop"]
+    assert 1 <= (a.cascade_stages or 0) <= casc["stages"] and "f1" in doc["validation"]
+    assert a.record["fit"]["profiles"] != start.record["fit"]["profiles"]  # learned again, from orange balls
+    assert "the cascade of model kept (init)" in a.record["description"]
+    assert sorted(B.read_trained_on(a).values()) == sorted(p.name for p in (new / "images").iterdir())
+    with pytest.raises(FileNotFoundError):
+        fit([new], tmp_path / "b", init=str(tmp_path / "missing"), progress=None)
+
+
+def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> None:
+    """min_precision 0.95 holds when it costs at most max_f1_cost of F1; a floor met only by the one
+    best-scored detection (recall 0.1) gives way to the best-F1 point."""
+    from ahcc_native.datasets import Item
+    from ahcc_native.fit import _operating
+
+    truth = [np.array([[10 + 40 * i, 10, 20, 20]]) for i in range(10)]
+    items = [Item(Path(f"f{i}.jpg"), t) for i, t in enumerate(truth)]
+    empty = np.zeros((0, 3))
+
+    def runs(hit_scores, miss_scores):  # one hit and one false window per frame
+        out = []
+        for t, hs, ms in zip(truth, hit_scores, miss_scores):
+            boxes = np.vstack([t, [[300, 300, 20, 20]]]).astype(np.int32)
+            out.append((boxes, np.array([hs, ms], np.float64), empty))
+        return out
+
+    # scores that mix hits and misses: precision 0.95 needs the single best-scored hit
+    mixed = runs([1.0] + [0.5] * 9, [0.9] * 10)
+    op = _operating(mixed, items, None, 0.0, [2], 0.95, max_f1_cost=0.05)
+    assert not op["meets_precision"] and op["recall"] == 1.0 and op["precision"] == 0.5
+    strict = _operating(mixed, items, None, 0.0, [2], 0.95)  # no cost limit: the old rule, recall 0.1
+    assert strict["meets_precision"] and strict["recall"] == pytest.approx(0.1)
+    # separable scores: the floor is free and kept
+    clean = runs([0.9] * 10, [0.1] * 10)
+    op = _operating(clean, items, None, 0.0, [2], 0.95, max_f1_cost=0.05)
+    assert op["meets_precision"] and op["precision"] == 1.0 and op["recall"] == 1.0

@@ -187,6 +187,13 @@ def test_backgrounds_render_into_real_frames_and_keep_their_balls(tmp_path: Path
     assert bd.image.shape == (480, 640, 3)
     for x, y, w, h in bd.boxes:
         assert x >= 0 and y >= 0 and x + w <= 640 and y + h <= 480 and w > 20 and h > 20
+    # clear of balls: no ball in any crop, and None where the ball fills every possible crop
+    balls = np.array([[0, 0, 30, 30]])
+    crops = [synth._crop_backdrop(np.random.default_rng(k), img, balls, (640, 480), keep_balls=False) for k in range(20)]
+    assert any(c is not None for c in crops) and all(c.boxes == () for c in crops if c is not None)
+    assert synth._crop_backdrop(np.random.default_rng(0), img, np.array([[0, 0, 400, 300]]), (640, 480), False) is None
+    clear = synth.generate(tmp_path / "clear", 8, "white", seed=4, backgrounds=frames, real_share=1.0, keep_balls=False)
+    assert all(len(it.boxes) <= 2 for it in ds.load(clear).items)  # only rendered balls (max_balls 2)
     # image-level positives have balls without boxes: never a backdrop
     pos = tmp_path / "pn"
     (pos / "positive").mkdir(parents=True)

@@ -86,7 +86,7 @@ def cmd_synth(args: argparse.Namespace) -> int:
     real = backdrops(args.backgrounds, "train") if args.backgrounds else ()
     out = generate(args.out, args.n, args.ball, args.seed, (args.width, args.height), args.negatives,
                    patterns=args.patterns, backgrounds=real, real_share=args.real_share,
-                   show_progress=not args.no_progress)
+                   keep_balls=not args.clear_of_balls, show_progress=not args.no_progress)
     where = f", {args.real_share:.0%} of them into {len(real)} real frames" if real else ""
     print(f"{args.n} {args.ball}-ball scenes (seed {args.seed}{where}) written to {out}/images, YOLO labels in {out}/labels")
     if args.sheet:
@@ -287,6 +287,8 @@ def add_parsers(sub: Any) -> None:
                         "their labelled balls stay labels")
     s.add_argument("--real-share", type=float, default=0.7,
                    help="share of the scenes rendered into a real frame when --backgrounds is given (default 0.7)")
+    s.add_argument("--clear-of-balls", action="store_true",
+                   help="crop the real frames clear of their labelled balls: only the rendered balls are labels")
     s.add_argument("--sheet", metavar="PNG", help="also write a picture sheet (frames and ball crops) to this file; "
                                                   "with --n 0, only the sheet of the --out folder")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -39,8 +39,8 @@ def cmd_fit(args: argparse.Namespace) -> int:
     from .fit import fit
 
     r = fit(args.datasets, args.out, preset=args.preset, part=args.part, name=args.name, on_error=args.on_error,
-            progress=None if args.quiet else sys.stderr, val_fraction=args.val_fraction, threads=args.threads,
-            seed=args.seed)
+            progress=None if args.quiet else sys.stderr, init=args.init, val_fraction=args.val_fraction,
+            threads=args.threads, seed=args.seed)
     v = r.validation
     print(json.dumps({"bundle": str(r.bundle), "seconds": r.seconds, "validation": {k: v.get(k) for k in
                       ("precision", "recall", "f1", "tp", "fp", "fn")}}))
@@ -99,6 +99,9 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
                    help="which frames of each set (the held-out rule; default all: pass train to keep the "
                         "held-out part for ahcc eval)")
     f.add_argument("--name", default=None, help="the model's name (default: the folder's)")
+    f.add_argument("--init", default=None, metavar="MODEL",
+                   help="adapt this model (a bundled name, a bundle folder or a cascade XML) to the frames: keep its "
+                        "cascade, learn colours, sizes, candidates, score and operating point (minutes, no training)")
     f.add_argument("--on-error", choices=("raise", "skip"), default="raise",
                    help="an unreadable image: stop (raise, default) or report it and leave it out (skip)")
     f.add_argument("--quiet", action="store_true", help="no progress output")

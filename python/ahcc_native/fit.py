@@ -34,7 +34,9 @@
    ``bundle.SCORE_FEATURES`` against the windows that do match a ball).
 7. **Operating point.** On the validation frames: the cascade's stage count, ``min_neighbors``, the
    Hough check on or off, ``max_balls`` and ``min_score`` that give the best F1 among the points with
-   precision >= ``min_precision`` (0.95), or the best F1 when none reaches it.
+   precision >= ``min_precision`` (0.95) when that floor costs at most ``max_f1_cost`` (0.05) of the
+   best F1, else the best F1 (a floor met only by a few detections, recall near zero, is no point a
+   robot can use).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
 """
@@ -80,6 +82,7 @@ class FitOptions:
     max_false_alarm: float = 0.5
     max_enlarge: float = 2.0          # windows down to half the cascade's (smaller balls cost most to scan)
     min_precision: float = 0.95
+    max_f1_cost: float = 0.05         # the precision floor is kept where it costs at most this much F1
     scale_factor: float = 1.2         # the pyramid step (1.1 scans twice the windows for little more recall)
     stage_choices: int = 8            # stage counts tried: the last this many
     neighbour_choices: Tuple[int, ...] = (1, 2, 3, 4)
@@ -548,9 +551,10 @@ def _keep_neighbours(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
 
 def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], items: Sequence[Any],
                weights: Optional[np.ndarray], bias: float, max_balls_choices: Sequence[int],
-               min_precision: float) -> Dict[str, Any]:
+               min_precision: float, max_f1_cost: float = 1.0) -> Dict[str, Any]:
     """The best (max_balls, min_score) on the validation runs: the best F1 among points with precision
-    >= min_precision, else the best F1; ties to the higher threshold."""
+    >= min_precision whose F1 is within max_f1_cost of the best F1, else the best F1; ties to the
+    higher threshold."""
     from .evaluate import object_metrics
 
     best: Optional[Dict[str, Any]] = None
@@ -569,7 +573,9 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
         if len(thr) == 0:
             continue
         f = np.where(p + r > 0, 2 * p * r / np.where(p + r > 0, p + r, 1), 0.0)
-        ok = p >= min_precision
+        # the precision floor holds where it costs at most max_f1_cost of F1: a floor met only by a
+        # handful of detections (recall near zero) is no operating point a robot can use
+        ok = (p >= min_precision) & (f >= f.max() - max_f1_cost)
         pool = np.flatnonzero(ok) if ok.any() else np.arange(len(f))
         k = int(pool[np.argmax(f[pool])])
         cand = {"max_balls": int(mb), "min_score": float(thr[k]), "precision": float(p[k]), "recall": float(r[k]),
@@ -582,9 +588,60 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
                     "meets_precision": False}
 
 
+def _cascade(fit_items: Sequence[Any], base: Any, use_hull: bool, rule: Any, lp: Any, cand_fig: Dict[str, Any],
+             opt: FitOptions, preset: str, work: Path, threads: int, log: _Log,
+             progress: Optional[TextIO]) -> Tuple[Path, int, Dict[str, Any], Dict[str, Any], Dict[str, Any]]:
+    """Steps 5 and 6's first half: positives, negatives, the bootstrapping round and the cascade.
+
+    Returns the cascade file, its stage count and the record's cascade, negatives and bootstrap parts.
+    """
+    from .samples import make_samples
+    from .train import train_cascade
+
+    win = (opt.window, opt.window)
+    n_boxes = sum(int((np.maximum(it.boxes[:, 2], it.boxes[:, 3]) >= 4).sum()) for it in fit_items if len(it.boxes))
+    count = int(min(opt.max_positives, max(opt.min_positives, 3 * n_boxes)))
+    pos = make_samples(fit_items, win, count=count, seed=opt.seed, min_size=4)
+    # the work folder resumes an interrupted run of the same recipe on the same data, else starts anew
+    key = json.dumps({"options": asdict(opt), "preset": preset, "rule": rule.as_dict(), "hull": use_hull,
+                      "colour": cand_fig["chosen"]["colour_source"], "field": [lp.field.lower, lp.field.upper],
+                      "frames": sorted(str(it.path) for it in fit_items)}, sort_keys=True, default=str)
+    if (work / "fit.key").is_file() and (work / "fit.key").read_text() != key:
+        import shutil
+
+        shutil.rmtree(work)
+    work.mkdir(parents=True, exist_ok=True)
+    (work / "fit.key").write_text(key)
+    bgs, neg_fig = _negatives(fit_items, base, use_hull, opt.window, log)
+    log(f"cascade: {len(pos)} positives from {n_boxes} balls, {neg_fig['background_images']} background images "
+        f"({neg_fig['background_pixels'] / 1e6:.1f} M pixels)")
+    t_cascade = time.perf_counter()
+    boot_fig: Dict[str, Any] = {}
+    if opt.bootstrap_stages:
+        # the bootstrapping round: a short cascade, the pipeline with it on fitting frames, and its
+        # windows that match no ball become background images of the cascade proper
+        probe = train_cascade(pos, bgs, work / "probe", stages=opt.bootstrap_stages, feature=opt.feature, mode=opt.mode,
+                              width=opt.window, height=opt.window, max_depth=opt.max_depth,
+                              num_neg=max(500, opt.num_neg // 3), min_hit_rate=opt.min_hit_rate,
+                              max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress)
+        hard = _hard_negatives(fit_items, base.with_(cascade=probe.cascade, cascade_stages=None), opt, log)
+        bgs = _interleave(bgs, hard)
+        boot_fig = {"probe_stages": len(probe.stages), "hard_negatives": len(hard)}
+        log(f"bootstrapping: a {len(probe.stages)}-stage cascade's {len(hard)} false windows on fitting frames join the "
+            "negatives")
+    tr = train_cascade(pos, bgs, work / "cascade", stages=opt.stages, feature=opt.feature, mode=opt.mode, width=opt.window,
+                       height=opt.window, max_depth=opt.max_depth, num_neg=opt.num_neg, min_hit_rate=opt.min_hit_rate,
+                       max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress,
+                       time_budget_s=max(60.0, opt.cascade_seconds - (time.perf_counter() - t_cascade)))
+    n_stages = len(tr.stages)
+    log(f"cascade: {n_stages} stages in {tr.seconds:.0f} s ({tr.stop})")
+    fig = {"stages_trained": n_stages, "stop": tr.stop, "seconds": tr.seconds, "positives": int(len(pos))}
+    return tr.cascade, n_stages, fig, neg_fig, boot_fig
+
+
 def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default", part: str = "all",
         name: Optional[str] = None, progress: Optional[TextIO] = sys.stderr, on_error: str = "raise",
-        **overrides: Any) -> FitResult:
+        init: Any = None, **overrides: Any) -> FitResult:
     """Fit a model bundle to labelled sets (see the module docstring) and write it to ``out``.
 
     Args:
@@ -597,6 +654,11 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         name: the model's name (default: the folder's name).
         progress: where progress goes (None: silent).
         on_error: an unreadable image: ``"raise"`` (default) or ``"skip"`` (reported and left out).
+        init: adapt a model instead of training a cascade: a bundled model's name, a bundle folder or a
+            cascade XML (``bundle.resolve_model``). Its cascade is kept (every stage of it may be chosen)
+            and everything else is learned from ``datasets`` as usual: colours, sizes, candidate rule,
+            score and operating point. Minutes instead of the cascade's twenty, and a few dozen
+            labelled frames of a new field are enough to learn them.
 
     Raises:
         FileNotFoundError: a dataset or an image it names is missing.
@@ -609,9 +671,9 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     from .calibrate import learn_colour_model, learn_profiles
     from .color import PROFILES
     from .datasets import read_image
+    from .bundle import resolve_model
+    from .cascade import CascadeClassifier
     from .pipeline import Detector
-    from .samples import make_samples
-    from .train import train_cascade
 
     if preset not in PRESETS:
         raise ValueError(f"preset must be one of {', '.join(PRESETS)}, got {preset!r}")
@@ -620,6 +682,13 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         raise TypeError(f"unknown fit option(s): {', '.join(sorted(unknown))}")
     opt = replace(FitOptions(**PRESETS[preset]), **{k: v for k, v in overrides.items() if v is not None})
     opt.check()
+    start: Optional[ModelBundle] = None
+    if init is not None:
+        start = resolve_model(init)
+        ww, wh = CascadeClassifier(str(start.cascade)).window_size
+        if ww != wh:
+            raise ValueError(f"init: {start.cascade} has a {ww}x{wh} window; ahcc fit needs a square one")
+        opt = replace(opt, window=int(ww))
     if on_error not in ("raise", "skip"):
         raise ValueError(f"on_error must be 'raise' or 'skip', got {on_error!r}")
     if isinstance(datasets, (str, os.PathLike)):
@@ -690,45 +759,17 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         colour_model = learn_colour_model(labelled, name=base.name).with_threshold(chosen.threshold)
     base = base.with_(candidates=rule, stages=stages, colour=colour_model)
 
-    # the cascade
-    win = (opt.window, opt.window)
-    n_boxes = sum(int((np.maximum(it.boxes[:, 2], it.boxes[:, 3]) >= 4).sum()) for it in fit_items if len(it.boxes))
-    count = int(min(opt.max_positives, max(opt.min_positives, 3 * n_boxes)))
-    pos = make_samples(fit_items, win, count=count, seed=opt.seed, min_size=4)
-    # the work folder resumes an interrupted run of the same recipe on the same data, else starts anew
-    key = json.dumps({"options": asdict(opt), "preset": preset, "rule": rule.as_dict(), "hull": use_hull,
-                      "colour": cand_fig["chosen"]["colour_source"], "field": [lp.field.lower, lp.field.upper],
-                      "frames": sorted(str(it.path) for it in fit_items)}, sort_keys=True, default=str)
-    if (work / "fit.key").is_file() and (work / "fit.key").read_text() != key:
-        import shutil
-
-        shutil.rmtree(work)
-    work.mkdir(parents=True, exist_ok=True)
-    (work / "fit.key").write_text(key)
-    bgs, neg_fig = _negatives(fit_items, base, use_hull, opt.window, log)
-    log(f"cascade: {len(pos)} positives from {n_boxes} balls, {neg_fig['background_images']} background images "
-        f"({neg_fig['background_pixels'] / 1e6:.1f} M pixels)")
-    t_cascade = time.perf_counter()
-    boot_fig: Dict[str, Any] = {}
-    if opt.bootstrap_stages:
-        # the bootstrapping round: a short cascade, the pipeline with it on fitting frames, and its
-        # windows that match no ball become background images of the cascade proper
-        probe = train_cascade(pos, bgs, work / "probe", stages=opt.bootstrap_stages, feature=opt.feature, mode=opt.mode,
-                              width=opt.window, height=opt.window, max_depth=opt.max_depth,
-                              num_neg=max(500, opt.num_neg // 3), min_hit_rate=opt.min_hit_rate,
-                              max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress)
-        hard = _hard_negatives(fit_items, base.with_(cascade=probe.cascade, cascade_stages=None), opt, log)
-        bgs = _interleave(bgs, hard)
-        boot_fig = {"probe_stages": len(probe.stages), "hard_negatives": len(hard)}
-        log(f"bootstrapping: a {len(probe.stages)}-stage cascade's {len(hard)} false windows on fitting frames join the "
-            "negatives")
-    tr = train_cascade(pos, bgs, work / "cascade", stages=opt.stages, feature=opt.feature, mode=opt.mode, width=opt.window,
-                       height=opt.window, max_depth=opt.max_depth, num_neg=opt.num_neg, min_hit_rate=opt.min_hit_rate,
-                       max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress,
-                       time_budget_s=max(60.0, opt.cascade_seconds - (time.perf_counter() - t_cascade)))
-    n_stages = len(tr.stages)
-    log(f"cascade: {n_stages} stages in {tr.seconds:.0f} s ({tr.stop})")
-    casc = tr.cascade
+    if start is not None:
+        casc, n_stages = start.cascade, CascadeClassifier(str(start.cascade)).num_stages
+        cascade_fig: Dict[str, Any] = {"stages_trained": 0, "stages": n_stages, "stop": f"kept from {start.name} (init)",
+                                       "seconds": 0.0, "positives": 0, "init": start.name}
+        neg_fig: Dict[str, Any] = {}
+        boot_fig: Dict[str, Any] = {}
+        work.mkdir(parents=True, exist_ok=True)
+        log(f"cascade: the {n_stages} stages of {start.name} kept (init): no training")
+    else:
+        casc, n_stages, cascade_fig, neg_fig, boot_fig = _cascade(fit_items, base, use_hull, rule, lp, cand_fig, opt,
+                                                                  preset, work, threads, log, progress)
 
     # the operating point: stage count, neighbours, Hough; for each, the score learned on fitting frames
     score_items = [it for it in _subset(fit_items, opt.score_frames)]
@@ -759,9 +800,10 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                     Xc, Yc = np.concatenate(X), np.concatenate(Y).astype(np.float64)
                     if 5 <= Yc.sum() < len(Yc):
                         weights, bias = _logistic(Xc, Yc)
-                op = _operating(vrm, val_items, weights, bias, max_balls_choices, opt.min_precision)
+                op = _operating(vrm, val_items, weights, bias, max_balls_choices, opt.min_precision, opt.max_f1_cost)
                 choices.append({"stages": k, "hough": hough, "min_neighbors": mn, "weights": weights, "bias": bias, **op})
-    best = max(choices, key=lambda c: (c["meets_precision"], c["f1"], -c["stages"]))
+    top = max(c["f1"] for c in choices)
+    best = max(choices, key=lambda c: (c["meets_precision"] and c["f1"] >= top - opt.max_f1_cost, c["f1"], -c["stages"]))
     log(f"operating point: {best['stages']} stages, min_neighbors {best['min_neighbors']}, Hough "
         f"{'on' if best['hough'] else 'off'}, max_balls {best['max_balls']}, min_score {best['min_score']:.4f}: "
         f"validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, F1 {best['f1']:.3f}")
@@ -770,7 +812,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     scorer = None if best["weights"] is None else Scorer(tuple(float(v) for v in best["weights"]), best["bias"])
     chosen = base.with_(cascade=casc, cascade_stages=best["stages"], stages=st,
                         params=dict(params, min_neighbors=best["min_neighbors"]), scorer=scorer)
-    exact = _operating(_run(Detector(model=chosen), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision)
+    exact = _operating(_run(Detector(model=chosen), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
+                       opt.max_f1_cost)
     # the exact run's own threshold (its scores are the scorer's, so no weights are applied again)
     best.update({k: exact[k] for k in ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
                                        "meets_precision") if k in exact})
@@ -789,7 +832,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     used = fit_items + val_items
     trained = "".join(f"{Path(it.path).name} {file_digest(it.path)}\n" for it in used)
     seconds = round(time.perf_counter() - t0, 1)
-    record = {"description": f"ahcc fit (preset {preset}) on {', '.join(s.name for s in sets)}",
+    adapted = f", the cascade of {start.name} kept (init)" if start is not None else ""
+    record = {"description": f"ahcc fit (preset {preset}) on {', '.join(s.name for s in sets)}{adapted}",
               "data": {"sets": [{"set": s.name, "path": str(s.root), "kind": s.kind, "part": part,
                                  "frames": len(s.items)} for s in sets],
                        "licences": {s.name: _licence(s.root) for s in sets},
@@ -797,8 +841,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
               "validation": validation,
               "fit": {"preset": preset, "options": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(opt).items()},
                       "profiles": lp.as_dict(), "sizes": size_fig, "negatives": neg_fig, "bootstrap": boot_fig,
-                      "cascade": {"stages_trained": n_stages, "stop": tr.stop, "seconds": tr.seconds,
-                                  "positives": int(len(pos))},
+                      "cascade": cascade_fig,
                       "seconds": seconds, "version": __version__},
               "trained_on": "trained_on.txt"}
     final = final.with_(record=record)

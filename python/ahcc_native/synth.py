@@ -345,7 +345,7 @@ def render_scene(rng: np.random.Generator, ball: str = "orange", size: Tuple[int
             cx = rng.uniform(0, W)
         x0, y0, x1, y1 = cx - r, cy - r, cx + r, cy + r
         vis = (min(x1, W) - max(x0, 0)) * (min(y1, H) - max(y0, 0)) / (4 * r * r)
-        if vis < 0.5 or _overlaps((x0, y0, x1, y1), boxes):
+        if vis < 0.5 or _overlaps((x0, y0, x1, y1), kept):
             continue
         if bg != "clutter":  # a soft contact shadow
             ell = np.zeros((H, W), np.float32)
@@ -394,15 +394,23 @@ def backdrops(datasets: Sequence[Union[str, Path]], part: str = "train") -> List
     return out
 
 
-def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray, size: Tuple[int, int]) -> Backdrop:
+def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray, size: Tuple[int, int],
+                   keep_balls: bool = True) -> Optional[Backdrop]:
     """A random crop of ``img`` at the scene's aspect (60-100 % of the largest), resized to ``size``,
-    mirrored half the time; the balls more than half inside it stay, clipped."""
+    mirrored half the time; the balls more than half inside it stay, clipped. With ``keep_balls``
+    False the crop must hold no part of a ball (ten tries; None when none does)."""
     W, H = size
     ih, iw = img.shape[:2]
-    cw = min(iw, ih * W / H)
-    scale = rng.uniform(0.6, 1.0)
-    cw, ch = cw * scale, cw * scale * H / W
-    x0, y0 = rng.uniform(0, iw - cw), rng.uniform(0, ih - ch)
+    full = min(iw, ih * W / H)
+    balls = np.asarray(boxes).reshape(-1, 4).tolist()
+    for _ in range(1 if keep_balls else 10):
+        cw = full * rng.uniform(0.6, 1.0)
+        ch = cw * H / W
+        x0, y0 = rng.uniform(0, iw - cw), rng.uniform(0, ih - ch)
+        if keep_balls or not _overlaps((x0, y0, x0 + cw, y0 + ch), [tuple(b) for b in balls]):
+            break
+    else:
+        return None
     fx = W / cw
     m = np.array([[fx, 0, -x0 * fx], [0, fx, -y0 * fx]], np.float64)
     flip = bool(rng.random() < 0.5)
@@ -426,13 +434,15 @@ def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray,
 def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0, size: Tuple[int, int] = (640, 480),
              negatives: float = 0.15, quality: int = 92, patterns: Sequence[str] = ("pentagons",),
              backgrounds: Sequence[Tuple[Union[str, Path], np.ndarray]] = (), real_share: float = 0.7,
-             show_progress: bool = False) -> Path:
+             keep_balls: bool = True, show_progress: bool = False) -> Path:
     """Write ``n`` scenes as ``out/images/synth_<ball>_<seed>_<i>.jpg`` + ``out/labels/*.txt`` + ``classes.txt``.
 
     A fraction ``negatives`` of the scenes (every scene whose own generator draws below it) has no
     rendered ball. White balls wear one of ``patterns`` (see PATTERNS), drawn per scene. With
     ``backgrounds`` (``(path, boxes)`` pairs, see ``backdrops``) a share ``real_share`` of the scenes
-    renders into a random crop of one of those real frames, keeping the balls it shows as labels.
+    renders into a random crop of one of those real frames, keeping the balls it shows as labels
+    (``keep_balls=False``: a crop clear of them, so that only rendered balls are labels; a scene
+    whose frame has no such crop is rendered on a synthetic background).
     These choices come from a second generator ``default_rng([seed, i, 1])``, so the defaults give
     the same scenes as before they existed. Returns ``out``.
     """
@@ -468,7 +478,7 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
         backdrop = None
         if backgrounds and pick.random() < real_share:
             path, bxs = backgrounds[int(pick.integers(0, len(backgrounds)))]
-            backdrop = _crop_backdrop(pick, read_image(path), bxs, (W, H))
+            backdrop = _crop_backdrop(pick, read_image(path), bxs, (W, H), keep_balls)
         img, boxes = render_scene(rng, ball, (W, H), negative=neg, pattern=pattern, backdrop=backdrop)
         stem = f"synth_{ball}_{seed}_{i:05d}"
         if not cv2.imwrite(str(root / "images" / (stem + ".jpg")), img, [cv2.IMWRITE_JPEG_QUALITY, int(quality)]):
