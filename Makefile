@@ -11,7 +11,7 @@ APT_PACKAGES := make g++ cmake pkg-config python3 python3-venv python3-dev libop
 APT_PACKAGES += ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs
 SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' -o -name '*.json' \) 2>/dev/null)
 
-.PHONY: all setup system demo test test-cv5 bench models typecheck clean
+.PHONY: all setup system demo test test-cv5 bench models adapt-curve typecheck clean
 
 all: test
 
@@ -68,6 +68,11 @@ test-cv5: setup
 # into models/models.json (scripts/make_models.py). About 45 minutes here.
 models: setup
 	$(PY) scripts/make_models.py
+
+# What 25, 50 and 100 labelled robocup_msl frames buy when the bundled white is adapted to them
+# (ahcc fit --init white; held-out figures, README "Adapting a model"): about 5 minutes.
+adapt-curve: setup
+	$(PY) scripts/adapt_curve.py
 
 bench: setup
 	$(PY) -m pytest bench -q

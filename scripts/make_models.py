@@ -5,10 +5,8 @@
 ``orange``  ``ahcc fit`` on the orange_ball and robocup_msl training splits together (orange_ball has
             19 training frames: too few balls for a cascade alone; both sets show orange or yellow
             balls, and the learned colour table takes both);
-``white``   ``ahcc fit`` on 1,600 rendered white-ball scenes (``ahcc synth``, seed 21, all four patterns,
-            pentagons twice as often), 70 % of them rendered into the training-split frames of
-            soccer_posneg (its ball-free photos), robocup_msl and orange_ball, whose labelled balls
-            stay labels; no held-out frame of any set is used.
+``white``   left as it is (the ``ball_haar`` cascade cut after 9 stages with the ``white`` profile; a
+            later issue remakes it); its held-out figure is measured again with this pipeline.
 
 Held-out figures (index % 5 == 4 per folder, ``datasets.split``; no model saw them) come from the
 same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_ball, image level on
@@ -36,14 +34,10 @@ MODELS = ROOT / "python" / "ahcc_native" / "models"
 LICENCES = {"orange_ball": "MIT (github.com/UMD-cmsc426/orange_ball_detection)",
             "robocup_msl": "Apache-2.0, Copyright 2019-2024 Andre Pool (github.com/andrepool/robocup_ml)",
             "soccer_posneg": "MIT (github.com/ArefMq/SoccerBallDataSet)"}
-FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"], "white": ["white_scenes"]}
-# rendered training sets: ahcc_native.synth.generate's arguments; backgrounds are sets of DATA (training split)
-SYNTH = {"white_scenes": {"n": 1600, "ball": "white", "seed": 21, "backgrounds": ["soccer_posneg", "robocup_msl", "orange_ball"],
-                          "patterns": ["pentagons", "modern", "pentagons", "coloured", "plain"]}}
-SYNTH_FITS = [name for name, sets in FITS.items() if sets[0] in SYNTH]
+FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"]}
 # the held-out sets each model is scored on, and at which level
 SCORED = {"msl": [("robocup_msl", "object")], "orange": [("orange_ball", "object"), ("robocup_msl", "object")],
-          "white": [("soccer_posneg", "image"), ("robocup_msl", "object"), ("orange_ball", "object")]}
+          "white": [("soccer_posneg", "image"), ("robocup_msl", "object")]}
 
 
 def held_out(model: str, set_name: str, level: str) -> Dict[str, Any]:
@@ -96,11 +90,7 @@ def main() -> None:
             work = ROOT / "out" / "models" / name
             if work.exists():
                 shutil.rmtree(work)
-            if name in SYNTH_FITS:
-                r = fit([scenes(s, ROOT / "out" / "models") for s in FITS[name]], work, part="all", name=name,
-                        threads=a.threads)
-            else:
-                r = fit([DATA / s for s in FITS[name]], work, part="train", name=name, threads=a.threads)
+            r = fit([DATA / s for s in FITS[name]], work, part="train", name=name, threads=a.threads)
             dst = MODELS / name
             if dst.exists():
                 shutil.rmtree(dst)
@@ -109,27 +99,16 @@ def main() -> None:
             from ahcc_native.bundle import load_bundle
 
             v = load_bundle(MODELS / name).record["validation"]
-            val = (f"(validation part of the training frames: precision {v['precision']:.3f}, recall "
-                   f"{v['recall']:.3f}, F1 {v['f1']:.3f}).")
-            if name in SYNTH_FITS:
-                spec = SYNTH[FITS[name][0]]
-                sets = spec["backgrounds"]
-                described = (f"ahcc fit (default preset) on {spec['n']:,} rendered {spec['ball']}-ball scenes (ahcc synth, "
-                             f"seed {spec['seed']}, patterns {', '.join(sorted(set(spec['patterns'])))}), 70 % of them "
-                             f"rendered into the training-split frames of {', '.join(sets)}: learned colour table and "
-                             "field profile, candidate bands, Haar cascade, learned score and operating point " + val)
-                use = ("backdrops only: random crops of the training split (index % 5 != 4) with rendered balls added; "
-                       "the set's own labelled balls stay labels (image-level positives are not used)")
-            else:
-                sets = FITS[name]
-                described = (f"ahcc fit (default preset) on the training splits of {', '.join(sets)}: learned colour "
-                             "table and field profile, candidate bands, Haar cascade, learned score and operating point " + val)
-                use = ("training split (index % 5 != 4): 80 % to fit, 20 % to choose the operating point; positives "
-                       "from the ball boxes, negatives from the ball-free frames and the ball-free parts of every frame")
             entries[name] = {
-                "name": name, "bundle": name, "status": "release", "description": described,
-                "training_data": [{"set": s, "use": use} for s in sets],
-                "licences": {s: LICENCES[s] for s in sets},
+                "name": name, "bundle": name, "status": "release",
+                "description": f"ahcc fit (default preset) on the training splits of {', '.join(FITS[name])}: learned colour "
+                               "table and field profile, candidate bands, Haar cascade, learned score and operating point "
+                               f"(validation part of the training frames: precision {v['precision']:.3f}, recall "
+                               f"{v['recall']:.3f}, F1 {v['f1']:.3f}).",
+                "training_data": [{"set": s, "use": "training split (index % 5 != 4): 80 % to fit, 20 % to choose the "
+                                   "operating point; positives from the ball boxes, negatives from the ball-free frames "
+                                   "and the ball-free parts of every frame"} for s in FITS[name]],
+                "licences": {s: LICENCES[s] for s in FITS[name]},
                 "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
                          "(ahcc_native.datasets.split); the figures come from the held-out part only",
                 "figures": []}
@@ -138,18 +117,6 @@ def main() -> None:
         e["figures"] = [held_out(name, s, level) for s, level in SCORED[name]]
         print(json.dumps({name: e["figures"]}, indent=1), flush=True)
         save(index, entries, index_path)
-
-
-def scenes(name: str, where: Path) -> Path:
-    """Render the training set ``SYNTH[name]`` into ``where / name`` (again, from its seed)."""
-    from ahcc_native import synth
-
-    spec = dict(SYNTH[name])
-    out = where / name
-    if out.exists():
-        shutil.rmtree(out)
-    real = synth.backdrops([DATA / b for b in spec.pop("backgrounds")], "train")
-    return synth.generate(out, backgrounds=real, show_progress=True, **spec)
 
 
 def save(index: Dict[str, Any], entries: Dict[str, Any], path: Path) -> None:
