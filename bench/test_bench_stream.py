@@ -133,4 +133,6 @@ def test_ros_latency() -> None:
         "dropped_share": round(1 - answered / len(sent), 3), "node": summary, "target_p95_ms": 10.0,
         "note": "the node's detect_ms is the detector's time per frame; latency - receive_to_publish = transport"})
     assert lat, "no ball message received"
+    # the percentiles cover answered frames only: every frame sent must have reached the detector
+    assert summary["received"] == len(sent) and summary["dropped_stale"] == 0 and summary["errors"] == 0, summary
     assert p95 < 10.0, f"p95 latency {p95:.1f} ms (median {p50:.1f} ms, dropped {1 - answered / len(sent):.0%}), target 10 ms"

@@ -115,4 +115,5 @@ def test_wall_time_20_stages(tmp_path: Path) -> None:
     _record("wall_20_stages", {"seconds": wall, "cpu_seconds_all_threads": time.process_time() - c0,
                                "stages": len(r.stages), "weak": sum(s.weak for s in r.stages),
                                "stop": r.stop, "data": info})
+    assert len(r.stages) == 20, f"{len(r.stages)} stages trained ({r.stop}): the figure is for 20"
     assert wall <= 15 * 60, f"{wall / 60:.1f} min (target <= 15 min)"
