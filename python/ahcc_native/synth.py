@@ -273,8 +273,11 @@ class Backdrop:
 
 def _field_points(img: np.ndarray) -> np.ndarray:
     """(N, 2) ``x, y`` of the pixels of ``img`` (BGR uint8) inside the ``field`` profile, eroded a little."""
+    from .color import PROFILES
+
+    field = PROFILES["field"]
     hsv = cv2.cvtColor(img, cv2.COLOR_BGR2HSV)
-    green = cv2.inRange(hsv, np.array((35, 50, 40), np.uint8), np.array((85, 255, 255), np.uint8))
+    green = cv2.inRange(hsv, np.array(field.lower, np.uint8), np.array(field.upper, np.uint8))
     green = cv2.erode(green, np.ones((9, 9), np.uint8))
     ys, xs = np.nonzero(green[::4, ::4])
     return np.stack([xs * 4, ys * 4], axis=1)
@@ -402,12 +405,12 @@ def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray,
     W, H = size
     ih, iw = img.shape[:2]
     full = min(iw, ih * W / H)
-    balls = np.asarray(boxes).reshape(-1, 4).tolist()
+    balls: List[Box] = [(int(x), int(y), int(w), int(h)) for x, y, w, h in np.asarray(boxes).reshape(-1, 4).tolist()]
     for _ in range(1 if keep_balls else 10):
         cw = full * rng.uniform(0.6, 1.0)
         ch = cw * H / W
         x0, y0 = rng.uniform(0, iw - cw), rng.uniform(0, ih - ch)
-        if keep_balls or not _overlaps((x0, y0, x0 + cw, y0 + ch), [tuple(b) for b in balls]):
+        if keep_balls or not _overlaps((x0, y0, x0 + cw, y0 + ch), balls):
             break
     else:
         return None
@@ -419,7 +422,7 @@ def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray,
     frame = cv2.warpAffine(img, m, (W, H), flags=cv2.INTER_AREA if fx < 1 else cv2.INTER_LINEAR,
                            borderMode=cv2.BORDER_REFLECT)
     kept: List[Box] = []
-    for bx, by, bw, bh in np.asarray(boxes).reshape(-1, 4).tolist():
+    for bx, by, bw, bh in balls:
         xs = sorted(((bx - x0) * fx, (bx + bw - x0) * fx))
         if flip:
             xs = sorted((W - xs[1], W - xs[0]))
