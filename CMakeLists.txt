@@ -43,9 +43,9 @@ add_library(ahcc_kernels STATIC
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
-    cpp/src/hsv_mask_avx2.cpp cpp/src/hough_avx2.cpp cpp/src/train_search_avx2.cpp)
+    cpp/src/hsv_mask_avx2.cpp cpp/src/train_search_avx2.cpp)
   set_source_files_properties(cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
-    cpp/src/hsv_mask_avx2.cpp cpp/src/hough_avx2.cpp cpp/src/train_search_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+    cpp/src/hsv_mask_avx2.cpp cpp/src/train_search_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
   if(AHCC_AVX512)
     target_sources(ahcc_kernels PRIVATE cpp/src/hsv_mask_avx512.cpp cpp/src/train_search_avx512.cpp)

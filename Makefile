@@ -30,7 +30,7 @@ system:
 $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
-	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" \
+	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" tqdm \
 	  pytest pytest-benchmark pytest-xdist hypothesis scikit-image mypy rosbags matplotlib atheris
 	touch $@
 
@@ -58,7 +58,7 @@ test: setup
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
-	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" pytest pytest-xdist hypothesis scikit-image rosbags matplotlib
+	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" tqdm pytest pytest-xdist hypothesis scikit-image rosbags matplotlib
 	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
 	$(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
@@ -70,7 +70,7 @@ models: setup
 	$(PY) scripts/make_models.py
 
 # What 25, 50 and 100 labelled robocup_msl frames buy when the bundled white is adapted to them
-# (ahcc fit --init white; held-out figures, README "Adapting a model"): about 5 minutes.
+# (ahcc fit --init white; held-out figures in docs/training.md, "Adapting a model"): about 5 minutes.
 adapt-curve: setup
 	$(PY) scripts/adapt_curve.py
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from benchlib import alternate_medians, blob_mask, cascade, needs_cv2_cascade, rect_set, record, vga_frames
+from benchlib import MODELS, alternate_medians, blob_mask, cascade, needs_cv2_cascade, rect_set, record, vga_frames
 
 FRAMES = vga_frames()
 FRAME_NAMES = sorted(FRAMES)
@@ -75,6 +75,37 @@ def test_speed_ratio_against_opencv(kind: str) -> None:
     record(f"cascade_{kind}", {"cascade": name, "frames": rows, "speedup_total": round(speedup, 2), "target": target,
                                "params": "scale_factor 1.1, min_neighbors 3, single thread"})
     assert speedup >= target, f"{name}: {speedup:.2f}x, target {target}x"
+
+
+BALL_CASCADES = {
+    "ball_haar": MODELS / "ball_haar.xml",  # the paper's preset: HAAR BASIC 24x24, depth-3 trees
+    "msl": MODELS / "msl" / "cascade.xml",  # the fitted msl model: stumps, 20 stages
+}
+
+
+@needs_cv2_cascade
+@pytest.mark.ratio
+@pytest.mark.parametrize("kind", sorted(BALL_CASCADES))
+def test_speed_ratio_ball_cascades(kind: str) -> None:
+    """The bundled ball cascades over whole frames (min size 24): recorded, no target (the issue's
+    targets are the face cascades above); both sides return the same rectangles."""
+    path = str(BALL_CASCADES[kind])
+    ours, theirs = an.CascadeClassifier(path), cv2.CascadeClassifier(path)
+    rows, total = {}, {"native": 0.0, "cv2": 0.0}
+    for f in FRAME_NAMES:
+        g = grey(f)
+        assert rect_set(ours.detect_multi_scale(g, 1.1, 3, min_size=(24, 24))) == rect_set(
+            theirs.detectMultiScale(g, 1.1, 3, minSize=(24, 24)))
+        med = alternate_medians({"native": lambda: ours.detect_multi_scale(g, 1.1, 3, min_size=(24, 24)),
+                                 "cv2": lambda: theirs.detectMultiScale(g, 1.1, 3, minSize=(24, 24))})
+        rows[f] = {"native_ms": round(1000 * med["native"], 2), "cv2_ms": round(1000 * med["cv2"], 2)}
+        for k in total:
+            total[k] += med[k]
+    speedup = total["cv2"] / total["native"]
+    record(f"cascade_ball_{kind}", {"cascade": path, "stages": ours.num_stages, "frames": rows,
+                                    "speedup_total": round(speedup, 2), "params": "scale_factor 1.1, min_neighbors 3, "
+                                    "min size 24, single thread"})
+    print(f"{kind}: {ours.num_stages} stages, {speedup:.2f}x")
 
 
 @pytest.mark.ratio

@@ -44,7 +44,9 @@ def test_pipeline(benchmark, side: str) -> None:
     prof = PROFILES[PROFILE]
     fn = (lambda: det.detect(frame)) if side == "native" else (lambda: cv2_ahcc(frame, clf, prof, scan=side[4:]))
     out = benchmark(fn)
-    assert isinstance(out, list)
+    assert out == fn()  # the timed calls return what a plain call returns (no state carried between frames)
+    if side == "native":
+        assert out == an.detect(frame, profile=PROFILE)
 
 
 @needs_cv2_cascade

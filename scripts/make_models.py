@@ -5,8 +5,13 @@
 ``orange``  ``ahcc fit`` on the orange_ball and robocup_msl training splits together (orange_ball has
             19 training frames: too few balls for a cascade alone; both sets show orange or yellow
             balls, and the learned colour table takes both);
-``white``   left as it is (the ``ball_haar`` cascade cut after 9 stages with the ``white`` profile; a
-            later issue remakes it); its held-out figure is measured again with this pipeline.
+``white``   ``ahcc fit`` on three sets built under ``out/models/white-data`` (:func:`white_sets`): the 207
+            soccer_posneg training images whose balls have boxes in ``scripts/data/soccer_posneg_train_balls.txt``
+            plus that set's 130 negative training images, the robocup_msl training split, and 400 rendered
+            white-ball scenes (``ahcc synth``, seed 22, 32-panel, modern and coloured patterns, 70 % rendered
+            into training frames of the three sets clear of their balls); all with ``--part all`` (every
+            frame there is already a training frame). The candidate window budget is then lowered to
+            ``WHITE_MAX_WINDOWS`` (see there).
 
 Held-out figures (index % 5 == 4 per folder, ``datasets.split``; no model saw them) come from the
 same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_ball, image level on
@@ -35,6 +40,57 @@ LICENCES = {"orange_ball": "MIT (github.com/UMD-cmsc426/orange_ball_detection)",
             "robocup_msl": "Apache-2.0, Copyright 2019-2024 Andre Pool (github.com/andrepool/robocup_ml)",
             "soccer_posneg": "MIT (github.com/ArefMq/SoccerBallDataSet)"}
 FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"]}
+# `white`: the fit chose max_windows 120,000 (2x its window budget); with it the median per bundled 640x480
+# frame was 9.5 ms, over issue 16's 6 ms. Of 20,000 / 30,000 / 40,000 only 20,000 kept the median under
+# 6 ms (3.8-4.6 ms); it cost 0.3 points of validation F1 (49.5 % against 49.8 %, the fit's validation part).
+WHITE_MAX_WINDOWS = 20000.0
+RENDERED = ["--n", "400", "--ball", "white", "--seed", "22", "--patterns", "pentagons", "pentagons", "modern", "modern",
+            "coloured", "--clear-of-balls", "--no-progress"]
+
+
+def white_sets(work: Path) -> List[Path]:
+    """The three YOLO folders ``white`` is fitted on (see the module docstring), made under ``work``."""
+    import os
+
+    import cv2
+
+    from ahcc_native import datasets
+    from ahcc_native.cli import main as ahcc
+
+    def yolo(name: str, frames: List[Any], source: str) -> Path:
+        d = work / name
+        (d / "images").mkdir(parents=True)
+        (d / "labels").mkdir()
+        (d / "classes.txt").write_text("ball\n")
+        (d / "SOURCE.md").write_text(source)
+        for path, dst, boxes in frames:
+            os.symlink(Path(path).resolve(), d / "images" / dst)
+            if boxes:
+                H, W = cv2.imread(str(path)).shape[:2]
+                (d / "labels" / (Path(dst).stem + ".txt")).write_text("".join(
+                    f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in boxes))
+        return d
+
+    if work.exists():
+        shutil.rmtree(work)
+    spn = DATA / "soccer_posneg"
+    rows = [ln.split() for ln in (ROOT / "scripts" / "data" / "soccer_posneg_train_balls.txt").read_text().splitlines()
+            if ln.strip() and not ln.startswith("#")]
+    negatives = [it.path for it in datasets.load(spn).part("train") if not it.label]
+    a = yolo("soccer_posneg_boxes", [(spn / "positive" / r[0], r[0], [tuple(int(v) for v in r[1:5])]) for r in rows]
+             + [(p, "neg_" + p.name, []) for p in negatives],
+             f"soccer_posneg training images, boxes from scripts/data/soccer_posneg_train_balls.txt; licence: "
+             f"{LICENCES['soccer_posneg']}\n")
+    b = yolo("robocup_msl_train", [(it.path, it.path.name, [tuple(v) for v in it.boxes.tolist()])
+                                   for it in datasets.load(DATA / "robocup_msl").part("train")],
+             f"robocup_msl training split; licence: {LICENCES['robocup_msl']}\n")
+    c = work / "rendered"
+    if ahcc(["synth", "--out", str(c), *RENDERED, "--backgrounds",
+             *(str(DATA / s) for s in ("soccer_posneg", "robocup_msl", "orange_ball"))]) != 0:
+        raise RuntimeError("ahcc synth failed")
+    (c / "SOURCE.md").write_text("rendered by ahcc synth " + " ".join(RENDERED) + " into training-split frames of "
+                                 "soccer_posneg, robocup_msl, orange_ball; licence: as those sets (MIT, Apache-2.0)\n")
+    return [a, b, c]
 # the held-out sets each model is scored on, and at which level
 SCORED = {"msl": [("robocup_msl", "object")], "orange": [("orange_ball", "object"), ("robocup_msl", "object")],
           "white": [("soccer_posneg", "image"), ("robocup_msl", "object")]}
@@ -95,6 +151,18 @@ def main() -> None:
             if dst.exists():
                 shutil.rmtree(dst)
             shutil.copytree(r.bundle, dst)
+        if name == "white" and not a.skip_fit:
+            work = ROOT / "out" / "models" / name
+            if work.exists():
+                shutil.rmtree(work)
+            r = fit(white_sets(ROOT / "out" / "models" / "white-data"), work, part="all", name=name, threads=a.threads)
+            record = json.loads((r.bundle / "model.json").read_text())
+            record["candidates"]["max_windows"] = WHITE_MAX_WINDOWS
+            (r.bundle / "model.json").write_text(json.dumps(record, indent=1))
+            dst = MODELS / name
+            if dst.exists():
+                shutil.rmtree(dst)
+            shutil.copytree(r.bundle, dst)
         if name in FITS and (not a.skip_fit or name not in entries):
             from ahcc_native.bundle import load_bundle
 
@@ -111,6 +179,30 @@ def main() -> None:
                 "licences": {s: LICENCES[s] for s in FITS[name]},
                 "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
                          "(ahcc_native.datasets.split); the figures come from the held-out part only",
+                "figures": []}
+        if name == "white":  # the record follows from the bundle, so it is written again with --skip-fit too
+            from ahcc_native.bundle import load_bundle
+
+            v = load_bundle(MODELS / name).record["validation"]
+            entries[name] = {
+                "name": name, "bundle": name, "status": "release",
+                "description": "ahcc fit (default preset) on soccer_posneg training images with boxes (207 balls, "
+                               "scripts/data/soccer_posneg_train_balls.txt) and its negative training images, the "
+                               "robocup_msl training split and 400 rendered white-ball scenes; the candidate window "
+                               f"budget lowered to {WHITE_MAX_WINDOWS:,.0f} for speed (validation part of the fitted "
+                               f"frames: precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
+                "training_data": [
+                    {"set": "soccer_posneg", "use": "207 training-split positives with boxes (how they were made: the "
+                     "header of scripts/data/soccer_posneg_train_balls.txt) and the 130 negative training images"},
+                    {"set": "robocup_msl", "use": "training split (index % 5 != 4)"},
+                    {"set": "rendered", "use": "ahcc synth " + " ".join(RENDERED) + ", into training-split frames of "
+                     "soccer_posneg, robocup_msl and orange_ball clear of their balls"}],
+                "licences": {"soccer_posneg": LICENCES["soccer_posneg"], "robocup_msl": LICENCES["robocup_msl"],
+                             "rendered": "ours; backdrops from the MIT and Apache-2.0 sets above and orange_ball ("
+                                         + LICENCES["orange_ball"] + ")"},
+                "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
+                         "(ahcc_native.datasets.split); 80 % of the fitted frames to fit, 20 % to choose the operating "
+                         "point; the figures come from the held-out part only",
                 "figures": []}
         save(index, entries, index_path)  # the registry must know the new bundle before it is scored
         e = entries[name]

@@ -119,9 +119,14 @@ def test_run_and_summarise(tmp_path: Path) -> None:
         ys, xs = np.nonzero(img[..., 0])
         return [_Det(int(xs.min()), int(ys.min()), 8, 8, 1.0)] if len(xs) else []
 
-    buf = io.StringIO()
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    buf, log = Terminal(), io.StringIO()
     recs = ev.run(items, detect, stream=buf)
-    assert "3/3" in buf.getvalue()
+    assert "3/3" in buf.getvalue()  # the bar, on a terminal
+    assert len(ev.run(items, detect, stream=log)) == 3 and log.getvalue() == ""  # none in a log
     s = ev.summarise(recs)
     assert s["image"]["tp"] == 2 and s["image"]["tn"] == 1 and s["image"]["accuracy"] == 1.0
     assert s["object"]["tp"] == 2 and s["object"]["fp"] == 0 and s["object"]["recall"] == 1.0

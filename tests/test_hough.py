@@ -12,6 +12,7 @@ import pytest
 import ahcc_native as an
 from ahcc_native import _core
 from ahcc_native import reference as ref
+from ahcc_native.reference.hough import hough_edges as ref_hough_edges
 
 from support import SHARED_DATA, needs_shared_data
 
@@ -107,7 +108,7 @@ def _cv2_edges(g: np.ndarray, t: int) -> Tuple[np.ndarray, np.ndarray, np.ndarra
     return cv2.Canny(dx, dy, max(1, t // 2), t, L2gradient=False), dx, dy
 
 
-def test_edges_equal_cv2_wheel() -> None:
+def test_edges_native_and_reference_equal_cv2_wheel() -> None:
     from skimage import data
 
     rng = np.random.default_rng(5)
@@ -118,8 +119,44 @@ def test_edges_equal_cv2_wheel() -> None:
         for t in (1, 3, 40, 100, 201):
             for blur in (False, True):
                 g = cv2.GaussianBlur(img, (5, 5), 1.5) if blur else img
-                for mine, theirs in zip(_core.hough_edges(g, t), _cv2_edges(g, t)):
-                    np.testing.assert_array_equal(mine, theirs)
+                theirs = _cv2_edges(g, t)
+                for native, ref, cv in zip(_core.hough_edges(g, t), ref_hough_edges(g, t), theirs):
+                    np.testing.assert_array_equal(native, cv)
+                    np.testing.assert_array_equal(ref, cv)
+
+
+@pytest.mark.parametrize("param1", [1.0, 2.5, 37.5, 80.0, 80.7, 151.0])
+def test_support_edges_equal_cv2_canny_with_float_thresholds(param1: float) -> None:
+    """The support check's edges: cv2.Canny(patch, max(p1 / 2, 1), p1) (floored thresholds) dilated 3x3."""
+    from skimage import data
+
+    from ahcc_native.reference.hough import canny_edges
+
+    rng = np.random.default_rng(11)
+    imgs = [data.coins()[:120, :160]] + [synthetic(int(h), int(w), int(h + w)) for h, w in rng.integers(2, 70, (10, 2))]
+    for img in imgs:
+        low, high = int(np.floor(max(param1 / 2, 1.0))), int(np.floor(param1))
+        mine = canny_edges(img, low, high)[0]
+        np.testing.assert_array_equal(mine, cv2.Canny(img, max(param1 / 2, 1.0), param1))
+
+
+def test_circle_support_native_equals_reference() -> None:
+    from ahcc_native.reference.hough import circle_support
+
+    rng = np.random.default_rng(12)
+    seen = set()
+    for k in range(60):
+        h, w = (int(v) for v in rng.integers(8, 90, 2))
+        img = cv2.GaussianBlur(synthetic(h, w, 100 + k, n=2), (5, 5), 1.0)
+        for _ in range(5):
+            cx, cy = float(rng.uniform(-2, w + 2)), float(rng.uniform(-2, h + 2))
+            r, p1 = float(rng.uniform(1, max(h, w) / 2)), float(rng.choice([20.0, 55.5, 100.0, 300.0]))
+            want = circle_support(img, cx, cy, r, p1)
+            assert _core.circle_support(img, cx, cy, r, p1) == want
+            seen.add(want)
+    assert len(seen) > 10 and max(seen) > 0.5  # the circles hit edges, not only empty patches
+    with pytest.raises(ValueError, match="param1"):
+        _core.circle_support(np.zeros((8, 8), np.uint8), 4, 4, 2, 0.5)
 
 
 # --- agreement with cv2.HoughCircles on real circle photos ---------------------------------------------
@@ -206,7 +243,7 @@ def _agreement(cases: List[Tuple[np.ndarray, tuple]]) -> Dict[str, float]:
 @needs_shared_data
 @pytest.mark.parametrize("blur", [False, True])
 @pytest.mark.parametrize("p2", [15, 22, 30])
-def test_agrees_with_cv2_on_ball_crops(blur: bool, p2: int) -> None:
+def test_equals_cv2_on_ball_crops(blur: bool, p2: int) -> None:
     crops = ball_crops()
     assert len(crops) >= 30
     cases = []
@@ -216,12 +253,13 @@ def test_agrees_with_cv2_on_ball_crops(blur: bool, p2: int) -> None:
         cases.append((img, (1.0, float(size), 100.0, float(p2), max(0, int(r * 0.7)), int(r * 1.3) + 1)))
     ag = _agreement(cases)
     print(f"ball crops blur={blur} param2={p2}: {ag}")
-    assert ag["ours_matched"] >= 0.8 and ag["cv2_matched"] >= 0.8, ag
+    assert ag["circles"] > 0
+    assert ag["identical_cases"] == 1.0, ag  # the wheel's circles exactly (4.14 and 5.1 both)
 
 
 @pytest.mark.parametrize("blur", [False, True])
 @pytest.mark.parametrize("params", [(1.0, 20.0, 100.0, 30.0, 10, 60), (1.5, 15.0, 120.0, 25.0, 15, 45), (2.0, 25.0, 80.0, 20.0, 0, 0)])
-def test_agrees_with_cv2_on_coins(blur: bool, params: tuple) -> None:
+def test_equals_cv2_on_coins(blur: bool, params: tuple) -> None:
     from skimage import data
 
     g = data.coins()
@@ -229,7 +267,8 @@ def test_agrees_with_cv2_on_coins(blur: bool, params: tuple) -> None:
         g = cv2.GaussianBlur(g, (5, 5), 1.5)
     ag = _agreement([(g, params)])
     print(f"coins blur={blur} {params}: {ag}")
-    assert ag["ours_matched"] >= 0.8 and ag["cv2_matched"] >= 0.8, ag
+    assert ag["circles"] > 0
+    assert ag["identical_cases"] == 1.0, ag  # the wheel's circles exactly (4.14 and 5.1 both)
 
 
 def test_conventions_match_cv2() -> None:

@@ -19,7 +19,7 @@ def test_bundled_manifest() -> None:
     proto = registry.model_info("proto")
     assert proto.status == "prototype" and proto.path.is_file()
     assert an.model_path("orange") == DEFAULT_MODEL.resolve()
-    assert registry.model_info("white").profile == "white" and registry.model_info("orange").profile == "orange_ball"  # learned by ahcc fit
+    assert registry.model_info("white").profile == "white_ball" and registry.model_info("orange").profile == "orange_ball"  # learned by ahcc fit
     assert set(proto.licences) == {"orange_ball", "robocup_msl", "soccer_posneg"}
     assert "index % 5 == 4" in proto.split
     for m in ms:

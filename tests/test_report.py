@@ -3,6 +3,7 @@ report files, the ablation rows, and errors."""
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
@@ -16,12 +17,27 @@ from ahcc_native.cli_tools import ABLATION
 from support import SHARED_DATA, needs_shared_data
 
 
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_drawn_on_a_terminal_only() -> None:
+    from ahcc_native.evaluate import progress
+
+    tty, log = _Terminal(), io.StringIO()
+    assert list(progress(range(7), "work", tty)) == list(range(7))
+    assert list(progress(iter(range(3)), "work", log, total=3)) == [0, 1, 2]
+    assert "work" in tty.getvalue() and "7/7" in tty.getvalue()
+    assert log.getvalue() == ""
+
+
 @needs_shared_data
 def test_eval_orange_ball_held_out_with_report(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     rep, js = tmp_path / "rep", tmp_path / "r.json"
     assert main(["eval", str(SHARED_DATA / "orange_ball"), "--report", str(rep), "--json", str(js)]) == 0
     out = capsys.readouterr()
-    assert "4 of 4 images" in out.out and "4/4" in out.err  # the progress bar
+    assert "4 of 4 images" in out.out and "4/4" not in out.err  # no bar: stderr is not a terminal here
     doc = json.loads(js.read_text())
     s = doc["rows"][0]
     assert doc["header"]["split"].startswith("test") and s["images"] == 4

@@ -364,6 +364,23 @@ def test_progress_and_summary(tmp_path: Path) -> None:
                         max_weak=5, threads=1, progress=buf)
     text = buf.getvalue()
     assert "stage  1/2" in text and "HR " in text and "FA " in text and "summary: " in text
+    assert "\r" not in text  # not a terminal: log lines only, no bar
+
+
+def test_progress_bar_on_a_terminal(tmp_path: Path) -> None:
+    import io
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    buf = Terminal()
+    pos = synthetic_balls(60, 12, 4)
+    train.train_cascade(pos, backgrounds()[:3], tmp_path, stages=2, width=12, height=12, num_pos=50, num_neg=60,
+                        max_weak=5, threads=1, progress=buf)
+    text = buf.getvalue()
+    assert "\r" in text and "weak" in text  # tqdm drew the stage's bar in place
+    assert "stage  1/2 weak" in text and "summary: " in text
 
 
 # --- bad input -----------------------------------------------------------------------------------

@@ -226,7 +226,11 @@ void check_gray(const cv::Mat& gray, const char* who) {
 }  // namespace
 
 void hough_edges(const cv::Mat& gray, int canny_threshold, cv::Mat& edges, cv::Mat& dx, cv::Mat& dy) {
-    check_gray(gray, "hough_edges");
+    canny_edges(gray, std::max(1, canny_threshold / 2), canny_threshold, edges, dx, dy);
+}
+
+void canny_edges(const cv::Mat& gray, int low, int high, cv::Mat& edges, cv::Mat& dx, cv::Mat& dy) {
+    check_gray(gray, "canny_edges");
     const int H = gray.rows, W = gray.cols;
     dx.create(H, W, CV_16SC1);
     dy.create(H, W, CV_16SC1);
@@ -249,7 +253,6 @@ void hough_edges(const cv::Mat& gray, int canny_threshold, cv::Mat& edges, cv::M
     // Canny with the L1 magnitude |dx| + |dy| (0 outside the image), OpenCV's fixed-point
     // direction sectors (tan 22.5 deg = 13573 / 2^15) and 8-connected hysteresis: an edge is a
     // non-maximum-suppressed pixel with magnitude > low connected to one with magnitude > high.
-    int low = std::max(1, canny_threshold / 2), high = canny_threshold;
     if (low > high) std::swap(low, high);
     const int ms = W + 2;
     std::vector<int> mag(static_cast<size_t>(ms) * static_cast<size_t>(H + 2), 0);

@@ -13,6 +13,7 @@
 #include "ahcc/group_rectangles.hpp"
 #include "ahcc/resize.hpp"
 #include "ahcc/hough.hpp"
+#include "ahcc/morphology.hpp"
 #include "ahcc/run_labels.hpp"
 
 namespace ahcc {
@@ -202,9 +203,11 @@ cv::Mat every_nth(const cv::Mat& src, int f) {
 }  // namespace
 
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1) {
-    cv::Mat edges;
-    cv::Canny(patch, edges, std::max(param1 / 2.0, 1.0), param1);
-    cv::dilate(edges, edges, cv::Mat::ones(3, 3, CV_8U));
+    // cv::Canny's thresholds (floored, as OpenCV does for the L1 magnitude), then a 3x3 dilation
+    cv::Mat edges, dx, dy;
+    canny_edges(patch, static_cast<int>(std::floor(std::max(param1 / 2.0, 1.0))), static_cast<int>(std::floor(param1)),
+                edges, dx, dy);
+    morph_binary(edges, edges, cv::Mat::ones(3, 3, CV_8U), true);
     int hits = 0;
     for (int k = 0; k < 64; ++k) {
         const double t = static_cast<double>(k) * (2.0 * M_PI / 64.0);

@@ -252,27 +252,16 @@ class Record:
     extra: Dict[str, Any] = field(default_factory=dict)
 
 
-def progress(items: Iterable[Any], desc: str = "", stream: Optional[TextIO] = None, width: int = 30,
+def progress(items: Iterable[Any], desc: str = "", stream: Optional[TextIO] = None,
              total: Optional[int] = None) -> Iterable[Any]:
-    """Yield ``items`` while drawing a text progress bar on ``stream`` (stderr by default); ``total``
-    is the item count when ``items`` has no ``len``. On a terminal the bar redraws in place, otherwise
-    a line is written every 10 %."""
+    """``items`` through a ``tqdm`` bar on ``stream`` (stderr by default), drawn only when ``stream``
+    is a terminal (logs and CI stay quiet); ``total`` is the item count when ``items`` has no ``len``."""
+    from tqdm import tqdm
+
     out = sys.stderr if stream is None else stream
-    n = int(total) if total is not None else len(items)  # type: ignore[arg-type]
-    t0 = time.perf_counter()
-    tty = hasattr(out, "isatty") and out.isatty()
-    last = -1
-    for i, it in enumerate(items):
-        yield it
-        done = i + 1
-        pct = int(100 * done / n) if n else 100
-        if tty or pct // 10 != last // 10 or done == n:
-            el = time.perf_counter() - t0
-            eta = el / done * (n - done)
-            bar = "#" * int(width * done / max(n, 1))
-            out.write(f"\r{desc} [{bar:<{width}}] {done}/{n} {el:.0f}s eta {eta:.0f}s" + ("" if tty and done < n else "\n"))
-            out.flush()
-            last = pct
+    tty = bool(hasattr(out, "isatty") and out.isatty())
+    bar: Iterable[Any] = tqdm(items, desc=desc, total=total, file=out, disable=not tty, dynamic_ncols=True, leave=True)
+    return bar
 
 
 def run(items: Sequence[Any], detect: Callable[[np.ndarray], Sequence[Any]], desc: str = "eval",

@@ -1,4 +1,4 @@
-"""Hough circles (``cv2.HoughCircles`` with ``HOUGH_GRADIENT``), our voting on OpenCV's edges."""
+"""Hough circles (``cv2.HoughCircles`` with ``HOUGH_GRADIENT``): our own edges, voting and radii."""
 
 from __future__ import annotations
 
@@ -78,8 +78,8 @@ def hough_circles(
     param2=param2, minRadius=min_radius, maxRadius=max_radius)`` finds them.
 
     Returns float32 (N, 3) rows ``(x, y, r)``, strongest first; (0, 3) where OpenCV returns None.
-    The edges are OpenCV's (Sobel 3x3 + Canny(max(1, p1 // 2), p1), p1 = round(param1)); the
-    voting (10-bit fixed point along both gradient directions, radii min_radius..max_radius),
+    Every stage is ours: the edges (Sobel 3x3 + Canny(max(1, p1 // 2), p1, L1), p1 = round(param1),
+    equal to OpenCV's), the voting (10-bit fixed point along both gradient directions, radii min_radius..max_radius),
     the centres (votes > round(param2), local maxima, at ``(i + 0.5) * dp``) and the radius
     estimate (10 histogram bins per dp) are ours and reproduce OpenCV's arithmetic.
     ``max_radius <= 0`` means max(H, W); ``max_radius < 0`` returns centres only with r = 0;

@@ -51,7 +51,7 @@ import cv2
 import numpy as np
 
 from ._validate import check_image, check_int, check_scale_factor
-from .color import HsvProfile, PROFILES, auto_profile, get_profile
+from .color import SWITCH_V, HsvProfile, PROFILES, get_profile
 
 __all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_MODEL", "detect", "draw", "panel"]
 
@@ -124,6 +124,9 @@ class Kernels:
     band_boxes: Callable[[np.ndarray, int, int], np.ndarray]
     colour_lut_mask: Callable[[np.ndarray, np.ndarray], np.ndarray]
     group_greedy: Callable[..., Tuple[np.ndarray, np.ndarray]]
+    circle_support: Callable[[np.ndarray, float, float, float, float], float]
+    run_labels: Callable[[np.ndarray], Tuple[np.ndarray, np.ndarray]]
+    median_value: Callable[[np.ndarray], int]
 
 
 def native_kernels() -> Kernels:
@@ -133,8 +136,16 @@ def native_kernels() -> Kernels:
     from .hough import hough_circles
     from .kernels import bgr_to_gray, colour_lut_mask, group_greedy, group_rectangles, hsv_mask, resize_linear_exact
 
+    from ._core import circle_support, run_labels
+    from ._layout import rows_contiguous
+    from .color import median_value
+
+    def support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
+        return float(circle_support(rows_contiguous(patch), cx, cy, r, param1))
+
     return Kernels(CascadeClassifier, hsv_mask, field_hull, hough_circles, bgr_to_gray, group_rectangles,
-                   resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask, group_greedy)
+                   resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask, group_greedy, support,
+                   lambda m: run_labels(rows_contiguous(m)), median_value)
 
 
 def _real(name: str, v: object, minimum: float, maximum: float = float("inf")) -> float:
@@ -182,25 +193,11 @@ def _clip(rects: np.ndarray, shape: Tuple[int, int]) -> np.ndarray:
     return out[(out[:, 2] > 0) & (out[:, 3] > 0)].astype(np.int32)
 
 
-# Angles and their cos/sin from the C library (math.cos), exactly as the native pipeline computes them.
-_CIRCLE_COS_SIN = [(math.cos(k * (2.0 * math.pi / 64.0)), math.sin(k * (2.0 * math.pi / 64.0))) for k in range(64)]
-
-
-def _circle_support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
-    edges = cv2.Canny(np.ascontiguousarray(patch), max(param1 / 2.0, 1.0), param1)
-    edges = cv2.dilate(edges, np.ones((3, 3), np.uint8))
-    hits = 0
-    for c, s in _CIRCLE_COS_SIN:
-        x, y = round(cx + r * c), round(cy + r * s)  # half to even
-        hits += bool(0 <= x < patch.shape[1] and 0 <= y < patch.shape[0] and edges[y, x])
-    return hits / 64.0
-
-
-def _blobs(cand: np.ndarray, min_area: int) -> np.ndarray:
+def _blobs(cand: np.ndarray, min_area: int, labels: Callable[[np.ndarray], Tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
     """8-connected blobs of at least ``min_area`` pixels as (x, y, w, h), sorted by (y, x, w, h)
-    (label numbering differs between labelling algorithms; this order does not)."""
-    n, _, stats, _ = cv2.connectedComponentsWithStats(cand, connectivity=8, ltype=cv2.CV_32S)
-    boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n) if stats[i, cv2.CC_STAT_AREA] >= min_area]
+    (``labels`` is a ``run_labels`` kernel: its components are ``x, y, w, h, area``)."""
+    comps = labels(cand)[1]
+    boxes = [tuple(int(v) for v in c[:4]) for c in comps.tolist() if c[4] >= min_area]
     boxes.sort(key=lambda b: (b[1], b[0], b[2], b[3]))
     return np.asarray(boxes, np.int32).reshape(-1, 4)
 
@@ -365,8 +362,8 @@ class Detector:
     def ball_profile(self, frame: np.ndarray) -> HsvProfile:
         if isinstance(self.profile, HsvProfile):
             return self.profile.widened(self.tolerance)
-        if self.profile == "auto":
-            return auto_profile(frame, self.tolerance)
+        if self.profile == "auto":  # color.auto_profile on this detector's median_value kernel
+            return get_profile("outdoor" if self._k.median_value(frame) > SWITCH_V else "indoor", self.tolerance)
         return get_profile(self.profile, self.tolerance)
 
     @overload
@@ -518,7 +515,7 @@ class Detector:
                 neigh = _similar_counts(windows, raw, GROUP_EPS)
         else:
             assert cand is not None
-            blobs = _blobs(cand, self.min_blob_area)
+            blobs = _blobs(cand, self.min_blob_area, self._k.run_labels)
             sq = []
             for x, y, w, h in blobs.tolist():
                 s = max(w, h)
@@ -545,7 +542,7 @@ class Detector:
                         break
                 if hit is None:
                     continue
-                support = _circle_support(patch, hit[2][0], hit[2][1], hit[2][2], self.hough_param1)
+                support = self._k.circle_support(patch, hit[2][0], hit[2][1], hit[2][2], self.hough_param1)
                 cx, cy, r = float(hit[0]), float(hit[1]), float(hit[2][2]) * fd
             f = score_features((x, y, w, h), int(n), support, gray, ball, green)
             if self.scorer is not None:

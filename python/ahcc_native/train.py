@@ -363,11 +363,15 @@ def _digest(*arrays: np.ndarray) -> str:
 # --- progress -------------------------------------------------------------------------------------
 
 class _Progress:
-    def __init__(self, stream: Optional[TextIO], stages: int) -> None:
-        self.stream, self.stages = stream, stages
+    """The training log on ``stream`` (None: silent): a line per stage, and on a terminal a ``tqdm`` bar
+    of the stage's weak classifiers while it trains."""
+
+    def __init__(self, stream: Optional[TextIO], stages: int, max_weak: int) -> None:
+        self.stream, self.stages, self.max_weak = stream, stages, max_weak
         self.tty = bool(stream is not None and hasattr(stream, "isatty") and stream.isatty())
         self.t0 = 0.0
         self.k = 0
+        self.bar: Any = None
 
     def say(self, text: str) -> None:
         if self.stream is not None:
@@ -375,19 +379,26 @@ class _Progress:
 
     def start(self, k: int) -> None:
         self.k, self.t0 = k, time.perf_counter()
+        if self.tty:
+            from tqdm import tqdm
 
-    def line(self, weak: int, hr: float, fa: float, max_weak: int, goal: float) -> str:
-        fill = int(round(20 * min(1.0, max(0.0, (1.0 - fa) / max(1e-9, 1.0 - goal)))))
-        return (f"stage {self.k + 1:2d}/{self.stages} [{'#' * fill}{'.' * (20 - fill)}] weak {weak:3d}/{max_weak} "
+            self.bar = tqdm(total=self.max_weak, desc=f"stage {k + 1:2d}/{self.stages}", unit="weak", file=self.stream,
+                            leave=False, dynamic_ncols=True)
+
+    def line(self, weak: int, hr: float, fa: float) -> str:
+        return (f"stage {self.k + 1:2d}/{self.stages} weak {weak:3d}/{self.max_weak} "
                 f"HR {hr:.4f} FA {fa:.4f} {time.perf_counter() - self.t0:6.1f} s")
 
-    def update(self, text: str) -> None:
-        if self.stream is not None and self.tty:
-            print("\r" + text, end="", file=self.stream, flush=True)
+    def update(self, weak: int, hr: float, fa: float) -> None:
+        if self.bar is not None:
+            self.bar.update(weak - self.bar.n)
+            self.bar.set_postfix_str(f"HR {hr:.4f} FA {fa:.4f}")
 
     def done(self, text: str) -> None:
-        if self.stream is not None:
-            print(("\r" if self.tty else "") + text, file=self.stream, flush=True)
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+        self.say(text)
 
 
 # --- training -------------------------------------------------------------------------------------
@@ -488,7 +499,7 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
         done.append(st)
         result.stages.append(rep)
     result.resumed_from = len(done)
-    bar = _Progress(progress, p.stages)
+    bar = _Progress(progress, p.stages, p.max_weak)
     bar.say(f"ahcc train: {p.feature}{'' if lbp else ' ' + p.mode} {p.width}x{p.height}, {len(rects)} features, "
             f"{p.boost} maxDepth {p.max_depth}, {count} positives (num_pos {npos}), {len(backgrounds)} background images, "
             f"{nthreads} thread(s)" + (f"; resuming after stage {len(done)}" if done else ""))
@@ -518,11 +529,10 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
         if len(take) < npos:
             bar.say(f"note: stage {k} has {len(take)} positives, fewer than num_pos {npos} (the positives ran out)")
         state = trainer.neg_state()
-        cb = lambda weak, hr, fa: bar.update(bar.line(weak, hr, fa, p.max_weak, p.max_false_alarm))  # noqa: E731
-        stage, hr, fa = trainer.train_stage(np.ascontiguousarray(positives[take]), negs, cb if bar.tty else None)
+        stage, hr, fa = trainer.train_stage(np.ascontiguousarray(positives[take]), negs, bar.update if bar.tty else None)
         rep = StageReport(k, len(stage[1]), float(hr), float(fa), float(acceptance), int(len(take)), int(len(negs)),
                           round(time.perf_counter() - t0, 3))
-        bar.done(bar.line(rep.weak, hr, fa, p.max_weak, p.max_false_alarm) + f"  pos {len(take)}/{int(take[-1]) + 1} "
+        bar.done(bar.line(rep.weak, hr, fa) + f"  pos {len(take)}/{int(take[-1]) + 1} "
                  f"neg {len(negs)} acc {acceptance:.3g}")
         write_atomic(outdir / f"stage{k}.xml", _stage_file_xml(k, stage, lbp, state, rep).encode())
         done.append(stage)

@@ -2,9 +2,10 @@
 /// @file hough.hpp
 /// Circle detection with the semantics of OpenCV 4.x `cv::HoughCircles(..., HOUGH_GRADIENT, ...)`.
 ///
-/// The edge map and gradients come from OpenCV (`cv::Sobel` 3x3 CV_16S with replicated border,
-/// `cv::Canny(dx, dy, max(1, t / 2), t, L1)`); voting, centre selection and radius estimation are
-/// this library's and reproduce OpenCV's fixed-point and float32 arithmetic exactly.
+/// Every stage is this library's own code: the edge stage (the 3x3 Sobel gradients with a replicated
+/// border and Canny with the L1 magnitude, equal to `cv::Sobel(CV_16S)` + `cv::Canny(dx, dy,
+/// max(1, t / 2), t, L1)`), the voting, centre selection and radius estimation, which reproduce
+/// OpenCV's fixed-point and float32 arithmetic exactly.
 
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,11 @@ constexpr int hough_max_extent = 32767;
 /// @param dx,dy   out: CV_16SC1 Sobel derivatives (3x3, BORDER_REPLICATE).
 /// @throws std::invalid_argument on a wrong type or an empty image.
 void hough_edges(const cv::Mat& gray, int canny_threshold, cv::Mat& edges, cv::Mat& dx, cv::Mat& dy);
+
+/// @brief Sobel gradients and Canny edges with integer thresholds (swapped when low > high): an edge
+///        is a non-maximum-suppressed pixel with L1 magnitude > low, 8-connected through such pixels
+///        to one with magnitude > high. `cv::Canny(gray, low, high)` with L1 for integral thresholds.
+void canny_edges(const cv::Mat& gray, int low, int high, cv::Mat& edges, cv::Mat& dx, cv::Mat& dy);
 
 /// @brief The radius histogram size for a radius range, `cvRound((max_r - min_r) / dp * 10)`
 /// with OpenCV's float arithmetic and its conventions for the radii applied first.

@@ -83,7 +83,8 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
                                         PipelineDebug* debug = nullptr);
 
 /// @brief The fraction (k / 64) of 64 points on the circle (cx, cy, r) that lie on a Canny edge of
-/// `patch` (thresholds max(param1 / 2, 1) and param1, L1 gradient) dilated by a 3x3 square; point k is
+/// `patch` (canny_edges with the thresholds floor(max(param1 / 2, 1)) and floor(param1), as cv::Canny
+/// takes them) dilated by a 3x3 square; point k is
 /// (round(cx + r cos t), round(cy + r sin t)), t = k * (2 pi / 64), rounded half to even in double.
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1);
 

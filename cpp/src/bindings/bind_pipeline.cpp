@@ -109,6 +109,15 @@ void bind_pipeline(py::module_& m) {
         py::arg("score_bias"), py::arg("min_score"), py::arg("max_balls"), py::arg("colour_lut").none(true),
         py::arg("greedy_groups"), py::arg("debug"));
     m.def(
+        "circle_support",
+        [](const py::array& patch, double cx, double cy, double r, double param1) {
+            const cv::Mat g = mat_u8(patch, "patch", 1);
+            if (!(param1 >= 1.0 && param1 <= 1e6)) throw py::value_error("param1 must be in [1, 1e6]");
+            py::gil_scoped_release nogil;
+            return ahcc::circle_support(g, cx, cy, r, param1);
+        },
+        py::arg("patch"), py::arg("cx"), py::arg("cy"), py::arg("r"), py::arg("param1"));
+    m.def(
         "candidate_bands",
         [](const py::array& cand, int min_size, int max_size, double density, int window, double scale_factor,
            double max_windows) {

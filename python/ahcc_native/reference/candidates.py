@@ -29,6 +29,8 @@ from typing import List, Tuple
 
 import numpy as np
 
+from .run_labels import run_labels
+
 __all__ = ["candidate_bands", "band_boxes", "score_features"]
 
 Band = Tuple[int, int, int, np.ndarray]
@@ -94,19 +96,15 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
 
 def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:
     """int32 (N, 4) boxes of a band mask's groups of dense cells (module docstring)."""
-    import cv2
-
     H, W = mask.shape
     g = step
     grid = (mask[::g, ::g] != 0).astype(np.uint8)
-    n, _, stats, _ = cv2.connectedComponentsWithStats(grid, connectivity=8)
     boxes = []
-    for k in range(1, n):
-        j0, i0, gw, gh = (int(v) for v in stats[k, :4])
+    for j0, i0, gw, gh, _ in run_labels(grid)[1].tolist():
         x0, y0 = max(j0 * g - grow, 0), max(i0 * g - grow, 0)
         x1, y1 = min(min((j0 + gw) * g, W) + grow, W), min(min((i0 + gh) * g, H) + grow, H)
         boxes.append([x0, y0, x1, y1])
-    # the native code numbers groups in scan order of their first cell, as cv2 labels them
+    # groups are numbered in scan order of their first cell, as the native code numbers them
     merged = True
     while merged:
         merged = False

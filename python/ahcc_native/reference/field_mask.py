@@ -1,14 +1,16 @@
-"""Reference field mask: the same steps as ``cpp/src/field_mask.cpp`` written with NumPy and cv2.
+"""Reference field mask: the steps of ``cpp/src/field_mask.cpp`` in NumPy, the hull fill by OpenCV's name.
 
 Rules (shared with the native kernel):
   1. ``m = 255 where green != 0``;
-  2. opening, then closing, with ``cv2.getStructuringElement(MORPH_ELLIPSE, (k, k))`` (k <= 1 skips),
-     OpenCV's default morphology border (pixels outside never erode or dilate);
-  3. 8-connected regions; region areas by counting labels; a region is kept when its area >=
+  2. opening, then closing, with the elliptic element of :func:`ellipse` (``cv2.getStructuringElement(
+     MORPH_ELLIPSE, (k, k))``; k <= 1 skips) and OpenCV's default border (pixels outside never erode or
+     dilate): ``reference.morphology.morph_binary``;
+  3. 8-connected regions and their areas (``reference.run_labels``); a region is kept when its area >=
      ``max(min_area, keep_fraction * largest)`` (compared as float64);
-  4. every outer contour point of the kept regions (``RETR_EXTERNAL``, ``CHAIN_APPROX_SIMPLE``)
-     enters one convex hull, filled with 255 (``fillConvexPoly``);
-  5. dilation by an elliptic kernel of side ``2 * margin + 1`` (margin 0 skips).
+  4. one convex hull over the kept pixels, filled with 255. The hull of the kept pixels is the hull of
+     each row's leftmost and rightmost kept pixel; the hull and its fill are OpenCV's in the native code
+     too (``cv2.convexHull``, ``cv2.fillConvexPoly``), so this step is held to OpenCV by name;
+  5. dilation by the elliptic element of side ``2 * margin + 1`` (margin 0 skips).
 """
 
 from __future__ import annotations
@@ -23,12 +25,25 @@ from ..color import HsvProfile
 from ..field import (DEFAULT_CLOSE_SIZE, DEFAULT_KEEP_FRACTION, DEFAULT_MARGIN, DEFAULT_MIN_AREA, DEFAULT_OPEN_SIZE,
                      check_hull_args, check_mask_args)
 from .hsv_mask import hsv_mask
+from .morphology import morph_binary
+from .run_labels import run_labels
 
 __all__ = ["field_mask", "field_hull"]
 
 
-def _ellipse(k: int) -> np.ndarray:
-    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
+def ellipse(k: int) -> np.ndarray:
+    """OpenCV's k x k elliptic element: with ``r = c = k // 2``, row ``i`` holds columns
+    ``max(c - d, 0) .. min(c + d, k - 1)``, ``d = round(c * sqrt((r^2 - (i - r)^2) / r^2))`` (half to even;
+    ``d = 0`` when ``r = 0``)."""
+    r = c = k // 2
+    out = np.zeros((k, k), np.uint8)
+    for i in range(k):
+        dy = i - r
+        if abs(dy) > r:
+            continue
+        d = int(np.rint(c * np.sqrt((r * r - dy * dy) / (r * r)))) if r else 0
+        out[i, max(c - d, 0):min(c + d + 1, k)] = 1
+    return out
 
 
 def field_hull(
@@ -44,26 +59,26 @@ def field_hull(
     mg, ma, kf, o, c = check_hull_args(margin, min_area, keep_fraction, open_size, close_size)
     m: np.ndarray = np.where(g != 0, 255, 0).astype(np.uint8)
     if o > 1:
-        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, _ellipse(o))
+        m = morph_binary(morph_binary(m, ellipse(o), False), ellipse(o), True)
     if c > 1:
-        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ellipse(c))
+        m = morph_binary(morph_binary(m, ellipse(c), True), ellipse(c), False)
     out: np.ndarray = np.zeros(g.shape, np.uint8)
-    n, labels = cv2.connectedComponents(m, connectivity=8, ltype=cv2.CV_32S)
-    areas = np.bincount(labels.ravel(), minlength=n).astype(np.float64)
-    areas[0] = 0.0
-    if n <= 1:
+    runs, comps = run_labels(m)
+    if len(comps) == 0:
         return out
+    areas = comps[:, 4].astype(np.float64)
     limit = max(float(ma), kf * float(areas.max()))
-    keep = (areas >= limit) & (areas > 0)
-    if not keep.any():
+    keep = runs[areas[runs[:, 3]] >= limit]
+    if len(keep) == 0:
         return out
-    kept = np.where(keep[labels], 255, 0).astype(np.uint8)
-    contours, _ = cv2.findContours(kept, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-    pts = np.concatenate([np.asarray(k).reshape(-1, 2) for k in contours]).astype(np.int32)
-    hull = cv2.convexHull(pts)
-    cv2.fillConvexPoly(out, hull, 255)
+    pts = []
+    for y in np.unique(keep[:, 0]).tolist():
+        row = keep[keep[:, 0] == y]
+        lo, hi = int(row[:, 1].min()), int(row[:, 2].max())
+        pts += [(lo, y)] + ([(hi, y)] if hi != lo else [])
+    cv2.fillConvexPoly(out, cv2.convexHull(np.asarray(pts, np.int32)), 255)
     if mg > 0:
-        out = cv2.dilate(out, _ellipse(2 * mg + 1))
+        out = morph_binary(out, ellipse(2 * mg + 1), True)
     return out
 
 

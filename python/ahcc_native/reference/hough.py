@@ -1,25 +1,113 @@
-"""Hough circles, HOUGH_GRADIENT (``cv2.HoughCircles``), in NumPy: the voting, centres and radii.
+"""Hough circles, HOUGH_GRADIENT (``cv2.HoughCircles``), in NumPy: edges, voting, centres and radii.
 
-The edge map and the Sobel gradients come from the native module (``_core.hough_edges``, which
-calls Debian's OpenCV ``cv::Sobel`` 3x3 CV_16S BORDER_REPLICATE and ``cv::Canny(dx, dy, max(1,
-t // 2), t, L1)``), so that native and reference see the same edges whatever cv2 wheel is
-installed; ``tests/test_hough.py`` checks that these equal the wheel's ``cv2.Sobel``/``cv2.Canny``.
+The edge stage is written out here too (:func:`hough_edges`: the 3x3 Sobel gradients with a replicated
+border and Canny with the L1 magnitude), independent of the native ``_core.hough_edges`` it checks;
+``tests/test_hough.py`` holds both to the wheel's ``cv2.Sobel`` / ``cv2.Canny`` by name.
 """
 
 from __future__ import annotations
 
+import math
 from typing import List, Tuple
 
 import numpy as np
 
-from .. import _core
-from .._layout import rows_contiguous
 from ..hough import check_hough_args
+from .morphology import morph_binary
 
-__all__ = ["hough_circles"]
+__all__ = ["canny_edges", "circle_support", "hough_circles", "hough_edges"]
 
 f32 = np.float32
 _FLT_EPSILON = np.finfo(np.float32).eps
+
+
+_TG22 = 13573  # tan(22.5 deg) * 2^15, OpenCV's Canny sector bound
+
+
+def _sobel(g: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """``cv2.Sobel(g, CV_16S, 1, 0)`` and ``(0, 1)``, ksize 3, BORDER_REPLICATE (exact integers)."""
+    p = np.pad(g.astype(np.int32), 1, mode="edge")
+    H, W = g.shape
+
+    def at(dy: int, dx: int) -> np.ndarray:
+        return p[1 + dy:1 + dy + H, 1 + dx:1 + dx + W]
+
+    gx = (at(-1, 1) - at(-1, -1)) + 2 * (at(0, 1) - at(0, -1)) + (at(1, 1) - at(1, -1))
+    gy = (at(1, -1) + 2 * at(1, 0) + at(1, 1)) - (at(-1, -1) + 2 * at(-1, 0) + at(-1, 1))
+    return gx.astype(np.int16), gy.astype(np.int16)
+
+
+def hough_edges(gray: np.ndarray, canny_threshold: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(edges uint8 0/255, dx int16, dy int16)`` of a uint8 (H, W) image: the edge stage of HOUGH_GRADIENT,
+    :func:`canny_edges` with ``low = max(1, t // 2)``, ``high = t``."""
+    return canny_edges(gray, max(1, canny_threshold // 2), canny_threshold)
+
+
+def canny_edges(gray: np.ndarray, low: int, high: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(edges uint8 0/255, dx int16, dy int16)``: ``cv2.Canny`` with the L1 magnitude and integer thresholds.
+
+    Rules: ``dx, dy`` as :func:`_sobel`; ``low`` and ``high`` swapped if ``low > high``; magnitude ``m = |dx| + |dy|``, 0 outside the image. A pixel with ``m > low`` is
+    a peak when, in its sector (``|dy| 2^15 < |dx| 13573``: horizontal; ``> |dx| (13573 + 2^16)``:
+    vertical; else the diagonal that ``sign(dx * dy)`` names), ``m`` is ``>`` the neighbour before it
+    and ``>=`` the one after (diagonal: ``>`` both). Peaks with ``m > high`` are strong; an edge is a
+    peak 8-connected through peaks to a strong one.
+    """
+    g = np.asarray(gray)
+    gx, gy = _sobel(g)
+    H, W = g.shape
+    if low > high:
+        low, high = high, low
+    ax, ay = np.abs(gx.astype(np.int64)), np.abs(gy.astype(np.int64))
+    mp = np.zeros((H + 2, W + 2), np.int64)
+    mp[1:-1, 1:-1] = ax + ay
+    m = mp[1:-1, 1:-1]
+
+    def nb(dy: int, dx: int) -> np.ndarray:
+        return mp[1 + dy:1 + dy + H, 1 + dx:1 + dx + W]
+
+    tg, yy = ax * _TG22, ay << 15
+    horizontal = yy < tg
+    vertical = ~horizontal & (yy > tg + (ax << 16))
+    diagonal = ~horizontal & ~vertical
+    anti = (gx < 0) != (gy < 0)  # the signs differ: up-right against down-left
+    peak = np.where(horizontal, (m > nb(0, -1)) & (m >= nb(0, 1)), False)
+    peak |= vertical & (m > nb(-1, 0)) & (m >= nb(1, 0))
+    peak |= diagonal & ~anti & (m > nb(-1, -1)) & (m > nb(1, 1))
+    peak |= diagonal & anti & (m > nb(-1, 1)) & (m > nb(1, -1))
+    peak &= m > low
+    edge = peak & (m > high)
+    # hysteresis: grow the strong peaks through the peaks, one 8-neighbourhood step at a time
+    while True:
+        e = np.pad(edge, 1)
+        grown = np.zeros_like(edge)
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                grown |= e[1 + dy:1 + dy + H, 1 + dx:1 + dx + W]
+        grown &= peak
+        if np.array_equal(grown, edge):
+            break
+        edge = grown
+    return np.where(edge, 255, 0).astype(np.uint8), gx, gy
+
+
+# the 64 points of the support check: angles and their cos/sin from the C library, as the native code
+_CIRCLE_COS_SIN = [(math.cos(k * (2.0 * math.pi / 64.0)), math.sin(k * (2.0 * math.pi / 64.0))) for k in range(64)]
+
+
+def circle_support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
+    """The share (k / 64) of 64 points on the circle ``(cx, cy, r)`` that lie on an edge of ``patch``.
+
+    Edges: :func:`canny_edges` with ``floor(max(param1 / 2, 1))`` and ``floor(param1)`` (how
+    ``cv2.Canny`` takes float thresholds for the L1 magnitude), dilated by a 3x3 square. Point k is
+    ``(round(cx + r cos t), round(cy + r sin t))``, ``t = k 2 pi / 64``, rounded half to even.
+    """
+    edges, _, _ = canny_edges(np.asarray(patch), int(math.floor(max(param1 / 2.0, 1.0))), int(math.floor(param1)))
+    edges = morph_binary(edges, np.ones((3, 3), np.uint8), True)
+    hits = 0
+    for c, s in _CIRCLE_COS_SIN:
+        x, y = round(cx + r * c), round(cy + r * s)
+        hits += bool(0 <= x < edges.shape[1] and 0 <= y < edges.shape[0] and edges[y, x])
+    return hits / 64.0
 
 
 def _best_radius(hist: np.ndarray, dr: np.float32, min_r: int) -> Tuple[int, np.float32]:
@@ -102,7 +190,7 @@ def hough_circles(
         hi = max(H, W)
     elif hi <= lo:
         hi = lo + 2
-    edges, gx, gy = _core.hough_edges(rows_contiguous(g), int(round(a.param1)))
+    edges, gx, gy = hough_edges(g, int(round(a.param1)))
     thr = int(round(a.param2))
     dr = max(f32(a.dp), f32(1))
     idp = f32(1) / dr

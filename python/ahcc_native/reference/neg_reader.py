@@ -11,8 +11,8 @@ level_w, level_h, scale)``, with ``scale`` a float32. The rules, written out:
   negative; then ``scale = max((width + ox) / cols, (height + oy) / rows)`` and the level is
   ``int(scale * cols + 0.5)`` x ``int(scale * rows + 0.5)`` (float32 arithmetic).
 * Next level: ``scale *= float32(sqrt 2)``; while ``scale <= 1`` the level is ``int(scale * cols)`` x
-  ``int(scale * rows)``, else the next image. The level image is ``cv2.resize(..., INTER_LINEAR_EXACT)``
-  of the background (the image itself at its own size).
+  ``int(scale * rows)``, else the next image. The level image is ``INTER_LINEAR_EXACT`` resizing of the
+  background (``reference.resize.resize_linear_exact``; the image itself at its own size).
 * Windows of a level, from ``(point_x, point_y)``: x steps by ``int(0.5 * width)`` while
   ``int(x + 1.5 * width) < level_w``, then x returns to ``offset_x`` and y steps by ``int(0.5 * height)``
   while ``int(y + 1.5 * height) < level_h``.
@@ -26,8 +26,9 @@ from __future__ import annotations
 
 from typing import Callable, List, Optional, Sequence, Tuple
 
-import cv2
 import numpy as np
+
+from .resize import resize_linear_exact
 
 __all__ = ["NegReader", "mine"]
 
@@ -79,7 +80,7 @@ class NegReader:
         src = self.images[self.image]
         if (self.lh, self.lw) == src.shape:
             return src
-        return cv2.resize(src, (self.lw, self.lh), interpolation=cv2.INTER_LINEAR_EXACT)
+        return resize_linear_exact(src, (self.lw, self.lh))
 
     def windows(self) -> List[Tuple[int, int]]:
         """The current level's windows from the current point, in reader order."""
