@@ -47,14 +47,37 @@ def impl(request: pytest.FixtureRequest) -> ModuleType:
     return _import(request.param)
 
 
-@pytest.fixture(params=["loader"] + IMPLS)
-def load(request: pytest.FixtureRequest) -> Callable[[Any], Any]:
-    """Something that opens a cascade file: the loader itself, or either classifier."""
-    if request.param == "loader":
-        from ahcc_native.cascade_model import load_cascade
+@pytest.fixture
+def load() -> Callable[[Any], Any]:
+    """The one cascade loader; both classifiers open files through it (test_classifiers_use_the_loader)."""
+    from ahcc_native.cascade_model import load_cascade
 
-        return load_cascade
-    return _import(request.param).CascadeClassifier
+    return load_cascade
+
+
+def test_classifiers_use_the_loader(impl: ModuleType, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each classifier opens its file with ``cascade_model.load_cascade`` and passes its errors on
+    unchanged, so the error tests below run the loader once instead of once per classifier."""
+    import ahcc_native.cascade_model as cm
+
+    calls: List[Any] = []
+    real = cm.load_cascade
+
+    def spy(path: Any) -> Any:
+        calls.append(path)
+        return real(path)
+
+    module = importlib.import_module(f"{impl.__name__}.cascade")
+    monkeypatch.setattr(module, "load_cascade", spy)
+    impl.CascadeClassifier(cascade(LBP))
+    assert calls == [cascade(LBP)]
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<opencv_storage><cascade><stageType>BOOST</stageType></cascade></opencv_storage>")
+    with pytest.raises(CascadeError) as theirs:
+        impl.CascadeClassifier(bad)
+    with pytest.raises(CascadeError) as mine:
+        real(bad)
+    assert str(theirs.value) == str(mine.value) and len(calls) == 2
 
 
 # ---------------------------------------------------------------------------------------------

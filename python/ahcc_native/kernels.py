@@ -33,7 +33,10 @@ def resize_linear_exact(gray: np.ndarray, dsize: Sequence[int]) -> np.ndarray:
 
 
 def bgr_to_gray(image: np.ndarray) -> np.ndarray:
-    """``cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)`` bit for bit; a grey image is returned as is."""
+    """``cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)`` bit for bit; a grey image is returned as is.
+
+    Not a kernel of ours: it calls Debian's OpenCV (``cv::cvtColor``), as the native pipeline's grey
+    conversion does; ``reference.bgr_to_gray`` writes the rule out and the tests hold both to the wheel."""
     img = check_image("image", image)
     if img.ndim == 2:
         return img
