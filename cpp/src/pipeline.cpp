@@ -203,6 +203,7 @@ cv::Mat every_nth(const cv::Mat& src, int f) {
 }  // namespace
 
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1) {
+    if (!(param1 >= 1.0 && param1 <= 1e6)) throw std::invalid_argument("circle_support: param1 must be in [1, 1e6]");
     // cv::Canny's thresholds (floored, as OpenCV does for the L1 magnitude), then a 3x3 dilation
     cv::Mat edges, dx, dy;
     canny_edges(patch, static_cast<int>(std::floor(std::max(param1 / 2.0, 1.0))), static_cast<int>(std::floor(param1)),

@@ -86,6 +86,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
 /// `patch` (canny_edges with the thresholds floor(max(param1 / 2, 1)) and floor(param1), as cv::Canny
 /// takes them) dilated by a 3x3 square; point k is
 /// (round(cx + r cos t), round(cy + r sin t)), t = k * (2 pi / 64), rounded half to even in double.
+/// @throws std::invalid_argument when param1 is outside [1, 1e6] or patch is not a non-empty CV_8UC1 image.
 double circle_support(const cv::Mat& patch, double cx, double cy, double r, double param1);
 
 /// @brief The score features of window `w` (frame coordinates) with `neighbours` raw windows and

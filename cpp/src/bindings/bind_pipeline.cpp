@@ -112,7 +112,6 @@ void bind_pipeline(py::module_& m) {
         "circle_support",
         [](const py::array& patch, double cx, double cy, double r, double param1) {
             const cv::Mat g = mat_u8(patch, "patch", 1);
-            if (!(param1 >= 1.0 && param1 <= 1e6)) throw py::value_error("param1 must be in [1, 1e6]");
             py::gil_scoped_release nogil;
             return ahcc::circle_support(g, cx, cy, r, param1);
         },
