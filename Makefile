@@ -31,7 +31,7 @@ $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" tqdm \
-	  pytest pytest-benchmark pytest-xdist hypothesis scikit-image mypy rosbags matplotlib atheris
+	  pytest pytest-benchmark pytest-xdist hypothesis scikit-image "mypy==2.5.0" rosbags matplotlib atheris
 	touch $@
 
 # Build the wheel once (CMake's build folder is kept under build/, so rebuilds are incremental) and install it.

@@ -13,7 +13,7 @@ import pytest
 
 from ahcc_native import synth
 from ahcc_native.cli import main
-from ahcc_native.cli_tools import ABLATION
+from ahcc_native.pipeline import ABLATION
 from support import SHARED_DATA, needs_shared_data
 
 

@@ -61,7 +61,7 @@ def set_simd_level(name: str) -> str:
     return str(_core.set_simd_level(name))
 
 
-from .kernels import hsv_mask  # noqa: E402
+from .masks import hsv_mask  # noqa: E402
 from .color import PROFILES, HsvProfile, auto_profile, get_profile, median_value  # noqa: E402
 
 __all__ += ["hsv_mask", "HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value"]

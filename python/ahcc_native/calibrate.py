@@ -35,7 +35,8 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .color import HsvProfile
-from .evaluate import object_metrics, progress
+from ._progress import progress
+from .evaluate import object_metrics
 
 __all__ = ["GRIDS", "grid", "CalibrationResult", "score_profile", "calibrate"]
 
@@ -371,7 +372,7 @@ def _smooth3(h: np.ndarray, sigma: float) -> np.ndarray:
     out: np.ndarray = np.einsum("ia,abc->ibc", m, h)
     out = np.einsum("jb,ibc->ijc", m, out)
     out = np.einsum("kc,ijc->ijk", m, out)
-    return out
+    return np.asarray(out)
 
 
 def learn_colour_model(items: Sequence[Any], frames: Optional[Sequence[np.ndarray]] = None, sigma: float = 1.0,

@@ -9,17 +9,14 @@ import argparse
 import datetime
 import json
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from .bench import DEFAULT_METHODS, METHODS, machine
+from .pipeline import ABLATION
 
-__all__ = ["add_parsers", "resolve_model", "resolve_profile", "ABLATION"]
-
-# The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
-ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"),
-                                         ("hull", "hsv", "cascade", "hough"))
+__all__ = ["add_parsers", "resolve_model", "resolve_profile"]
 
 
 def resolve_model(model: Optional[str]) -> Any:

@@ -11,7 +11,7 @@ from typing import Dict, Tuple, Union
 import numpy as np
 
 from ._validate_hsv import check_bounds, check_frame
-from .kernels import hsv_mask
+from .masks import hsv_mask
 
 __all__ = ["HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value", "SWITCH_V", "load_profile", "save_profile"]
 

@@ -18,12 +18,13 @@ Average precision is the area under the all-point interpolated PR curve (VOC 201
 from __future__ import annotations
 
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, TextIO, Tuple
 
 import numpy as np
+
+from ._progress import progress
 
 __all__ = [
     "Confusion",
@@ -35,7 +36,6 @@ __all__ = [
     "Record",
     "run",
     "summarise",
-    "progress",
 ]
 
 
@@ -250,18 +250,6 @@ class Record:
     scores: np.ndarray
     ms: float
     extra: Dict[str, Any] = field(default_factory=dict)
-
-
-def progress(items: Iterable[Any], desc: str = "", stream: Optional[TextIO] = None,
-             total: Optional[int] = None) -> Iterable[Any]:
-    """``items`` through a ``tqdm`` bar on ``stream`` (stderr by default), drawn only when ``stream``
-    is a terminal (logs and CI stay quiet); ``total`` is the item count when ``items`` has no ``len``."""
-    from tqdm import tqdm
-
-    out = sys.stderr if stream is None else stream
-    tty = bool(hasattr(out, "isatty") and out.isatty())
-    bar: Iterable[Any] = tqdm(items, desc=desc, total=total, file=out, disable=not tty, dynamic_ncols=True, leave=True)
-    return bar
 
 
 def run(items: Sequence[Any], detect: Callable[[np.ndarray], Sequence[Any]], desc: str = "eval",

@@ -242,7 +242,7 @@ class _Log:
             print(line, file=self.stream, flush=True)
 
     def bar(self, items: Sequence[Any], desc: str) -> Iterable[Any]:
-        from .evaluate import progress
+        from ._progress import progress
 
         if self.stream is None:
             return items
@@ -320,7 +320,7 @@ def _masks(img: np.ndarray, base: Any, colour: Any = None) -> Tuple[np.ndarray, 
     """The ball-colour mask (``colour``: a ColourModel or an HsvProfile; default the base's ball
     profile), the field-colour mask and the field hull (None when no field is seen)."""
     from .field import field_hull
-    from .kernels import hsv_mask
+    from .masks import hsv_mask
 
     c = base.ball if colour is None else colour
     bm = hsv_mask(img, c.lower, c.upper) if hasattr(c, "lower") else c.mask(img)
@@ -880,7 +880,7 @@ def validation_report(bundle: Any, val_items: Sequence[Any], scratch: Path, fit_
     ``fit_text`` (the operating points tried and the log). Returns file name -> bytes."""
     import shutil
 
-    from .cli_tools import ABLATION
+    from .pipeline import ABLATION
     from .evaluate import run, summarise
     from .pipeline import Detector
     from .report import ablation_table, write_report

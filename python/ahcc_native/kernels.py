@@ -1,4 +1,4 @@
-"""Native image kernels with validated arguments: integral images, exact resize, grey, grouping."""
+"""Native engine kernels with validated arguments: integral images, exact resize, grey, grouping."""
 
 from __future__ import annotations
 
@@ -9,9 +9,8 @@ import numpy as np
 from . import _core
 from ._layout import rows_contiguous
 from ._validate import check_dsize, check_image, check_int, check_positive_real, check_rects
-from ._validate_hsv import check_bounds, check_frame
 
-__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask"]
+__all__ = ["integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "group_greedy"]
 
 
 def integral(gray: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -56,31 +55,6 @@ def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
     e = check_positive_real("eps", eps)
     return _core.group_rectangles(np.ascontiguousarray(r), mn, e)
-
-
-def hsv_mask(frame: np.ndarray, lower: Sequence[int], upper: Sequence[int]) -> np.ndarray:
-    """uint8 (H, W) mask, 255 where the 8-bit HSV of the BGR ``frame`` lies in ``[lower, upper]``.
-
-    Bit for bit ``cv2.inRange(cv2.cvtColor(frame, cv2.COLOR_BGR2HSV), lower, upper)`` (H in
-    0..179), computed in one fused pass without an HSV image. When ``lower[0] > upper[0]`` the hue
-    range wraps (``H >= lower[0] or H <= upper[0]``). The rule is in
-    :func:`ahcc_native.reference.hsv_mask`; the errors are the same.
-    """
-    f = check_frame("frame", frame)
-    lo, hi = check_bounds(lower, upper)
-    return _core.hsv_mask(rows_contiguous(f), lo, hi)
-
-
-def colour_lut_mask(frame: np.ndarray, lut: np.ndarray) -> np.ndarray:
-    """255 where the pixel's BGR cell (``colour_model.colour_cells``) holds a non-zero entry of ``lut``
-    (uint8 (32768,)), else 0."""
-    from ._validate_hsv import check_frame
-
-    f = check_frame("frame", frame)
-    t = np.asarray(lut)
-    if t.dtype != np.uint8 or t.shape != (32768,):
-        raise ValueError(f"lut must be uint8 of shape (32768,), got {t.dtype} {t.shape}")
-    return _core.colour_lut_mask(rows_contiguous(f), np.ascontiguousarray(t))
 
 
 def group_greedy(rects: object, min_neighbors: int, eps: float = 0.2) -> "tuple[np.ndarray, np.ndarray]":

@@ -53,9 +53,11 @@ import numpy as np
 from ._validate import check_image, check_int, check_scale_factor
 from .color import SWITCH_V, HsvProfile, PROFILES, get_profile
 
-__all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "DEFAULT_MODEL", "detect", "draw", "panel"]
+__all__ = ["Detection", "DebugInfo", "Detector", "Kernels", "STAGES", "ABLATION", "DEFAULT_MODEL", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
+# The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
+ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES)
 GROUP_EPS = 0.2
 HOUGH_WINDOW = 64  # the Hough check's widest window at full resolution (cpp/src/pipeline.cpp kHoughWindow)
 
@@ -134,7 +136,8 @@ def native_kernels() -> Kernels:
     from .cascade import CascadeClassifier
     from .field import field_hull
     from .hough import hough_circles
-    from .kernels import bgr_to_gray, colour_lut_mask, group_greedy, group_rectangles, hsv_mask, resize_linear_exact
+    from .kernels import bgr_to_gray, group_greedy, group_rectangles, resize_linear_exact
+    from .masks import colour_lut_mask, hsv_mask
 
     from ._core import circle_support, run_labels
     from ._layout import rows_contiguous

@@ -451,7 +451,7 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
     """
     from ._validate import check_int
     from .datasets import read_image
-    from .evaluate import progress
+    from ._progress import progress
 
     n = check_int("n", n, minimum=1)
     seed = check_int("seed", seed, minimum=0)

@@ -45,7 +45,7 @@ def bgr_to_gray(bgr: np.ndarray) -> np.ndarray:
     r = bgr[..., 2].astype(np.int32)
     wb, wg, wr = GRAY_WEIGHTS_BGR
     y = (wb * b + wg * g + wr * r + (1 << (GRAY_SHIFT - 1))) >> GRAY_SHIFT
-    return y.astype(np.uint8)
+    return np.asarray(y.astype(np.uint8))
 
 
 def linear_exact_coefficients(src_len: int, dst_len: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
