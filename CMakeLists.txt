@@ -22,34 +22,34 @@ if(AHCC_WERROR)
 endif()
 
 add_library(ahcc_kernels STATIC
-  cpp/src/integral.cpp
-  cpp/src/resize.cpp
-  cpp/src/group_rectangles.cpp
-  cpp/src/cascade.cpp
-  cpp/src/cascade_scalar.cpp
-  cpp/src/cpu_features.cpp
-  cpp/src/hsv_mask.cpp
-  cpp/src/median_value.cpp
-  cpp/src/hough.cpp
-  cpp/src/field_mask.cpp
-  cpp/src/morphology.cpp
-  cpp/src/run_labels.cpp
-  cpp/src/pipeline.cpp
-  cpp/src/candidates.cpp
-  cpp/src/colour_lut.cpp
-  cpp/src/train_features.cpp
-  cpp/src/train_boost.cpp
-  cpp/src/train_cascade.cpp
+  cpp/src/engine/integral.cpp
+  cpp/src/engine/resize.cpp
+  cpp/src/engine/group_rectangles.cpp
+  cpp/src/engine/cascade.cpp
+  cpp/src/engine/cascade_scalar.cpp
+  cpp/src/engine/cpu_features.cpp
+  cpp/src/pipeline/hsv_mask.cpp
+  cpp/src/pipeline/median_value.cpp
+  cpp/src/pipeline/hough.cpp
+  cpp/src/pipeline/field_mask.cpp
+  cpp/src/pipeline/morphology.cpp
+  cpp/src/pipeline/run_labels.cpp
+  cpp/src/pipeline/pipeline.cpp
+  cpp/src/pipeline/candidates.cpp
+  cpp/src/pipeline/colour_lut.cpp
+  cpp/src/train/train_features.cpp
+  cpp/src/train/train_boost.cpp
+  cpp/src/train/train_cascade.cpp
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(ahcc_kernels PRIVATE cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
-    cpp/src/hsv_mask_avx2.cpp cpp/src/train_search_avx2.cpp)
-  set_source_files_properties(cpp/src/cascade_avx2.cpp cpp/src/integral_avx2.cpp cpp/src/resize_avx2.cpp
-    cpp/src/hsv_mask_avx2.cpp cpp/src/train_search_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  target_sources(ahcc_kernels PRIVATE cpp/src/engine/cascade_avx2.cpp cpp/src/engine/integral_avx2.cpp cpp/src/engine/resize_avx2.cpp
+    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/train/train_search_avx2.cpp)
+  set_source_files_properties(cpp/src/engine/cascade_avx2.cpp cpp/src/engine/integral_avx2.cpp cpp/src/engine/resize_avx2.cpp
+    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/train/train_search_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
   if(AHCC_AVX512)
-    target_sources(ahcc_kernels PRIVATE cpp/src/hsv_mask_avx512.cpp cpp/src/train_search_avx512.cpp)
-    set_source_files_properties(cpp/src/hsv_mask_avx512.cpp cpp/src/train_search_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mno-fma")
+    target_sources(ahcc_kernels PRIVATE cpp/src/pipeline/hsv_mask_avx512.cpp cpp/src/train/train_search_avx512.cpp)
+    set_source_files_properties(cpp/src/pipeline/hsv_mask_avx512.cpp cpp/src/train/train_search_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mno-fma")
     target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX512=1)
   endif()
 endif()

@@ -21,7 +21,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from support import cascade, needs_cv2_cascade, rect_set  # noqa: E402,F401
 
-from ahcc_native.bench import machine  # noqa: E402,F401 - one definition, in the package
+from ahcc_native.evaluate.bench import machine  # noqa: E402,F401 - one definition, in the package
 
 SAMPLES = ROOT / "python" / "ahcc_native" / "data" / "samples"
 MODELS = ROOT / "python" / "ahcc_native" / "models"

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native import datasets
+from ahcc_native.data import datasets
 from benchlib import ROOT, record, vga_frames
 
 SHARED = ROOT.parent / "shared" / "data"

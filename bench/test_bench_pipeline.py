@@ -1,6 +1,6 @@
 """The AHCC pipeline against the paper's Algorithm 2 written with cv2 4.x calls, 640x480 real frames.
 
-Baseline (the target's): :func:`ahcc_native.baseline.cv2_ahcc` with ``scan="masked"``: cvtColor,
+Baseline (the target's): :func:`ahcc_native.evaluate.baseline.cv2_ahcc` with ``scan="masked"``: cvtColor,
 inRange, findContours, convexHull, fillConvexPoly, one ``detectMultiScale`` on the grey frame masked
 to the candidate regions (the issue's "masked detectMultiScale"), HoughCircles on each window's
 patch. Recorded beside it, not the target: ``scan="crops"``, one ``detectMultiScale`` per candidate
@@ -25,9 +25,9 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native.baseline import cv2_ahcc
-from ahcc_native.color import PROFILES
-from ahcc_native.pipeline import DEFAULT_MODEL
+from ahcc_native.evaluate.baseline import cv2_ahcc
+from ahcc_native.pipeline.color import PROFILES
+from ahcc_native.pipeline.detector import DEFAULT_MODEL
 from benchlib import alternate_medians, needs_cv2_cascade, record, vga_frames
 
 FRAMES = vga_frames()

@@ -4,10 +4,10 @@
   640x480 frame, one ``Tracker.update``.
 * ``test_video_throughput`` (``ratio``): a 640x480 MJPG clip recorded here from the 23 orange_ball
   frames (rotated to landscape, each used 4 times), read from disk and detected frame by frame with
-  ``ahcc_native.stream.run`` (detector + tracker, no output), single-threaded. Target (issue 6):
+  ``ahcc_native.stream.sources.run`` (detector + tracker, no output), single-threaded. Target (issue 6):
   >= 100 frames per second. Records ``out/bench/video_throughput.json``.
 * ``test_ros_latency`` (``ratio``): a real rosmaster on 127.0.0.1, the node (``python -m
-  ahcc_native.ros``, defaults), and a probe node that publishes the same frames as ``sensor_msgs/Image``
+  ahcc_native.stream.ros``, defaults), and a probe node that publishes the same frames as ``sensor_msgs/Image``
   bgr8 at 30 fps for 10 s and timestamps every ``/ahcc/ball`` message it gets back. Latency =
   receive time - publish time (same clock, matched by header stamp); dropped = frames without a ball
   message. Target (issue 6): p95 < 10 ms. Records ``out/bench/ros_latency.json``.
@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native.stream import image_from_ros, run
+from ahcc_native.stream.sources import image_from_ros, run
 from benchlib import ROOT, record, vga_frames
 
 sys.path.insert(0, str(ROOT / "tests"))

@@ -26,7 +26,7 @@ import pytest
 from benchlib import RESULTS, ROOT
 
 from ahcc_native import _core
-from ahcc_native.train import TrainParams, features
+from ahcc_native.train.cascade import TrainParams, features
 
 SHARED = ROOT.parent / "shared" / "data"
 
@@ -100,7 +100,7 @@ def test_wall_time_20_stages(tmp_path: Path) -> None:
     sys.path.insert(0, str(ROOT / "scripts"))
     from train_ball_cascade import training_data
 
-    from ahcc_native.train import train_cascade
+    from ahcc_native.train.cascade import train_cascade
 
     pos, bgs, info = training_data(SHARED, 1100)
     t0, c0 = time.perf_counter(), time.process_time()

@@ -1,4 +1,4 @@
-"""Fuzz target: the dataset readers (``ahcc_native.datasets``: YOLO, VOC, OpenCV info and bg files)
+"""Fuzz target: the dataset readers (``ahcc_native.data.datasets``: YOLO, VOC, OpenCV info and bg files)
 and the image reads that follow them.
 
 Input: ``layout byte, cut byte, text``. The layout byte picks YOLO / VOC / info / bg; the text
@@ -45,7 +45,7 @@ def _tree(layout: str, cut: int) -> Path:
 
 @expect((ValueError, FileNotFoundError))
 def check(data: bytes) -> None:
-    from ahcc_native import datasets
+    from ahcc_native.data import datasets
 
     if len(data) < 2:
         return

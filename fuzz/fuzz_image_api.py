@@ -124,7 +124,7 @@ _CACHE: Dict[str, Any] = {}
 def _classifier(name: str) -> Any:
     import ahcc_native as an
     from ahcc_native.data import opencv_cascade
-    from ahcc_native.pipeline import DEFAULT_MODEL
+    from ahcc_native.pipeline.detector import DEFAULT_MODEL
 
     if name not in _CACHE:
         _CACHE[name] = an.CascadeClassifier(DEFAULT_MODEL if name == "ball" else opencv_cascade(name))

@@ -1,4 +1,4 @@
-"""Fuzz target: the ``.vec`` reader (``ahcc_native.samples.read_vec`` / ``vec_count``).
+"""Fuzz target: the ``.vec`` reader (``ahcc_native.train.samples.read_vec`` / ``vec_count``).
 
 Input: the bytes of a ``.vec`` file. The first byte picks the window passed: none (the reader infers a
 square), the header's square, or a fixed non-square 24x12. The reader may only refuse with
@@ -22,7 +22,7 @@ from fuzzlib import expect, main, scratch_file  # noqa: E402
 
 @expect((ValueError,))
 def check(data: bytes) -> None:
-    from ahcc_native import samples
+    from ahcc_native.train import samples
 
     if not data:
         return

@@ -45,8 +45,9 @@ def main(check: Callable[[bytes], None], instrument: Tuple[str, ...] = ("ahcc_na
         for name in instrument:
             __import__(name)
             # the submodules the targets reach, so their bytecode is instrumented before first use
-            for sub in ("cascade_model", "cascade", "datasets", "samples", "kernels", "field", "hough",
-                        "pipeline", "_validate", "_validate_hsv", "color"):
+            for sub in ("engine.cascade_model", "engine.cascade", "data.datasets", "train.samples", "engine.kernels",
+                        "pipeline.field", "pipeline.hough", "pipeline.detector", "_internal.validate",
+                        "_internal.validate_hsv", "pipeline.color"):
                 try:
                     __import__(f"{name}.{sub}")
                 except ImportError:

@@ -82,7 +82,7 @@ def cut_old_layout(src: str, stages: int) -> bytes:
 
 
 def trained_cascades(out: Path) -> None:
-    from ahcc_native.train import train_cascade
+    from ahcc_native.train.cascade import train_cascade
 
     from fuzzlib import tiny_positives
 
@@ -100,7 +100,7 @@ def trained_cascades(out: Path) -> None:
 
 def main() -> None:
     from ahcc_native.data import opencv_cascade
-    from ahcc_native.samples import write_vec
+    from ahcc_native.train.samples import write_vec
 
     if CORPUS.exists():
         shutil.rmtree(CORPUS)

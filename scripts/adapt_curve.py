@@ -35,9 +35,10 @@ def main() -> None:
     sys.path.insert(0, str(ROOT / "python"))
     import cv2
 
-    from ahcc_native import Detector, datasets
-    from ahcc_native.evaluate import run, summarise
-    from ahcc_native.fit import fit
+    from ahcc_native import Detector
+    from ahcc_native.data import datasets
+    from ahcc_native.evaluate.metrics import run, summarise
+    from ahcc_native.train.fit import fit
 
     cv2.setNumThreads(1)
     root = DATA / a.set

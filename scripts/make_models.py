@@ -54,8 +54,8 @@ def white_sets(work: Path) -> List[Path]:
 
     import cv2
 
-    from ahcc_native import datasets
-    from ahcc_native.cli import main as ahcc
+    from ahcc_native.data import datasets
+    from ahcc_native.cli.main import main as ahcc
 
     def yolo(name: str, frames: List[Any], source: str) -> Path:
         d = work / name
@@ -99,10 +99,11 @@ SCORED = {"msl": [("robocup_msl", "object")], "orange": [("orange_ball", "object
 def held_out(model: str, set_name: str, level: str) -> Dict[str, Any]:
     import cv2
 
-    from ahcc_native import Detector, datasets
-    from ahcc_native.bench import machine
-    from ahcc_native.evaluate import run, summarise
-    from ahcc_native.fit import candidate_stats
+    from ahcc_native import Detector
+    from ahcc_native.data import datasets
+    from ahcc_native.evaluate.bench import machine
+    from ahcc_native.evaluate.metrics import run, summarise
+    from ahcc_native.train.fit import candidate_stats
 
     cv2.setNumThreads(1)
     items = datasets.load(DATA / set_name).part("test")
@@ -136,7 +137,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
     sys.path.insert(0, str(ROOT / "python"))
-    from ahcc_native.fit import fit
+    from ahcc_native.train.fit import fit
 
     index_path = MODELS / "models.json"
     index = json.loads(index_path.read_text())
@@ -164,7 +165,7 @@ def main() -> None:
                 shutil.rmtree(dst)
             shutil.copytree(r.bundle, dst)
         if name in FITS and (not a.skip_fit or name not in entries):
-            from ahcc_native.bundle import load_bundle
+            from ahcc_native.pipeline.bundle import load_bundle
 
             v = load_bundle(MODELS / name).record["validation"]
             entries[name] = {
@@ -178,10 +179,10 @@ def main() -> None:
                                    "and the ball-free parts of every frame"} for s in FITS[name]],
                 "licences": {s: LICENCES[s] for s in FITS[name]},
                 "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
-                         "(ahcc_native.datasets.split); the figures come from the held-out part only",
+                         "(ahcc_native.data.datasets.split); the figures come from the held-out part only",
                 "figures": []}
         if name == "white":  # the record follows from the bundle, so it is written again with --skip-fit too
-            from ahcc_native.bundle import load_bundle
+            from ahcc_native.pipeline.bundle import load_bundle
 
             v = load_bundle(MODELS / name).record["validation"]
             entries[name] = {
@@ -201,7 +202,7 @@ def main() -> None:
                              "rendered": "ours; backdrops from the MIT and Apache-2.0 sets above and orange_ball ("
                                          + LICENCES["orange_ball"] + ")"},
                 "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
-                         "(ahcc_native.datasets.split); 80 % of the fitted frames to fit, 20 % to choose the operating "
+                         "(ahcc_native.data.datasets.split); 80 % of the fitted frames to fit, 20 % to choose the operating "
                          "point; the figures come from the held-out part only",
                 "figures": []}
         save(index, entries, index_path)  # the registry must know the new bundle before it is scored

@@ -35,8 +35,8 @@ def workload() -> None:
 
     import ahcc_native as an
     from ahcc_native.data import sample_frames
-    from ahcc_native.pipeline import DEFAULT_MODEL
-    from ahcc_native.train import train_cascade
+    from ahcc_native.pipeline.detector import DEFAULT_MODEL
+    from ahcc_native.train.cascade import train_cascade
 
     frames = [cv2.resize(cv2.imread(str(f)), None, fx=0.25, fy=0.25, interpolation=cv2.INTER_AREA)
               for f in sample_frames() if f.name in ("68.jpg", "file0DruCB.jpg", "144.jpg")]

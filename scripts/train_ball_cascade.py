@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Train the ball cascade with ``ahcc_native.train`` (the paper's preset) and score it on held-out frames.
+"""Train the ball cascade with ``ahcc_native.train.cascade`` (the paper's preset) and score it on held-out frames.
 
 Data (``shared/data``; licences in ``python/ahcc_native/models/MODELS.md``), TRAINING split only
 (``datasets.split``: in each folder, sorted by name, index % 5 == 4 is held out):
@@ -42,7 +42,7 @@ WIN = 24
 
 
 def _sets(data: Path) -> Dict[str, list]:
-    from ahcc_native import datasets
+    from ahcc_native.data import datasets
 
     return {"robocup_msl": datasets.load(data / "robocup_msl").items,
             "orange_ball": datasets.load(data / "orange_ball").items,
@@ -64,8 +64,8 @@ def ball_free_strips(grey: np.ndarray, boxes: np.ndarray) -> List[np.ndarray]:
 
 
 def training_data(data: Path, count: int) -> Tuple[np.ndarray, List[np.ndarray], Dict[str, int]]:
-    from ahcc_native import datasets
-    from ahcc_native.samples import make_samples
+    from ahcc_native.data import datasets
+    from ahcc_native.train.samples import make_samples
 
     sets = _sets(data)
     train = {k: datasets.split(v, "train") for k, v in sets.items()}
@@ -84,7 +84,8 @@ def training_data(data: Path, count: int) -> Tuple[np.ndarray, List[np.ndarray],
 
 
 def evaluate(data: Path, model: Path) -> Dict[str, object]:
-    from ahcc_native import CascadeClassifier, datasets
+    from ahcc_native import CascadeClassifier
+    from ahcc_native.data import datasets
 
     clf = CascadeClassifier(model)
     res: Dict[str, object] = {}
@@ -133,7 +134,7 @@ def main() -> None:
     ap.add_argument("--evaluate-only", action="store_true")
     a = ap.parse_args()
     if not a.evaluate_only:
-        from ahcc_native.train import train_cascade
+        from ahcc_native.train.cascade import train_cascade
 
         pos, bgs, info = training_data(a.data, a.positives)
         print(json.dumps(info), flush=True)

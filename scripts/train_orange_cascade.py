@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Train the orange-ball cascade: real orange_ball training frames plus synthetic orange scenes.
 
-The real orange set has 19 training frames, too few for a cascade; ``ahcc_native.synth`` renders
+The real orange set has 19 training frames, too few for a cascade; ``ahcc_native.data.synth`` renders
 orange balls (shading, blur, occlusion, scale) on turf and cluttered backgrounds with round
 distractors. Positives: the orange_ball training boxes and the synthetic boxes, cropped to 24x24 with
 the paper's augmentation; negatives: soccer_posneg/negative training images, the ball-free strips of
@@ -37,9 +37,9 @@ def main() -> None:
     ap.add_argument("--stages", type=int, default=14)
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
-    from ahcc_native import datasets, synth
-    from ahcc_native.samples import make_samples
-    from ahcc_native.train import train_cascade
+    from ahcc_native.data import datasets, synth
+    from ahcc_native.train.samples import make_samples
+    from ahcc_native.train.cascade import train_cascade
 
     scenes = a.out.parent / "orange_synth"
     if not (scenes / "labels").is_dir():

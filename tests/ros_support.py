@@ -3,7 +3,7 @@
 * :func:`ros_available` -- whether Debian's ROS (roscore, rospy, the message packages) is installed.
 * :class:`RosMaster` -- ``rosmaster --core`` on 127.0.0.1 at a free port (ROS_MASTER_URI, ROS_IP set,
   ROS_HOME/ROS_LOG_DIR in a temporary folder), stopped with SIGINT.
-* :func:`start_node` -- ``python -m ahcc_native.ros`` as a subprocess of this interpreter (the venv's).
+* :func:`start_node` -- ``python -m ahcc_native.stream.ros`` as a subprocess of this interpreter (the venv's).
 * the probe (``python tests/ros_support.py PLAN.json RESULT.json``): a separate ROS node that publishes the
   plan's frames as ``sensor_msgs/Image`` and records every ball message (and annotated image) it gets
   back. It runs in its own process so that rospy's global state (one init_node per process, its
@@ -96,9 +96,9 @@ class RosMaster:
 
 
 def start_node(master: RosMaster, args: Sequence[str] = (), name: str = "node") -> subprocess.Popen:
-    """``python -m ahcc_native.ros ARGS`` (stdout and stderr to files in the master's folder)."""
+    """``python -m ahcc_native.stream.ros ARGS`` (stdout and stderr to files in the master's folder)."""
     with open(os.path.join(master.tmp, f"{name}.out"), "w") as out, open(os.path.join(master.tmp, f"{name}.err"), "w") as err:
-        return subprocess.Popen([sys.executable, "-m", "ahcc_native.ros", *args], env=master.env, stdout=out, stderr=err)
+        return subprocess.Popen([sys.executable, "-m", "ahcc_native.stream.ros", *args], env=master.env, stdout=out, stderr=err)
 
 
 def node_output(master: RosMaster, name: str = "node") -> Dict[str, str]:
@@ -174,7 +174,7 @@ def _image_msg(sensor_msgs: Any, item: Dict[str, Any]) -> Any:
 def _probe(plan_file: str, result_file: str) -> int:
     import threading
 
-    from ahcc_native.ros import import_rospy
+    from ahcc_native.stream.ros import import_rospy
 
     rospy, sensor_msgs, geometry_msgs = import_rospy()
     plan = json.loads(Path(plan_file).read_text())

@@ -227,3 +227,23 @@ def haar_chain_cascade(src: str, dst: Path, nodes: int) -> str:
         if mwc is not None:
             mwc.text = str(len([k for k in weaks if k.tag == "_"]))
     return _write(tree, dst)
+
+
+def native_kernels():  # type: ignore[no-untyped-def]
+    """The native kernels in the reference pipeline's ``Kernels`` form: ``reference.Detector(kernels=
+    native_kernels())`` runs the reference data flow on them, so every stage's output can be compared
+    with the one-call C++ pipeline's debug output on frames too large for the NumPy kernels."""
+    import ahcc_native as an
+    from ahcc_native import _core
+    from ahcc_native._internal.layout import rows_contiguous
+    from ahcc_native.engine.kernels import group_greedy
+    from ahcc_native.pipeline.candidates import band_boxes, candidate_bands
+    from ahcc_native.pipeline.masks import colour_lut_mask
+    from ahcc_native.reference.pipeline import Kernels
+
+    def support(patch, cx, cy, r, param1):  # type: ignore[no-untyped-def]
+        return float(_core.circle_support(rows_contiguous(patch), cx, cy, r, param1))
+
+    return Kernels(an.CascadeClassifier, an.hsv_mask, an.field_hull, an.hough_circles, an.bgr_to_gray,
+                   an.group_rectangles, an.resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask,
+                   group_greedy, support, lambda m: _core.run_labels(rows_contiguous(m)), an.median_value)

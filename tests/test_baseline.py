@@ -9,10 +9,10 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import baseline
-from ahcc_native.color import PROFILES, HsvProfile
+from ahcc_native.evaluate import baseline
+from ahcc_native.pipeline.color import PROFILES, HsvProfile
 import ahcc_native as an
-from ahcc_native.pipeline import DEFAULT_MODEL
+from ahcc_native.pipeline.detector import DEFAULT_MODEL
 from support import needs_cv2_cascade
 
 
@@ -61,8 +61,8 @@ def test_refuses_opencv5(monkeypatch: pytest.MonkeyPatch) -> None:
 
 @needs_cv2_cascade
 def test_real_frames_confirmed_windows() -> None:
-    from ahcc_native.bench import load_frames
-    from ahcc_native.color import auto_profile
+    from ahcc_native.evaluate.bench import load_frames
+    from ahcc_native.pipeline.color import auto_profile
 
     # the permissive prototype model, so that there are windows to check the mechanics on
     clf = baseline.cv2_classifier(str(an.model_path("proto")))

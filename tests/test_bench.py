@@ -9,8 +9,8 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import bench
-from ahcc_native.cli import main
+from ahcc_native.evaluate import bench
+from ahcc_native.cli.main import main
 from support import HAS_CV2_CASCADE
 
 

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native import bundle as B
-from ahcc_native.colour_model import LUT_CELLS, ColourModel
+from ahcc_native.pipeline import bundle as B
+from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
 
 
 def _bundle(tmp_path: Path, **changes: object) -> B.ModelBundle:
@@ -58,7 +58,7 @@ def test_bundled_models_resolve_by_name() -> None:
     for m in an.models():
         b = B.resolve_model(m.name)
         assert b.name == m.name and b.cascade.is_file() and b.path == m.bundle
-    assert B.resolve_model(None).name == an.registry.DEFAULT_MODEL_NAME
+    assert B.resolve_model(None).name == an.pipeline.registry.DEFAULT_MODEL_NAME
     xml = B.resolve_model(str(an.model_path("proto")))
     assert xml.path is None and xml.params == B.PARAM_DEFAULTS
 

@@ -7,11 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from ahcc_native import calibrate as cal
-from ahcc_native import datasets as ds
-from ahcc_native import synth
-from ahcc_native.cli import main
-from ahcc_native.color import HsvProfile, load_profile, save_profile
+from ahcc_native.evaluate import calibrate as cal
+from ahcc_native.data import datasets as ds
+from ahcc_native.data import synth
+from ahcc_native.cli.main import main
+from ahcc_native.pipeline.color import HsvProfile, load_profile, save_profile
 from support import SHARED_DATA, needs_shared_data
 
 

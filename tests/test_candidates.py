@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import candidates as native
+from ahcc_native.pipeline import candidates as native
 from ahcc_native.reference import candidates as ref
 from support import SAMPLES
 

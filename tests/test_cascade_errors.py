@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native._errors import CascadeError
+from ahcc_native._internal.errors import CascadeError
 from support import HAS_CV2_CASCADE, cascade
 
 IMPLS = ["ahcc_native", "ahcc_native.reference"]
@@ -50,7 +50,7 @@ def impl(request: pytest.FixtureRequest) -> ModuleType:
 @pytest.fixture
 def load() -> Callable[[Any], Any]:
     """The one cascade loader; both classifiers open files through it (test_classifiers_use_the_loader)."""
-    from ahcc_native.cascade_model import load_cascade
+    from ahcc_native.engine.cascade_model import load_cascade
 
     return load_cascade
 
@@ -58,7 +58,7 @@ def load() -> Callable[[Any], Any]:
 def test_classifiers_use_the_loader(impl: ModuleType, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Each classifier opens its file with ``cascade_model.load_cascade`` and passes its errors on
     unchanged, so the error tests below run the loader once instead of once per classifier."""
-    import ahcc_native.cascade_model as cm
+    import ahcc_native.engine.cascade_model as cm
 
     calls: List[Any] = []
     real = cm.load_cascade
@@ -67,7 +67,8 @@ def test_classifiers_use_the_loader(impl: ModuleType, tmp_path: Path, monkeypatc
         calls.append(path)
         return real(path)
 
-    module = importlib.import_module(f"{impl.__name__}.cascade")
+    where = {"ahcc_native": "ahcc_native.engine.cascade", "ahcc_native.reference": "ahcc_native.reference.cascade"}
+    module = importlib.import_module(where[impl.__name__])
     monkeypatch.setattr(module, "load_cascade", spy)
     impl.CascadeClassifier(cascade(LBP))
     assert calls == [cascade(LBP)]

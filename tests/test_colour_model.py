@@ -8,9 +8,10 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import datasets, kernels, synth
-from ahcc_native.calibrate import learn_colour_model, learn_profiles
-from ahcc_native.colour_model import LUT_CELLS, ColourModel, colour_cells, load_colour_model
+from ahcc_native.data import datasets, synth
+from ahcc_native.pipeline import masks
+from ahcc_native.evaluate.calibrate import learn_colour_model, learn_profiles
+from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel, colour_cells, load_colour_model
 from ahcc_native.reference.colour_lut import colour_lut_mask as ref_mask
 
 
@@ -20,9 +21,9 @@ def test_mask_equals_reference(shape: tuple, seed: int) -> None:
     rng = np.random.default_rng(seed)
     img = rng.integers(0, 256, shape, dtype=np.uint8)
     lut = (rng.random(LUT_CELLS) < 0.3).astype(np.uint8) * rng.integers(1, 256, LUT_CELLS).astype(np.uint8)
-    np.testing.assert_array_equal(kernels.colour_lut_mask(img, lut), ref_mask(img, lut))
+    np.testing.assert_array_equal(masks.colour_lut_mask(img, lut), ref_mask(img, lut))
     view = np.concatenate([img, img], axis=1)[:, 1::2]  # a strided view
-    np.testing.assert_array_equal(kernels.colour_lut_mask(view, lut), ref_mask(np.ascontiguousarray(view), lut))
+    np.testing.assert_array_equal(masks.colour_lut_mask(view, lut), ref_mask(np.ascontiguousarray(view), lut))
 
 
 def test_cell_rule() -> None:
@@ -30,7 +31,7 @@ def test_cell_rule() -> None:
     assert colour_cells(px).tolist() == [[0, 32767, 1 * 1024 + 2 * 32 + 3, 0 * 1024 + 1 * 32 + 3]]
     lut = np.zeros(LUT_CELLS, np.uint8)
     lut[1 * 1024 + 2 * 32 + 3] = 1
-    assert kernels.colour_lut_mask(px, lut).tolist() == [[0, 0, 255, 0]]
+    assert masks.colour_lut_mask(px, lut).tolist() == [[0, 0, 255, 0]]
 
 
 def test_model_file_and_checks(tmp_path: Path) -> None:
@@ -53,7 +54,7 @@ def test_model_file_and_checks(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="does not exist"):
         load_colour_model(tmp_path / "none.lut", 10)
     with pytest.raises(ValueError, match="lut must be uint8 of shape"):
-        kernels.colour_lut_mask(img, np.zeros(10, np.uint8))
+        masks.colour_lut_mask(img, np.zeros(10, np.uint8))
 
 
 def test_learned_from_labels(tmp_path: Path) -> None:

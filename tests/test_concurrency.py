@@ -19,7 +19,7 @@ import pytest
 
 import ahcc_native as an
 from ahcc_native.data import sample_frames
-from ahcc_native.pipeline import DEFAULT_MODEL
+from ahcc_native.pipeline.detector import DEFAULT_MODEL
 from support import cascade
 
 T = TypeVar("T")

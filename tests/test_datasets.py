@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import datasets as ds
+from ahcc_native.data import datasets as ds
 from support import SHARED_DATA, needs_shared_data
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ahcc_native import evaluate as ev
+from ahcc_native.evaluate import metrics as ev
 
 
 def test_image_metrics_hand_checked() -> None:
@@ -102,7 +102,7 @@ class _Det:
 def test_run_and_summarise(tmp_path: Path) -> None:
     import cv2
 
-    from ahcc_native.datasets import Item
+    from ahcc_native.data.datasets import Item
 
     paths = []
     for k in range(3):

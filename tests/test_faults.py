@@ -26,9 +26,10 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native import datasets, samples
+from ahcc_native.data import datasets
+from ahcc_native.train import samples
 from ahcc_native.data import sample_frames
-from ahcc_native.train import train_cascade
+from ahcc_native.train.cascade import train_cascade
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "fuzz"))
 from fuzzlib import tiny_positives  # noqa: E402

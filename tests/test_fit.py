@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native import bundle as B
-from ahcc_native.cli import main
-from ahcc_native.fit import ball_free_rects, fit, fit_split
-from ahcc_native.synth import generate
+from ahcc_native.pipeline import bundle as B
+from ahcc_native.cli.main import main
+from ahcc_native.train.fit import ball_free_rects, fit, fit_split
+from ahcc_native.data.synth import generate
 
 
 @pytest.fixture(scope="module")
@@ -68,7 +68,7 @@ def test_eval_refuses_frames_the_model_was_fitted_on(fitted: Path, scenes: Path,
 
 
 def test_split_is_seeded_and_order_free(scenes: Path) -> None:
-    items = an.datasets.load(scenes).items
+    items = an.data.datasets.load(scenes).items
     a = fit_split(items, 0.25, 3)
     b = fit_split(list(reversed(items)), 0.25, 3)
     assert {i.path for i in a[1]} == {i.path for i in b[1]} and len(a[1]) == 10
@@ -165,8 +165,8 @@ def test_init_adapts_a_model_without_training(fitted: Path, tmp_path: Path, caps
 def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> None:
     """min_precision 0.95 holds when it costs at most max_f1_cost of F1; a floor met only by the one
     best-scored detection (recall 0.1) gives way to the best-F1 point."""
-    from ahcc_native.datasets import Item
-    from ahcc_native.fit import _operating
+    from ahcc_native.data.datasets import Item
+    from ahcc_native.train.fit import _operating
 
     truth = [np.array([[10 + 40 * i, 10, 20, 20]]) for i in range(10)]
     items = [Item(Path(f"f{i}.jpg"), t) for i, t in enumerate(truth)]

@@ -39,7 +39,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ahcc_native._errors import CascadeError
+from ahcc_native._internal.errors import CascadeError
 from support import cascade
 
 IMPL_NAME = os.environ.get("AHCC_FUZZ_IMPL", "ahcc_native")
@@ -79,7 +79,7 @@ def _impl_module() -> ModuleType:
 
 def _load(path: str) -> Any:
     if IMPL_NAME == "loader":
-        from ahcc_native.cascade_model import load_cascade
+        from ahcc_native.engine.cascade_model import load_cascade
 
         return load_cascade(path)
     return _impl_module().CascadeClassifier(path)

@@ -4,7 +4,7 @@
 hit); each is run through that target's ``check`` (the harness itself, without atheris), which raises
 on anything but a documented refusal. The readable tests below pin what each fix promises.
 
-Found so far (all by ``fuzz_datasets.py``, all fixed in ``ahcc_native.datasets``):
+Found so far (all by ``fuzz_datasets.py``, all fixed in ``ahcc_native.data.datasets``):
 
 * a bg/info line, or a VOC ``<filename>``, naming a path longer than the system allows raised
   ``OSError: File name too long`` from ``Path.is_file``; now the image is reported missing
@@ -25,7 +25,7 @@ from typing import List, Tuple
 
 import pytest
 
-from ahcc_native import datasets
+from ahcc_native.data import datasets
 
 FUZZ = Path(__file__).resolve().parents[1] / "fuzz"
 

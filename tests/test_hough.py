@@ -340,7 +340,7 @@ def test_fast_argument_path_accepts_exactly_what_the_checks_accept() -> None:
     check_hough_args: on a grid of edge values both accept the same calls with the same values."""
     import itertools
 
-    from ahcc_native.hough import _plain_args, check_hough_args
+    from ahcc_native.pipeline.hough import _plain_args, check_hough_args
 
     g = np.zeros((20, 30), np.uint8)
     reals = [0.0, -1.0, 0.5, 1.0, 30, 31.0, float("nan"), float("inf"), 1e9, 2e9, 10**400, True, np.float32(2.0)]

@@ -95,7 +95,7 @@ def test_real_field_masks() -> None:
     from support import photos
 
     import ahcc_native as an
-    from ahcc_native.color import PROFILES
+    from ahcc_native.pipeline.color import PROFILES
 
     fp = PROFILES["field"]
     k = KERNELS["ellipse5"]

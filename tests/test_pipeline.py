@@ -12,8 +12,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 import ahcc_native as an
 from ahcc_native import reference as ref
-from ahcc_native.pipeline import DEFAULT_MODEL, STAGES
-from support import SAMPLES, needs_cv2_cascade
+from ahcc_native.pipeline.detector import DEFAULT_MODEL, STAGES
+from support import SAMPLES, native_kernels, needs_cv2_cascade
 
 ABLATION = [("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES]
 ALL_SUBSETS = [s for n in range(1, 5) for s in itertools.combinations(STAGES, n) if "cascade" in s or "hsv" in s]
@@ -68,7 +68,7 @@ def test_proto_model_finds_held_out_orange_balls() -> None:
 
 def test_detects_orange_ball_on_sample_frames() -> None:
     img = sample("orange_ball/68.jpg")
-    ball = an.color.PROFILES["indoor"].mask(img)
+    ball = an.pipeline.color.PROFILES["indoor"].mask(img)
     n, lab, stats, cen = cv2.connectedComponentsWithStats(ball)
     k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
     bx, by = cen[k]
@@ -94,10 +94,10 @@ def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
         np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
 
 
-def _model_bundle(rule: "an.bundle.CandidateRule", grouping: str, scored: bool, table: bool) -> "an.bundle.ModelBundle":
+def _model_bundle(rule: "an.pipeline.bundle.CandidateRule", grouping: str, scored: bool, table: bool) -> "an.pipeline.bundle.ModelBundle":
     """The proto cascade with a fitted model's extras: a candidate rule, greedy grouping, a score, a colour table."""
-    from ahcc_native.bundle import PARAM_DEFAULTS, Scorer, resolve_model
-    from ahcc_native.colour_model import LUT_CELLS, ColourModel
+    from ahcc_native.pipeline.bundle import PARAM_DEFAULTS, Scorer, resolve_model
+    from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
 
     probs = np.zeros(LUT_CELLS, np.uint8)
     b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
@@ -109,10 +109,10 @@ def _model_bundle(rule: "an.bundle.CandidateRule", grouping: str, scored: bool, 
 
 
 @pytest.mark.parametrize("rule, grouping, scored, table", [
-    (an.bundle.CandidateRule(True, False, 0.1, 1.0), "greedy", True, True),
-    (an.bundle.CandidateRule(True, False, 0.3, 3.0), "greedy", False, True),
-    (an.bundle.CandidateRule(False, True, 0.2, 2.0), "opencv", True, False),
-    (an.bundle.CandidateRule(True, True, 0.0, 2.5), "greedy", True, False),
+    (an.pipeline.bundle.CandidateRule(True, False, 0.1, 1.0), "greedy", True, True),
+    (an.pipeline.bundle.CandidateRule(True, False, 0.3, 3.0), "greedy", False, True),
+    (an.pipeline.bundle.CandidateRule(False, True, 0.2, 2.0), "opencv", True, False),
+    (an.pipeline.bundle.CandidateRule(True, True, 0.0, 2.5), "greedy", True, False),
 ])
 @pytest.mark.parametrize("stages", [STAGES, ("hsv", "cascade")], ids=lambda s: "+".join(s))
 def test_native_equals_reference_with_model_extras(rule: object, grouping: str, scored: bool, table: bool,
@@ -170,7 +170,7 @@ def test_hough_on_wide_windows_runs_decimated_and_finds_the_circle() -> None:
     """A window wider than HOUGH_WINDOW (here a 97-pixel blob) is checked on every 2nd pixel of its
     patch: the circle still comes back at the ball, in frame coordinates, and the one-call C++
     pipeline, the Python data flow on the native kernels and the NumPy reference agree."""
-    from ahcc_native.pipeline import HOUGH_WINDOW, native_kernels
+    from ahcc_native.pipeline.detector import HOUGH_WINDOW
 
     img = synthetic_frame(240, 320)  # ball centre (192, 144), radius 48
     kw = dict(model="proto", stages=("hsv", "hough"), min_radius=2, max_radius=80)
@@ -178,7 +178,7 @@ def test_hough_on_wide_windows_runs_decimated_and_finds_the_circle() -> None:
     assert dets and dets[0].w > HOUGH_WINDOW
     d = dets[0]
     assert abs(d.cx - 192) <= 4 and abs(d.cy - 144) <= 4 and 40 <= d.r <= 56, d
-    assert dets == an.Detector(**kw, _kernels=native_kernels()).detect(img) == ref.Detector(**kw).detect(img)
+    assert dets == ref.Detector(**kw, kernels=native_kernels()).detect(img) == ref.Detector(**kw).detect(img)
 
 
 def test_hsv_without_cascade_uses_blobs() -> None:
@@ -298,7 +298,6 @@ def test_native_pipeline_equals_python_orchestration_on_real_frames(stages: tupl
     """The one-call C++ pipeline == the stage-by-stage Python data flow on the same native kernels, on
     the bundled full-size frames (thousands of raw windows, many Hough patches)."""
     from ahcc_native.data import sample_frames
-    from ahcc_native.pipeline import native_kernels
 
     variants = [{}, {"min_neighbors": 1, "margin": 0, "hough_param2": 10.0}] if stages == STAGES else [{}]
     for path in sample_frames():
@@ -307,7 +306,7 @@ def test_native_pipeline_equals_python_orchestration_on_real_frames(stages: tupl
         img = cv2.imread(str(path))
         for kw in variants:
             a, ia = an.Detector(stages=stages, **kw).detect(img, debug=True)
-            b, ib = an.Detector(stages=stages, _kernels=native_kernels(), **kw).detect(img, debug=True)
+            b, ib = ref.Detector(stages=stages, kernels=native_kernels(), **kw).detect(img, debug=True)
             assert a == b, path.name
             for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
                 np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f"{path.name} {f}")

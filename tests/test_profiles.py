@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native import color
+from ahcc_native.pipeline import color
 from support import photos
 
 

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 import ahcc_native as an
-from ahcc_native import registry
-from ahcc_native.pipeline import DEFAULT_MODEL
+from ahcc_native.pipeline import registry
+from ahcc_native.pipeline.detector import DEFAULT_MODEL
 
 
 def test_bundled_manifest() -> None:
@@ -68,7 +68,7 @@ def test_bad_manifests(tmp_path: Path) -> None:
 
 
 def test_cli_models(capsys: pytest.CaptureFixture[str]) -> None:
-    from ahcc_native.cli import main
+    from ahcc_native.cli.main import main
 
     assert main(["models", "-v"]) == 0
     out = capsys.readouterr().out

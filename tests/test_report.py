@@ -11,9 +11,9 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import synth
-from ahcc_native.cli import main
-from ahcc_native.pipeline import ABLATION
+from ahcc_native.data import synth
+from ahcc_native.cli.main import main
+from ahcc_native.pipeline.detector import ABLATION
 from support import SHARED_DATA, needs_shared_data
 
 
@@ -23,7 +23,7 @@ class _Terminal(io.StringIO):
 
 
 def test_progress_bar_drawn_on_a_terminal_only() -> None:
-    from ahcc_native.evaluate import progress
+    from ahcc_native.evaluate.metrics import progress
 
     tty, log = _Terminal(), io.StringIO()
     assert list(progress(range(7), "work", tty)) == list(range(7))

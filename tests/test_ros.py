@@ -147,7 +147,7 @@ def test_node_without_master_stops_on_sigint(tmp_path: Path) -> None:
 
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{free_port()}", ROS_IP="127.0.0.1", ROS_HOME=str(tmp_path),
                ROS_LOG_DIR=str(tmp_path / "log"))
-    p = subprocess.Popen([sys.executable, "-m", "ahcc_native.ros"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p = subprocess.Popen([sys.executable, "-m", "ahcc_native.stream.ros"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     time.sleep(4.0)
     assert p.poll() is None, p.communicate()
     p.send_signal(signal.SIGINT)
@@ -163,7 +163,7 @@ def test_bad_parameter_is_a_clear_error() -> None:
     import subprocess
     import sys
 
-    p = subprocess.run([sys.executable, "-m", "ahcc_native.ros", "--max-coast", "x"], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([sys.executable, "-m", "ahcc_native.stream.ros", "--max-coast", "x"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 2 and "--max-coast" in p.stderr
 
 
@@ -175,7 +175,7 @@ def test_ahcc_ros_command_takes_ros_parameters(master: RosMaster) -> None:
 
     f = str(MSL / "images" / f"{FRAMES[3]}.jpg")
     with open(Path(master.tmp) / "node3.out", "w") as out, open(Path(master.tmp) / "node3.err", "w") as err:
-        node = subprocess.Popen([sys.executable, "-m", "ahcc_native.cli", "ros", "_ball_topic:=/ahcc/ball3",
+        node = subprocess.Popen([sys.executable, "-m", "ahcc_native.cli.main", "ros", "_ball_topic:=/ahcc/ball3",
                                  "_annotated_topic:=/ahcc/annotated3", "__name:=ahcc3"], env=master.env, stdout=out, stderr=err)
     try:
         result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball3", ack_topic="/ahcc/annotated3", mode="lockstep",

@@ -14,7 +14,7 @@ import pytest
 
 from support import photos, to_gray
 
-from ahcc_native.samples import Augment, crop_sample, make_samples, read_vec, vec_count, write_vec
+from ahcc_native.train.samples import Augment, crop_sample, make_samples, read_vec, vec_count, write_vec
 
 
 def _grey() -> np.ndarray:
@@ -102,7 +102,7 @@ def test_noise_and_photometry_ranges() -> None:
 def _item(g: np.ndarray, box: tuple):  # type: ignore[no-untyped-def]
     import tempfile
 
-    from ahcc_native.datasets import Item
+    from ahcc_native.data.datasets import Item
 
     d = Path(tempfile.mkdtemp())
     cv2.imwrite(str(d / "g.png"), g)

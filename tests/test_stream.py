@@ -1,4 +1,4 @@
-"""``ahcc detect`` and ahcc_native.stream: images, folders, a video written here, a ROS 1 bag written here."""
+"""``ahcc detect`` and ahcc_native.stream.sources: images, folders, a video written here, a ROS 1 bag written here."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 import ahcc_native as an
-from ahcc_native.cli import main
+from ahcc_native.cli.main import main
 from ahcc_native.data import SAMPLES
-from ahcc_native.stream import DisplayUnavailable, check_display, image_from_ros, run
+from ahcc_native.stream.sources import DisplayUnavailable, check_display, image_from_ros, run
 
 ORANGE = sorted((SAMPLES / "orange_ball").glob("*.jpg"))  # 640 (H) x 480 (W) NAO frames with an orange ball
 

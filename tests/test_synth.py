@@ -8,9 +8,9 @@ import cv2
 import numpy as np
 import pytest
 
-from ahcc_native import datasets as ds
-from ahcc_native import synth
-from ahcc_native.cli import main
+from ahcc_native.data import datasets as ds
+from ahcc_native.data import synth
+from ahcc_native.cli.main import main
 
 
 def _hsv_fraction(img: np.ndarray, box: np.ndarray, lo: tuple, hi: tuple) -> float:

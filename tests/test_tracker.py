@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from ahcc_native import Detection, Track, Tracker
-from ahcc_native.tracker import COASTING, LOST, TRACKING
+from ahcc_native.stream.tracker import COASTING, LOST, TRACKING
 
 
 def det(cx: float, cy: float, r: float = 12.0, score: float = 10.0) -> Detection:

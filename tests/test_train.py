@@ -20,9 +20,10 @@ import pytest
 from support import needs_cv2_cascade, photos, rect_set, to_gray
 
 import ahcc_native as an
-from ahcc_native import _core, train
+from ahcc_native import _core
+from ahcc_native.train import cascade as train
 from ahcc_native.reference import train as ref
-from ahcc_native.samples import write_vec
+from ahcc_native.train.samples import write_vec
 
 WIN = 16
 FAST = dict(stages=10, width=WIN, height=WIN, num_pos=150, num_neg=300, max_weak=10)
@@ -277,7 +278,7 @@ def test_too_large_a_window_is_refused() -> None:
 _CHILD = r"""
 import sys, time
 import numpy as np
-from ahcc_native import train
+from ahcc_native.train import cascade as train
 pos = np.load(sys.argv[1])
 bg = np.load(sys.argv[2])
 bgs = [bg[k] for k in sorted(bg.files, key=lambda s: int(s[1:]))]

@@ -7,15 +7,15 @@ Classifier pipeline.
 
 from __future__ import annotations
 
-from ._errors import CascadeError
-from .cascade import CascadeClassifier
-from .cascade_model import CascadeModel, load_cascade
-from .hough import hough_circles
-from .kernels import bgr_to_gray, group_rectangles, integral, resize_linear_exact
-from .field import field_hull, field_mask
-from .pipeline import DebugInfo, Detection, Detector, detect, draw, panel
+from ._internal.errors import CascadeError
+from .engine.cascade import CascadeClassifier
+from .engine.cascade_model import CascadeModel, load_cascade
+from .pipeline.hough import hough_circles
+from .engine.kernels import bgr_to_gray, group_rectangles, integral, resize_linear_exact
+from .pipeline.field import field_hull, field_mask
+from .pipeline.detector import DebugInfo, Detection, Detector, detect, draw, panel
 
-__version__ = "0.1.0"
+from ._internal.version import __version__  # noqa: E402, F401
 
 __all__ = [
     "CascadeClassifier",
@@ -61,15 +61,15 @@ def set_simd_level(name: str) -> str:
     return str(_core.set_simd_level(name))
 
 
-from .masks import hsv_mask  # noqa: E402
-from .color import PROFILES, HsvProfile, auto_profile, get_profile, median_value  # noqa: E402
+from .pipeline.masks import hsv_mask  # noqa: E402
+from .pipeline.color import PROFILES, HsvProfile, auto_profile, get_profile, median_value  # noqa: E402
 
 __all__ += ["hsv_mask", "HsvProfile", "PROFILES", "get_profile", "auto_profile", "median_value"]
 
-from .tracker import Track, Tracker  # noqa: E402
+from .stream.tracker import Track, Tracker  # noqa: E402
 
 __all__ += ["Track", "Tracker"]
 
-from .registry import ModelInfo, model_path, models  # noqa: E402
+from .pipeline.registry import ModelInfo, model_path, models  # noqa: E402
 
 __all__ += ["ModelInfo", "models", "model_path"]

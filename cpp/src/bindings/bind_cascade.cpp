@@ -1,8 +1,8 @@
 // Bindings of the cascade engine and rectangle grouping.
 #include <opencv2/imgproc.hpp>
 
-#include "ahcc/cascade.hpp"
-#include "ahcc/group_rectangles.hpp"
+#include "ahcc/engine/cascade.hpp"
+#include "ahcc/engine/group_rectangles.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

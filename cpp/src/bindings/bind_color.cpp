@@ -4,9 +4,9 @@
 
 #include <pybind11/stl.h>
 
-#include "ahcc/colour_lut.hpp"
-#include "ahcc/hsv_mask.hpp"
-#include "ahcc/median_value.hpp"
+#include "ahcc/pipeline/colour_lut.hpp"
+#include "ahcc/pipeline/hsv_mask.hpp"
+#include "ahcc/pipeline/median_value.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

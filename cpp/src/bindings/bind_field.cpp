@@ -5,9 +5,9 @@
 
 #include <stdexcept>
 
-#include "ahcc/field_mask.hpp"
-#include "ahcc/morphology.hpp"
-#include "ahcc/run_labels.hpp"
+#include "ahcc/pipeline/field_mask.hpp"
+#include "ahcc/pipeline/morphology.hpp"
+#include "ahcc/pipeline/run_labels.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

@@ -2,7 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "ahcc/hough.hpp"
+#include "ahcc/pipeline/hough.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

@@ -1,9 +1,9 @@
 // Bindings of the image kernels: integral, exact resize, grey conversion, SIMD selection.
 #include <opencv2/imgproc.hpp>
 
-#include "ahcc/cpu_features.hpp"
-#include "ahcc/integral.hpp"
-#include "ahcc/resize.hpp"
+#include "ahcc/engine/cpu_features.hpp"
+#include "ahcc/engine/integral.hpp"
+#include "ahcc/engine/resize.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

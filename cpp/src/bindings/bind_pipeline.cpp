@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "ahcc/pipeline.hpp"
+#include "ahcc/pipeline/pipeline.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

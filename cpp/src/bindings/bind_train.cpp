@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "ahcc/train.hpp"
+#include "ahcc/train/train.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;

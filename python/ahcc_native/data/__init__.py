@@ -1,4 +1,5 @@
-"""Bundled sample frames and the OpenCV cascade files installed on this machine."""
+"""Labelled data: dataset readers (``datasets``), rendered ball scenes (``synth``), and here the bundled
+sample frames and the OpenCV cascade files installed on this machine."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Reference for the native candidate bands and score features (``cpp/include/ahcc/candidates.hpp``,
+"""Reference for the native candidate bands and score features (``cpp/include/ahcc/pipeline/candidates.hpp``,
 ``pipeline.hpp``), in NumPy.
 
 Candidate bands. For a candidate mask of H x W pixels and ball (window) sizes ``min_size`` ..

@@ -77,8 +77,8 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .._validate import check_image, check_int, check_mask, check_scale_factor, check_size
-from ..cascade_model import CascadeModel, load_cascade
+from .._internal.validate import check_image, check_int, check_mask, check_scale_factor, check_size
+from ..engine.cascade_model import CascadeModel, load_cascade
 from .group_rectangles import group_rectangles
 from .integral import integral_int64
 from .resize import bgr_to_gray, resize_linear_exact
@@ -227,7 +227,7 @@ class _Level:
 
 
 class CascadeClassifier:
-    """A cascade read with :func:`ahcc_native.cascade_model.load_cascade`, evaluated in NumPy.
+    """A cascade read with :func:`ahcc_native.engine.cascade_model.load_cascade`, evaluated in NumPy.
 
     Args:
         path: an OpenCV cascade XML file (new traincascade layout or old haartraining layout).

@@ -1,4 +1,4 @@
-"""Reference field mask: the steps of ``cpp/src/field_mask.cpp`` in NumPy, the hull fill by OpenCV's name.
+"""Reference field mask: the steps of ``cpp/src/pipeline/field_mask.cpp`` in NumPy, the hull fill by OpenCV's name.
 
 Rules (shared with the native kernel):
   1. ``m = 255 where green != 0``;
@@ -20,9 +20,9 @@ from typing import Union
 import cv2
 import numpy as np
 
-from .._validate import check_image
-from ..color import HsvProfile
-from ..field import (DEFAULT_CLOSE_SIZE, DEFAULT_KEEP_FRACTION, DEFAULT_MARGIN, DEFAULT_MIN_AREA, DEFAULT_OPEN_SIZE,
+from .._internal.validate import check_image
+from ..pipeline.color import HsvProfile
+from ..pipeline.field import (DEFAULT_CLOSE_SIZE, DEFAULT_KEEP_FRACTION, DEFAULT_MARGIN, DEFAULT_MIN_AREA, DEFAULT_OPEN_SIZE,
                      check_hull_args, check_mask_args)
 from .hsv_mask import hsv_mask
 from .morphology import morph_binary
@@ -54,7 +54,7 @@ def field_hull(
     open_size: int = DEFAULT_OPEN_SIZE,
     close_size: int = DEFAULT_CLOSE_SIZE,
 ) -> np.ndarray:
-    """See the module docstring; same signature and checks as ``ahcc_native.field.field_hull``."""
+    """See the module docstring; same signature and checks as ``ahcc_native.pipeline.field.field_hull``."""
     g = check_image("green", green, allow_color=False)
     mg, ma, kf, o, c = check_hull_args(margin, min_area, keep_fraction, open_size, close_size)
     m: np.ndarray = np.where(g != 0, 255, 0).astype(np.uint8)

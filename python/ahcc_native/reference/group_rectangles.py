@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import check_int, check_positive_real, check_rects
+from .._internal.validate import check_int, check_positive_real, check_rects
 
 __all__ = ["group_rectangles", "partition_rects"]
 
@@ -135,7 +135,7 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
 
 
 def group_greedy(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) -> "tuple[np.ndarray, np.ndarray]":
-    """The pipeline's greedy grouping (``cpp/include/ahcc/group_rectangles.hpp``, group_greedy):
+    """The pipeline's greedy grouping (``cpp/include/ahcc/engine/group_rectangles.hpp``, group_greedy):
     ``(groups int32 (G, 4), counts int64 (G,))``.
 
     Neighbours of a rectangle: those similar to it (``_similar``, itself included). Rectangles are

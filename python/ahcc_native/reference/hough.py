@@ -1,7 +1,7 @@
 """Hough circles, HOUGH_GRADIENT (``cv2.HoughCircles``), in NumPy: edges, voting, centres and radii.
 
 The edge stage is written out here too (:func:`hough_edges`: the 3x3 Sobel gradients with a replicated
-border and Canny with the L1 magnitude), independent of the native ``_core.hough_edges`` it checks;
+border and Canny with the L1 magnitude), independent of the native ``hough_edges`` kernel it checks;
 ``tests/test_hough.py`` holds both to the wheel's ``cv2.Sobel`` / ``cv2.Canny`` by name.
 """
 
@@ -12,7 +12,7 @@ from typing import List, Tuple
 
 import numpy as np
 
-from ..hough import check_hough_args
+from ..pipeline.hough import check_hough_args
 from .morphology import morph_binary
 
 __all__ = ["canny_edges", "circle_support", "hough_circles", "hough_edges"]

@@ -6,7 +6,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .._validate_hsv import check_bounds, check_frame
+from .._internal.validate_hsv import check_bounds, check_frame
 
 __all__ = ["hsv_mask"]
 

@@ -6,7 +6,7 @@ from typing import Tuple
 
 import numpy as np
 
-from .._validate import check_image
+from .._internal.validate import check_image
 
 __all__ = ["integral", "integral_int64", "tilted_integral_int64", "wrap_int32"]
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate_hsv import check_frame
+from .._internal.validate_hsv import check_frame
 
 
 def median_value(frame: np.ndarray) -> int:

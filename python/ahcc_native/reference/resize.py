@@ -11,7 +11,7 @@ from typing import Tuple
 
 import numpy as np
 
-from .._validate import check_dsize, check_image
+from .._internal.validate import check_dsize, check_image
 
 __all__ = ["bgr_to_gray", "resize_linear_exact", "linear_exact_coefficients"]
 

@@ -1,6 +1,6 @@
 """NumPy reference of the trainer's kernels: training feature values and the stump split search.
 
-Same signatures as ``ahcc_native._core.train_feature_values`` / ``train_best_split`` (without the
+Same signatures as the native kernels ``train_feature_values`` / ``train_best_split`` (without the
 thread count). The rules, written out:
 
 * Integrals: ``sum[Y, X]`` = pixels over ``[0, X) x [0, Y)``; tilted ``t[Y, X]`` = pixels ``(x, y)`` with

@@ -1,0 +1,116 @@
+#pragma once
+// Private to the cascade engine: the prepared model and the per-ISA window kernels.
+//
+// Invariants every kernel relies on (checked when the model is prepared):
+//  * feature, node, leaf and stage indices are in range; tree children point forward;
+//  * every rectangle corner lies inside the (W+1) x (H+1) integral of the window, so for a window
+//    whose origin is at offset `base` of a level buffer with `stride`, all reads stay inside
+//    [base, base + H*stride + W];
+//  * the squared-sum integral wraps modulo 2^32; window sums read as unsigned are exact.
+
+#include <cstdint>
+#include <vector>
+
+#include "ahcc/engine/cascade.hpp"
+
+namespace ahcc {
+namespace detail {
+
+constexpr float kStageEps = 1e-5f;  // OpenCV subtracts this from every stage threshold
+constexpr int kLbpWords = 8;
+
+struct HaarFeature {       // offsets relative to the window origin in a buffer of the evaluator's stride
+    int ofs[3][4];
+    float weight[3];
+    bool tilted;
+    bool third;            // weight[2] != 0
+};
+
+struct LbpFeature {
+    int ofs[16];           // the 4 x 4 grid of cell corners, row-major
+};
+
+struct Stump {             // a one-node tree with its two leaves
+    int feature;
+    float threshold;
+    float left, right;
+    int32_t subset[kLbpWords];  // LBP only
+};
+
+struct Node {
+    int left, right, feature;
+    float threshold;
+    int32_t subset[kLbpWords];  // LBP only
+};
+
+struct Tree {
+    int first_node, first_leaf;
+    int num_nodes;
+};
+
+// Trees of at most this many nodes have a vector kernel (all nodes evaluated for eight windows).
+constexpr int kMaxVectorTreeNodes = 32;
+
+struct Stage {
+    int first_tree, ntrees;
+    float threshold;       // file threshold - kStageEps, in float as OpenCV computes it
+};
+
+struct Model {
+    FeatureType type = FeatureType::haar;
+    int W = 0, H = 0;
+    bool stumps = true;    // every tree has exactly one node
+    int max_tree_nodes = 0;
+    bool has_tilted = false;
+    std::vector<Stage> stages;
+    std::vector<Tree> trees;
+    std::vector<Stump> stump;  // per tree, when `stumps`
+    std::vector<Node> nodes;
+    std::vector<float> leaves;
+    std::vector<int> rects;    // as CascadeData
+    std::vector<float> weights;
+    std::vector<uint8_t> tilted;
+    int num_features = 0;
+};
+
+// A model's features placed in buffers of one row stride.
+struct Evaluator {
+    const Model* m = nullptr;
+    int stride = 0;
+    std::vector<HaarFeature> haar;
+    std::vector<LbpFeature> lbp;
+    int norm_ofs[4] = {0, 0, 0, 0};   // inner window (1, 1, W-2, H-2)
+    double area = 0;
+
+    Evaluator(const Model& model, int stride_elems);
+};
+
+// The integrals of one region of a pyramid level; window offsets are relative to `sum` etc.
+struct LevelBuffers {
+    const int32_t* sum;
+    const uint32_t* sqsum;
+    const int32_t* tilted;   // null when the model has no tilted feature
+};
+
+// First-stage verdicts for n windows whose origins are base, base + step, ..., base + (n-1)*step:
+// res[i] = -1 rejected by the variance rule (HAAR only), 0 rejected by stage 0, 1 passed stage 0;
+// vnf[i] = the window's variance normalisation factor (1 for LBP).
+using FirstStageFn = void (*)(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
+
+void first_stage_scalar(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
+// The windows with flags[i] != 0 (which passed stage 0) through stages 1..: flags[i] becomes 1 when
+// every stage accepts window i, else 0.
+using DeepFn = void (*)(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
+
+void deep_scalar(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
+#if defined(AHCC_HAVE_AVX2)
+// Stump models only.
+void first_stage_avx2(const Evaluator&, const LevelBuffers&, long base, int step, int n, int8_t* res, float* vnf);
+void deep_avx2(const Evaluator&, const LevelBuffers&, long base, int step, int n, uint8_t* flags, const float* vnf);
+#endif
+
+// Stages first.. for one window: true when every one accepts it.
+bool stages_from(const Evaluator&, const LevelBuffers&, long base, float vnf, size_t first);
+
+}  // namespace detail
+}  // namespace ahcc

@@ -1,0 +1,170 @@
+// Candidate bands (candidates.hpp): one integral of the candidate mask, then per band a grid of
+// window densities. reference/candidates.py states the same rules in NumPy; the arithmetic here is
+// integer except the one comparison n >= density * area, done in double in both.
+#include "ahcc/pipeline/candidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace ahcc {
+
+namespace {
+
+// (H + 1) x (W + 1) counts of non-zero pixels above and left of each position.
+std::vector<uint32_t> mask_integral(const cv::Mat& m) {
+    const int H = m.rows, W = m.cols;
+    const size_t stride = static_cast<size_t>(W) + 1;
+    std::vector<uint32_t> s(stride * (static_cast<size_t>(H) + 1), 0);
+    for (int y = 0; y < H; ++y) {
+        const uint8_t* p = m.ptr<uint8_t>(y);
+        const uint32_t* up = &s[static_cast<size_t>(y) * stride];
+        uint32_t* out = &s[static_cast<size_t>(y + 1) * stride];
+        uint32_t run = 0;
+        for (int x = 0; x < W; ++x) {
+            run += p[x] != 0;
+            out[x + 1] = up[x + 1] + run;
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+double band_cell_windows(int min_size, int max_size, int step, const BandBudget& budget) {
+    double per_pixel = 0.0;
+    for (double s = min_size; s <= max_size; s *= budget.scale_factor) {
+        const double st = std::max(s < 2.0 * budget.window ? 2.0 * s / budget.window : s / budget.window, 1.0);
+        per_pixel += 1.0 / (st * st);
+    }
+    return static_cast<double>(step) * step * per_pixel;
+}
+
+std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, int max_size, double density,
+                                           const BandBudget* budget) {
+    if (cand.type() != CV_8UC1 || cand.empty()) throw std::invalid_argument("candidate mask must be a non-empty uint8 (H, W) image");
+    if (min_size < 1 || max_size < min_size) throw std::invalid_argument("candidate sizes must satisfy 1 <= min_size <= max_size");
+    if (!(density >= 0.0 && density <= 1.0)) throw std::invalid_argument("density must be in [0, 1]");
+    const bool capped = budget && budget->max_windows > 0.0;
+    if (capped && (budget->window < 1 || !(budget->scale_factor > 1.0))) throw std::invalid_argument("band budget: bad window or scale factor");
+    const int H = cand.rows, W = cand.cols;
+    const std::vector<uint32_t> S = mask_integral(cand);
+    const size_t stride = static_cast<size_t>(W) + 1;
+    const auto at = [&](int y, int x) { return S[static_cast<size_t>(y) * stride + static_cast<size_t>(x)]; };
+    struct Cell {
+        double density;
+        int index;  // row-major over the band's grid
+    };
+    std::vector<CandidateBand> out;
+    std::vector<std::vector<Cell>> dense;
+    for (long s = min_size; s <= max_size; s *= 2) {
+        CandidateBand b;
+        b.min_size = static_cast<int>(s);
+        b.max_size = static_cast<int>(std::min<long>(2 * s - 1, max_size));
+        const int g = std::max(1, static_cast<int>(s / 4));
+        b.step = g;
+        const int gw = (W + g - 1) / g;
+        const int half = static_cast<int>(s / 2);
+        std::vector<Cell> cells;
+        for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
+            const int cy = std::min(y0c + g / 2, H - 1);
+            const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
+            for (int j = 0, x0c = 0; x0c < W; ++j, x0c += g) {
+                const int cx = std::min(x0c + g / 2, W - 1);
+                const int wx0 = std::max(cx - half, 0), wx1 = static_cast<int>(std::min<long>(cx - half + s, W));
+                const uint32_t n = at(wy1, wx1) - at(wy0, wx1) - at(wy1, wx0) + at(wy0, wx0);
+                const double area = static_cast<double>(wx1 - wx0) * static_cast<double>(wy1 - wy0);
+                if (n == 0 || static_cast<double>(n) < density * area) continue;
+                cells.push_back(Cell{static_cast<double>(n) / area, i * gw + j});
+            }
+        }
+        out.push_back(std::move(b));
+        dense.push_back(std::move(cells));
+        if (s > max_size / 2) break;  // the next band would start past max_size (and s * 2 may overflow)
+    }
+    if (capped) {
+        // water-filling of the budget over the bands, in order of need
+        const size_t nb = out.size();
+        std::vector<double> need(nb), cost(nb);
+        for (size_t k = 0; k < nb; ++k) {
+            cost[k] = band_cell_windows(out[k].min_size, out[k].max_size, out[k].step, *budget);
+            need[k] = cost[k] * static_cast<double>(dense[k].size());
+        }
+        std::vector<size_t> order(nb);
+        for (size_t k = 0; k < nb; ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return need[a] < need[b]; });
+        double left = budget->max_windows;
+        for (size_t r = 0; r < nb; ++r) {
+            const size_t k = order[r];
+            const double share = std::min(need[k], left / static_cast<double>(nb - r));
+            left -= share;
+            const size_t keep = static_cast<size_t>(std::floor(share / cost[k] + 1e-9));
+            std::vector<Cell>& cells = dense[k];
+            if (keep >= cells.size()) continue;
+            std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.density > b.density; });
+            cells.resize(keep);
+        }
+    }
+    for (size_t k = 0; k < out.size(); ++k) {
+        CandidateBand& b = out[k];
+        const int g = b.step, gw = (W + g - 1) / g;
+        b.mask = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
+        b.cells = static_cast<int>(dense[k].size());
+        for (const Cell& c : dense[k]) {
+            const int y0c = (c.index / gw) * g, x0c = (c.index % gw) * g;
+            const int y1c = std::min(y0c + g, H), x1c = std::min(x0c + g, W);
+            for (int y = y0c; y < y1c; ++y) std::fill(b.mask.ptr<uint8_t>(y) + x0c, b.mask.ptr<uint8_t>(y) + x1c, uint8_t{255});
+        }
+    }
+    return out;
+}
+
+std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
+    const int H = band.mask.rows, W = band.mask.cols, g = band.step;
+    const int gh = (H + g - 1) / g, gw = (W + g - 1) / g;
+    std::vector<uint8_t> grid(static_cast<size_t>(gh) * static_cast<size_t>(gw), 0);
+    for (int i = 0; i < gh; ++i)
+        for (int j = 0; j < gw; ++j) grid[static_cast<size_t>(i * gw + j)] = band.mask.at<uint8_t>(i * g, j * g) != 0;
+    std::vector<cv::Rect> boxes;
+    std::vector<int> stack;
+    for (int i = 0; i < gh; ++i) {
+        for (int j = 0; j < gw; ++j) {
+            if (grid[static_cast<size_t>(i * gw + j)] != 1) continue;
+            int i0 = i, i1 = i, j0 = j, j1 = j;
+            grid[static_cast<size_t>(i * gw + j)] = 2;
+            stack.assign(1, i * gw + j);
+            while (!stack.empty()) {
+                const int c = stack.back();
+                stack.pop_back();
+                const int ci = c / gw, cj = c % gw;
+                i0 = std::min(i0, ci), i1 = std::max(i1, ci), j0 = std::min(j0, cj), j1 = std::max(j1, cj);
+                for (int di = -1; di <= 1; ++di)
+                    for (int dj = -1; dj <= 1; ++dj) {
+                        const int ni = ci + di, nj = cj + dj;
+                        if (ni < 0 || nj < 0 || ni >= gh || nj >= gw) continue;
+                        uint8_t& v = grid[static_cast<size_t>(ni * gw + nj)];
+                        if (v == 1) v = 2, stack.push_back(ni * gw + nj);
+                    }
+            }
+            const int x0 = std::max(j0 * g - grow, 0), y0 = std::max(i0 * g - grow, 0);
+            const int x1 = std::min(std::min((j1 + 1) * g, W) + grow, W), y1 = std::min(std::min((i1 + 1) * g, H) + grow, H);
+            boxes.emplace_back(x0, y0, x1 - x0, y1 - y0);
+        }
+    }
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (size_t a = 0; a < boxes.size() && !merged; ++a)
+            for (size_t b = a + 1; b < boxes.size(); ++b)
+                if ((boxes[a] & boxes[b]).area() > 0) {
+                    boxes[a] |= boxes[b];
+                    boxes.erase(boxes.begin() + static_cast<long>(b));
+                    merged = true;
+                    break;
+                }
+    }
+    std::sort(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+    return boxes;
+}
+
+}  // namespace ahcc

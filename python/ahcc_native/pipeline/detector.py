@@ -1,0 +1,387 @@
+"""The AHCC pipeline: field hull, candidate bands, the cascade where they allow it, Hough, a score.
+
+Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``stages``:
+
+1. ``"hull"``: the field-colour mask (the model's field profile) -> :func:`field_hull` (cleanup,
+   largest regions, filled convex hull, ``margin``) = the region of interest. An empty hull (no field
+   in view) means no restriction: the whole frame.
+2. ``"hsv"``: the candidate mask, by the model's :class:`~ahcc_native.pipeline.bundle.CandidateRule`: pixels of
+   the ball's colour (``profile``; ``"auto"`` picks indoor/outdoor by median V) and/or pixels not of
+   the field's colour, AND the region of interest. Then the candidate bands
+   (``reference/candidates.py``): for window sizes ``2 min_radius .. 2 max_radius`` in bands of one
+   octave, a grid cell is dense when at least ``density`` of the window around it is candidate; the
+   cascade scans the band's sizes only at window centres on dense cells. Sizes below the cascade's
+   window are scanned on crops of the groups of dense cells enlarged by up to ``enlarge``
+   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame: only groups whose box is at most
+   12 times the largest size served on its longer side, smallest first, up to a quarter of the frame.
+   Without ``"hsv"`` the cascade runs on the region of interest (or the whole frame), sizes
+   ``[2 min_radius, 2 max_radius]``.
+3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``) of all bands, sorted by ``(w, h, y,
+   x)`` without repeats, grouped with ``group_rectangles(raw, min_neighbors, 0.2)`` and clipped to the
+   frame; a window's ``neighbours`` is the number of raw windows similar to it (OpenCV's eps=0.2
+   rule). Without ``"cascade"`` the windows are the 8-connected blobs of the candidate mask (at least
+   ``min_blob_area`` pixels) made square, neighbours 1.
+4. ``"hough"``: in each window's grey patch (grown by a quarter of the window on each side, clipped),
+   ``hough_circles(patch, 1, patch side, hough_param1, hough_param2, w // 4, 3 * w // 4)``; the first
+   circle (strongest) whose centre lies inside the window confirms it, others are dropped. A window
+   wider than ``HOUGH_WINDOW`` (64) pixels is checked on every ``f``-th pixel of every ``f``-th row of
+   its patch, ``f = ceil(w / 64)``, with ``w // f`` in place of ``w`` and the circle scaled back by
+   ``f`` (the vote's cost grows with the patch's area times its radii: one 320-pixel window took a
+   second at full resolution).
+
+Score: with a learned scorer (the model's ``score``), ``sigmoid(bias + weights . features)`` over the
+ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features``); otherwise
+``neighbours * (1 + support)``, where ``support`` in [0, 1] is the fraction of 64 points on the
+confirming circle that lie on a Canny edge (thresholds ``hough_param1 / 2``, ``hough_param1``, dilated
+3x3) of the patch, and ``neighbours`` without ``"hough"``. Detections are sorted by score, then by
+``(y, x)``; those below ``min_score`` are dropped and at most ``max_balls`` kept (0: all). ``cx, cy, r``
+are the circle's (frame coordinates) or the window's centre and half its width.
+"""
+
+from __future__ import annotations
+
+import numbers
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union, overload
+
+import cv2
+import numpy as np
+
+from .._internal.validate import check_image, check_int, check_scale_factor
+from ..engine.cascade import CascadeClassifier
+from .color import SWITCH_V, HsvProfile, PROFILES, get_profile, median_value
+
+__all__ = ["Detection", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "detect", "draw", "panel"]
+
+STAGES = ("hull", "hsv", "cascade", "hough")
+# The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
+ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES)
+GROUP_EPS = 0.2
+HOUGH_WINDOW = 64  # the Hough check's widest window at full resolution (cpp/src/pipeline/pipeline.cpp kHoughWindow)
+
+
+def _default_model_path() -> Path:
+    from .registry import DEFAULT_MODEL_NAME, model_path
+
+    return model_path(DEFAULT_MODEL_NAME)
+
+
+#: The cascade file of the bundled model that ``detect(frame)`` and ``Detector()`` run.
+DEFAULT_MODEL = _default_model_path()
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One ball: window ``x, y, w, h`` (ints), circle ``cx, cy, r`` and a ``score`` (higher is better)."""
+
+    x: int
+    y: int
+    w: int
+    h: int
+    cx: float
+    cy: float
+    r: float
+    score: float
+
+
+@dataclass(frozen=True)
+class DebugInfo:
+    """The intermediate results of one :meth:`Detector.detect` call (uint8 masks are 0/255, (H, W)).
+
+    ``ball_mask``: ball colour (zeros when not computed); ``field_mask``: field colour; ``roi``: the
+    filled hull plus margin (all 255 when ``"hull"`` is off or no field is seen); ``candidates``: the
+    union of the band masks the cascade ran with (all 255 when nothing restricts it; the candidate
+    mask itself without the cascade); ``bands``: ``(min_size, max_size, step, mask)`` per candidate
+    band; ``blobs``: int32 (N, 4) candidate blobs (without the cascade); ``raw_windows``: the cascade's
+    ungrouped windows; ``windows``: grouped windows before the Hough check; ``features``: float64
+    (N, 10) score features of the returned balls; ``profile``: the ball-colour profile used.
+    """
+
+    profile: HsvProfile
+    ball_mask: np.ndarray
+    field_mask: np.ndarray
+    roi: np.ndarray
+    candidates: np.ndarray
+    blobs: np.ndarray
+    raw_windows: np.ndarray
+    windows: np.ndarray
+    bands: List[Tuple[int, int, int, np.ndarray]] = field(default_factory=list)
+    features: np.ndarray = field(default_factory=lambda: np.zeros((0, 10)))
+
+
+def _real(name: str, v: object, minimum: float, maximum: float = float("inf")) -> float:
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Real, np.floating, np.integer)):
+        raise TypeError(f"{name} must be a real number, got {type(v).__name__}")
+    f = float(v)
+    if not (minimum <= f <= maximum):
+        raise ValueError(f"{name} must be in [{minimum}, {maximum}], got {f!r}")
+    return f
+
+
+def check_stages(stages: object) -> Tuple[str, ...]:
+    if isinstance(stages, str) or not isinstance(stages, Iterable):
+        raise TypeError(f"stages must be a sequence of stage names, got {type(stages).__name__}")
+    items = list(stages)
+    for s in items:
+        if not isinstance(s, str):
+            raise TypeError(f"stages must hold strings, got {type(s).__name__}")
+        if s not in STAGES:
+            raise ValueError(f"stages: unknown stage {s!r} (known: {', '.join(STAGES)})")
+    if "cascade" not in items and "hsv" not in items:
+        raise ValueError(f"stages must include 'cascade' or 'hsv', got {tuple(items)!r}")
+    return tuple(s for s in STAGES if s in items)
+
+
+Options = Dict[str, Any]
+
+
+class Detector:
+    """The AHCC ball detector (see the module docstring for the data flow and the score).
+
+    A detector runs a model: a bundled model's name, a model bundle folder, or a bare cascade file
+    (``ahcc_native.pipeline.bundle``). The model sets every parameter below; an argument that is not None
+    overrides it.
+
+    Args:
+        cascade: a cascade XML file, run with the default pipeline parameters (not with ``model``).
+        profile: ball colour: ``"auto"`` (indoor/outdoor per frame by median V), a name in
+            ``PROFILES`` or an :class:`HsvProfile`.
+        stages: a subset of ``("hull", "hsv", "cascade", "hough")`` with ``"cascade"`` or ``"hsv"``.
+        tolerance: HSV profile widening (``HsvProfile.widened``), in [0, 1].
+        scale_factor, min_neighbors: the cascade's.
+        min_radius, max_radius: plausible ball radii in pixels (window sizes are twice).
+        num_threads: the cascade's worker threads (default 1).
+        margin: the field hull's dilation; min_blob_area: the smallest blob without the cascade.
+        hough_param1, hough_param2: Canny high threshold and accumulator threshold of the Hough check.
+        model: a bundled model's name (``ahcc_native.models()``), a bundle folder or its ``model.json``,
+            a cascade XML file, or a ``ModelBundle``; None: the default model.
+        field: the field colour: a name in ``PROFILES`` or an :class:`HsvProfile` (a wrapping hue is allowed).
+        candidates: the candidate rule (``bundle.CandidateRule``).
+        (A model's learned colour table, ``colour_model``, is the ball colour unless ``profile`` is given.)
+        max_balls: at most this many balls per frame (0: no limit); min_score: the score threshold.
+        grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then of
+            two balls overlapping by IoU >= 0.5 only the better one).
+    """
+
+    def __init__(
+        self,
+        cascade: Optional[Union[str, "Path"]] = None,
+        profile: Optional[Union[str, HsvProfile]] = None,
+        stages: Optional[Sequence[str]] = None,
+        tolerance: Optional[float] = None,
+        scale_factor: Optional[float] = None,
+        min_neighbors: Optional[int] = None,
+        min_radius: Optional[int] = None,
+        max_radius: Optional[int] = None,
+        num_threads: int = 1,
+        margin: Optional[int] = None,
+        min_blob_area: Optional[int] = None,
+        hough_param1: Optional[float] = None,
+        hough_param2: Optional[float] = None,
+        model: Optional[Any] = None,
+        field: Optional[Union[str, HsvProfile]] = None,
+        candidates: Optional[Any] = None,
+        max_balls: Optional[int] = None,
+        min_score: Optional[float] = None,
+        grouping: Optional[str] = None,
+    ) -> None:
+        from .bundle import CandidateRule, ModelBundle, resolve_model
+
+        if cascade is not None and not isinstance(cascade, (str, Path)):
+            raise TypeError(f"cascade must be None or a path, got {type(cascade).__name__}")
+        if model is not None and cascade is not None:
+            raise ValueError("pass either cascade (a file) or model (a bundled model's name or a bundle), not both")
+        if cascade is not None:
+            if not Path(cascade).is_file():
+                raise FileNotFoundError(f"cascade file {cascade} does not exist")
+            bundle = ModelBundle(Path(cascade).stem, Path(cascade))
+        else:
+            bundle = resolve_model(model)
+        self.bundle = bundle
+        self.model: Optional[str] = bundle.name if cascade is None else None
+        self.cascade_path = str(bundle.cascade)
+        prm = bundle.params
+
+        def pick(v: Any, key: str) -> Any:
+            return prm[key] if v is None else v
+
+        # the model's learned colour table, unless a profile is asked for
+        self.colour_model = bundle.colour if profile is None else None
+        profile = bundle.ball if profile is None else profile
+        if isinstance(profile, str) and profile != "auto":
+            get_profile(profile)
+        elif not isinstance(profile, (str, HsvProfile)):
+            raise TypeError(f"profile must be 'auto', a profile name or an HsvProfile, got {type(profile).__name__}")
+        self.profile = profile
+        self.stages = check_stages(bundle.stages if stages is None else stages)
+        self.tolerance = _real("tolerance", pick(tolerance, "tolerance"), 0.0, 1.0)
+        self.scale_factor = check_scale_factor("scale_factor", pick(scale_factor, "scale_factor"))
+        self.min_neighbors = check_int("min_neighbors", pick(min_neighbors, "min_neighbors"), minimum=0)
+        self.min_radius = check_int("min_radius", pick(min_radius, "min_radius"), minimum=1)
+        self.max_radius = check_int("max_radius", pick(max_radius, "max_radius"), minimum=1)
+        if self.max_radius < self.min_radius:
+            raise ValueError(f"max_radius must be >= min_radius ({self.min_radius}), got {self.max_radius}")
+        if self.max_radius > 1_000_000:
+            raise ValueError(f"max_radius must be <= 1000000, got {self.max_radius}")
+        self.num_threads = check_int("num_threads", num_threads, minimum=1)
+        self.margin = check_int("margin", pick(margin, "margin"), minimum=0)
+        self.min_blob_area = check_int("min_blob_area", pick(min_blob_area, "min_blob_area"), minimum=1)
+        self.hough_param1 = _real("hough_param1", pick(hough_param1, "hough_param1"), 1.0, 1e6)
+        self.hough_param2 = _real("hough_param2", pick(hough_param2, "hough_param2"), 1.0, 1e6)
+        fld = bundle.field if field is None else field
+        if isinstance(fld, str):
+            if fld not in PROFILES:
+                raise ValueError(f"field: profile {fld!r} is unknown; known profiles: {', '.join(sorted(PROFILES))}")
+            self.field = PROFILES[fld]
+        elif isinstance(fld, HsvProfile):
+            self.field = fld
+        else:
+            raise TypeError(f"field must be a profile name or an HsvProfile, got {type(fld).__name__}")
+        rule = bundle.candidates if candidates is None else candidates
+        if not isinstance(rule, CandidateRule):
+            raise TypeError(f"candidates must be a bundle.CandidateRule, got {type(rule).__name__}")
+        self.candidates = rule
+        self.max_balls = check_int("max_balls", bundle.max_balls if max_balls is None else max_balls, minimum=0)
+        self.min_score = _real("min_score", bundle.min_score if min_score is None else min_score, -1e12, 1e12)
+        self.scorer = bundle.scorer
+        self.grouping = prm["grouping"] if grouping is None else grouping
+        if self.grouping not in ("opencv", "greedy"):
+            raise ValueError(f"grouping must be 'opencv' or 'greedy', got {self.grouping!r}")
+        self._clf = self._cascade(self.cascade_path, bundle.cascade_stages) if "cascade" in self.stages else None
+
+    def _cascade(self, path: Union[str, Path], stages: Optional[int]) -> Any:
+        """The cascade the pipeline scans with (the reference pipeline puts the NumPy one here)."""
+        return CascadeClassifier(path, stages)
+
+    def _median_value(self, frame: np.ndarray) -> int:
+        """The frame's median V, for the ``"auto"`` profile switch (the reference's is NumPy)."""
+        return median_value(frame)
+
+    def __repr__(self) -> str:
+        name = self.model if self.model is not None else self.cascade_path
+        return f"Detector({name!r}, profile={self.profile!r}, stages={self.stages!r})"
+
+    def ball_profile(self, frame: np.ndarray) -> HsvProfile:
+        if isinstance(self.profile, HsvProfile):
+            return self.profile.widened(self.tolerance)
+        if self.profile == "auto":  # color.auto_profile on this detector's median_value kernel
+            return get_profile("outdoor" if self._median_value(frame) > SWITCH_V else "indoor", self.tolerance)
+        return get_profile(self.profile, self.tolerance)
+
+    @overload
+    def detect(self, frame: np.ndarray) -> List[Detection]: ...
+    @overload
+    def detect(self, frame: np.ndarray, debug: bool) -> Any: ...
+
+    def detect(self, frame: np.ndarray, debug: bool = False) -> Any:
+        """Balls in a BGR uint8 (H, W, 3) frame, best first; with ``debug=True`` ``(detections, DebugInfo)``."""
+        img = check_image("frame", frame)
+        if img.ndim != 3:
+            raise ValueError(f"frame must have shape (H, W, 3) (BGR), got {img.shape}")
+        if not isinstance(debug, (bool, np.bool_)):
+            raise TypeError(f"debug must be a bool, got {type(debug).__name__}")
+        prof = self.ball_profile(img)
+        return self._run(img, prof, bool(debug))
+
+    def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
+        """The whole data flow in one C++ call (``cpp/src/pipeline/pipeline.cpp``, ``detect_balls``); the NumPy
+        reference (``reference/pipeline.py``) states it stage by stage and must give the same results."""
+        from .. import _core
+        from .._internal.layout import rows_contiguous
+
+        fp, st, c, sc = self.field, self.stages, self.candidates, self.scorer
+        arr, info = _core.detect_balls(
+            rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
+            "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
+            self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
+            self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
+            [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
+            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", debug)
+        dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
+        if not debug:
+            return dets
+        assert info is not None
+        H, W = img.shape[:2]
+
+        def mask(m: Optional[np.ndarray], fill: int) -> np.ndarray:
+            return np.full((H, W), fill, np.uint8) if m is None else m
+
+        return dets, DebugInfo(prof, mask(info["ball_mask"], 0), mask(info["field_mask"], 0), mask(info["roi"], 255),
+                               mask(info["candidates"], 255), info["blobs"], info["raw_windows"], info["windows"],
+                               [tuple(b) for b in info["bands"]], info["features"])
+
+_CACHE: Dict[Tuple[Any, ...], Detector] = {}
+_CACHE_LOCK = threading.Lock()
+
+
+def _key(options: Dict[str, Any]) -> Tuple[Any, ...]:
+    def norm(v: Any) -> Any:
+        return tuple(v) if isinstance(v, list) else v
+    try:
+        key = tuple(sorted((k, norm(v)) for k, v in options.items()))
+        hash(key)
+    except TypeError:
+        raise TypeError("detect: options must be hashable values (str, numbers, tuples, HsvProfile)") from None
+    return key
+
+
+def detect(frame: np.ndarray, **options: Any) -> List[Detection]:
+    """``Detector(**options).detect(frame)`` with one cached Detector per option set."""
+    key = _key(options)
+    with _CACHE_LOCK:
+        det = _CACHE.get(key)
+    if det is None:
+        det = Detector(**options)
+        with _CACHE_LOCK:
+            if len(_CACHE) > 32:
+                _CACHE.clear()
+            _CACHE[key] = det
+    out: List[Detection] = det.detect(frame)
+    return out
+
+
+def _check_dets(detections: object) -> List[Detection]:
+    if not isinstance(detections, (list, tuple)) or not all(isinstance(d, Detection) for d in detections):
+        raise TypeError("detections must be a list of Detection")
+    return list(detections)
+
+
+def draw(frame: np.ndarray, detections: Sequence[Detection]) -> np.ndarray:
+    """An annotated BGR copy: each window in green, its circle in red, the score above."""
+    img = check_image("frame", frame)
+    out = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR) if img.ndim == 2 else np.ascontiguousarray(img).copy()
+    for d in _check_dets(detections):
+        cv2.rectangle(out, (d.x, d.y), (d.x + d.w, d.y + d.h), (0, 255, 0), 2)
+        cv2.circle(out, (int(round(d.cx)), int(round(d.cy))), max(int(round(d.r)), 1), (0, 0, 255), 2)
+        cv2.putText(out, f"{d.score:.1f}", (d.x, max(d.y - 4, 10)), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 255, 255), 1)
+    return out
+
+
+def panel(frame: np.ndarray, debug: DebugInfo, detections: Optional[Sequence[Detection]] = None) -> np.ndarray:
+    """Side by side (like Fig. 9(b) of the paper): input | ball-colour mask | field hull (roi) |
+    candidates with blob boxes and raw windows | detections. BGR uint8 (H, 5 W, 3)."""
+    img = check_image("frame", frame)
+    if img.ndim != 3:
+        raise ValueError(f"frame must have shape (H, W, 3), got {img.shape}")
+    if not isinstance(debug, DebugInfo):
+        raise TypeError(f"debug must be a DebugInfo, got {type(debug).__name__}")
+    if debug.roi.shape != img.shape[:2]:
+        raise ValueError(f"debug belongs to a frame of shape {debug.roi.shape}, not {img.shape[:2]}")
+
+    def bgr(m: np.ndarray) -> np.ndarray:
+        return cv2.cvtColor(m, cv2.COLOR_GRAY2BGR)
+
+    roi = bgr(debug.roi)
+    roi[debug.field_mask != 0] = (0, 160, 0)
+    cand = bgr(debug.candidates // 2)
+    for x, y, w, h in debug.raw_windows.tolist():
+        cv2.rectangle(cand, (x, y), (x + w, y + h), (255, 128, 0), 1)
+    for x, y, w, h in debug.blobs.tolist():
+        cv2.rectangle(cand, (x, y), (x + w, y + h), (0, 165, 255), 1)
+    dets = [] if detections is None else _check_dets(detections)
+    tiles = [np.ascontiguousarray(img), bgr(debug.ball_mask), roi, cand, draw(img, dets)]
+    for t, name in zip(tiles, ("input", "ball colour", "field hull", "candidates", "detections")):
+        cv2.putText(t, name, (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 255, 255), 1)
+    return np.hstack(tiles)
