@@ -1,5 +1,9 @@
 """The AHCC pipeline: field hull, candidate bands, the cascade where they allow it, Hough, a score.
 
+The data flow runs in one C++ call (``cpp/src/pipeline/pipeline.cpp``, ``detect_balls``);
+``reference/pipeline.py`` states it stage by stage in Python on the NumPy kernels, and the tests hold
+the two to the same results.
+
 Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``stages``:
 
 1. ``"hull"``: the field-colour mask (the model's field profile) -> :func:`field_hull` (cleanup,
