@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import Dict, List, Tuple
+from typing import TYPE_CHECKING, Dict, List, Tuple
 
 import cv2
 import numpy as np
 import pytest
+
+if TYPE_CHECKING:
+    from ahcc_native.reference.pipeline import Kernels
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLES = ROOT / "python" / "ahcc_native" / "data" / "samples"
@@ -229,7 +232,7 @@ def haar_chain_cascade(src: str, dst: Path, nodes: int) -> str:
     return _write(tree, dst)
 
 
-def native_kernels():  # type: ignore[no-untyped-def]
+def native_kernels() -> "Kernels":
     """The native kernels in the reference pipeline's ``Kernels`` form: ``reference.Detector(kernels=
     native_kernels())`` runs the reference data flow on them, so every stage's output can be compared
     with the one-call C++ pipeline's debug output on frames too large for the NumPy kernels."""
@@ -241,7 +244,7 @@ def native_kernels():  # type: ignore[no-untyped-def]
     from ahcc_native.pipeline.masks import colour_lut_mask
     from ahcc_native.reference.pipeline import Kernels
 
-    def support(patch, cx, cy, r, param1):  # type: ignore[no-untyped-def]
+    def support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
         return float(_core.circle_support(rows_contiguous(patch), cx, cy, r, param1))
 
     return Kernels(an.CascadeClassifier, an.hsv_mask, an.field_hull, an.hough_circles, an.bgr_to_gray,
