@@ -64,10 +64,11 @@ def test_real_frames_confirmed_windows() -> None:
     from ahcc_native.evaluate.bench import load_frames
     from ahcc_native.pipeline.color import auto_profile
 
-    # the permissive prototype model, so that there are windows to check the mechanics on
+    # the permissive prototype model, so that there are windows to check the mechanics on; at half size,
+    # since cv2 groups its many raw hits in quadratic time (a full-size frame takes it about a minute)
     clf = baseline.cv2_classifier(str(an.model_path("proto")))
     found = 0
-    for f in load_frames("samples"):
+    for f in load_frames("samples", size=(320, 240)):
         prof = auto_profile(f)
         hsv = cv2.cvtColor(f, cv2.COLOR_BGR2HSV)
         ball = cv2.inRange(hsv, np.array(prof.lower), np.array(prof.upper))

@@ -13,7 +13,7 @@ import pytest
 import ahcc_native as an
 from ahcc_native.pipeline import bundle as B
 from ahcc_native.cli.main import main
-from ahcc_native.train.fit import ball_free_rects, fit, fit_split
+from ahcc_native.train.fit import PRESETS, ball_free_rects, fit, fit_split
 from ahcc_native.data.synth import generate
 
 
@@ -26,9 +26,10 @@ def scenes(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="module")
 def fitted(scenes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    # every step of the recipe, on a small cascade (a 16 x 16 window and few samples: seconds, not minutes)
     out = tmp_path_factory.mktemp("fit") / "model"
     fit([scenes], out, preset="fast", threads=1, progress=None, stages=4, stage_choices=2, score_frames=30,
-        bootstrap_stages=2)
+        bootstrap_stages=2, window=16, num_neg=400, min_positives=200, max_positives=400)
     return out
 
 
@@ -134,13 +135,17 @@ def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
     assert not out.exists()
 
 
-def test_cli_fit_reports_json(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+def test_cli_fit_reports_json(tmp_path: Path, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch) -> None:
+    # the command line's path through fit, with the "fast" preset made smaller (the recipe itself: `fitted`)
+    monkeypatch.setitem(PRESETS, "fast", dict(PRESETS["fast"], stages=3, window=16, num_neg=300, min_positives=150,
+                                              max_positives=300, stage_choices=2))
     small = generate(tmp_path / "s", 16, "orange", seed=2, size=(160, 120), negatives=0.1)
     assert main(["fit", str(small), "--out", str(tmp_path / "m"), "--preset", "fast", "--threads", "1", "--quiet",
                  "--val-fraction", "0.25"]) == 0
     doc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert doc["bundle"] == str(tmp_path / "m") and "f1" in doc["validation"]
-    assert B.load_bundle(tmp_path / "m").record["fit"]["options"]["val_fraction"] == 0.25
+    options = B.load_bundle(tmp_path / "m").record["fit"]["options"]
+    assert options["val_fraction"] == 0.25 and options["stages"] == 3 and options["window"] == 16
 
 
 def test_init_adapts_a_model_without_training(fitted: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

@@ -54,6 +54,10 @@ def test_cv2_loads_bundled_models_with_identical_detections(model: str) -> None:
     assert not clf.empty()
     for name in ("orange_ball/68.jpg", "orange_ball/144.jpg", "soccer_posneg/1.jpg"):
         g = cv2.cvtColor(sample(name), cv2.COLOR_BGR2GRAY)
+        if model == "proto":
+            # proto says yes to most windows (14,000-27,000 raw hits on these frames at half size), and cv2's
+            # grouping is quadratic in them: a full-size frame takes cv2 about a minute, a half-size one seconds
+            g = cv2.resize(g, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
         ours = an.CascadeClassifier(path).detect_multi_scale(g, 1.1, 3, (24, 24), (120, 120))
         theirs = clf.detectMultiScale(g, 1.1, 3, minSize=(24, 24), maxSize=(120, 120))
         assert sorted(map(tuple, ours.tolist())) == sorted(map(tuple, np.asarray(theirs).reshape(-1, 4).tolist()))
