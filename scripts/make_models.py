@@ -11,7 +11,7 @@
             white-ball scenes (``ahcc synth``, seed 22, 32-panel, modern and coloured patterns, 70 % rendered
             into training frames of the three sets clear of their balls); all with ``--part all`` (every
             frame there is already a training frame). The candidate window budget is then lowered to
-            ``WHITE_MAX_WINDOWS`` (see there).
+            ``WHITE_MAX_WINDOWS``, its capped frames keeping their ``WHITE_RANK`` cells (see there).
 
 Held-out figures (index % 5 == 4 per folder, ``datasets.split``; no model saw them) come from the
 same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_ball, image level on
@@ -43,7 +43,16 @@ FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"]}
 # `white`: the fit chose max_windows 120,000 (2x its window budget); with it the median per bundled 640x480
 # frame was 9.5 ms, over issue 16's 6 ms. Of 20,000 / 30,000 / 40,000 only 20,000 kept the median under
 # 6 ms (3.8-4.6 ms); it cost 0.3 points of validation F1 (49.5 % against 49.8 %, the fit's validation part).
-WHITE_MAX_WINDOWS = 20000.0
+# At that budget most soccer_posneg photos are capped, and which cells they keep matters (2026-12-20): the
+# "compact" rank (cells dense inside and clear around) finds balls the "dense" one leaves out, but its
+# windows look like balls and run deeper into the cascade, so a capped frame costs more per window.
+# Chosen with the speed held: the largest compact budget of 5,000 / 8,000 / 10,000 / 12,000 / 20,000 whose
+# median per bundled frame stays within 1.30x of "dense" at 20,000 (6 ms over the 4.6 ms of 2026-12-18):
+# 10,000 (1.26x; 12,000 was 1.39x). Against "dense" at 20,000 on the fit's validation part (275 frames)
+# it scored F1 50.0 % against 49.5 %, and on the 290 soccer_posneg training photos with a ball that the
+# fit never used (not among the boxed ones) it found a ball in 66.2 % of them, against 60.3 %.
+WHITE_MAX_WINDOWS = 10000.0
+WHITE_RANK = "compact"
 RENDERED = ["--n", "400", "--ball", "white", "--seed", "22", "--patterns", "pentagons", "pentagons", "modern", "modern",
             "coloured", "--clear-of-balls", "--no-progress"]
 
@@ -159,6 +168,7 @@ def main() -> None:
             r = fit(white_sets(ROOT / "out" / "models" / "white-data"), work, part="all", name=name, threads=a.threads)
             record = json.loads((r.bundle / "model.json").read_text())
             record["candidates"]["max_windows"] = WHITE_MAX_WINDOWS
+            record["candidates"]["rank"] = WHITE_RANK
             (r.bundle / "model.json").write_text(json.dumps(record, indent=1))
             dst = MODELS / name
             if dst.exists():
@@ -190,8 +200,9 @@ def main() -> None:
                 "description": "ahcc fit (default preset) on soccer_posneg training images with boxes (207 balls, "
                                "scripts/data/soccer_posneg_train_balls.txt) and its negative training images, the "
                                "robocup_msl training split and 400 rendered white-ball scenes; the candidate window "
-                               f"budget lowered to {WHITE_MAX_WINDOWS:,.0f} for speed (validation part of the fitted "
-                               f"frames: precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
+                               f"budget lowered to {WHITE_MAX_WINDOWS:,.0f} for speed, capped frames keeping their "
+                               f"{WHITE_RANK} cells (validation part of the fitted frames at the fit's budget: "
+                               f"precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
                 "training_data": [
                     {"set": "soccer_posneg", "use": "207 training-split positives with boxes (how they were made: the "
                      "header of scripts/data/soccer_posneg_train_balls.txt) and the 130 negative training images"},

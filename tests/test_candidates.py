@@ -32,12 +32,13 @@ def test_bands_equal_reference(shape: tuple, sizes: tuple, density: float) -> No
         np.testing.assert_array_equal(x[3], y[3])
 
 
+@pytest.mark.parametrize("rank", ["dense", "compact"])
 @pytest.mark.parametrize("cap", [1.0, 500.0, 4000.0, 1e9])
 @pytest.mark.parametrize("window, sf", [(24, 1.1), (12, 1.25)])
-def test_capped_bands_equal_reference_and_keep_the_densest(cap: float, window: int, sf: float) -> None:
+def test_capped_bands_equal_reference_and_keep_a_subset(cap: float, window: int, sf: float, rank: str) -> None:
     m = _blobs(90, 120, seed=11)
-    a = native.candidate_bands(m, 6, 80, 0.05, window, sf, cap)
-    b = ref.candidate_bands(m, 6, 80, 0.05, window, sf, cap)
+    a = native.candidate_bands(m, 6, 80, 0.05, window, sf, cap, rank)
+    b = ref.candidate_bands(m, 6, 80, 0.05, window, sf, cap, rank)
     for x, y in zip(a, b):
         np.testing.assert_array_equal(x[3], y[3])
     full = native.candidate_bands(m, 6, 80, 0.05)
@@ -49,6 +50,28 @@ def test_capped_bands_equal_reference_and_keep_the_densest(cap: float, window: i
         assert all(np.array_equal(x[3], y[3]) for x, y in zip(a, full))
     elif cap == 500.0:
         assert sum((x[3] > 0).sum() for x in a) < sum((y[3] > 0).sum() for y in full)
+
+
+def test_the_cap_keeps_compact_cells_before_dense_areas() -> None:
+    """Under the cap with rank "compact", a ball-sized square clear around it outranks an area as dense
+    inside as around (a crowd, a shirt, a wide line), even where the area's cells come first in
+    row-major order; with "dense" the tie of density 1 goes to the first cell."""
+    m = np.zeros((64, 96), np.uint8)
+    m[0:24, :] = 255  # a dense area along the top: rank 1 - 1 = 0
+    m[44:54, 40:50] = 255  # a 10 x 10 square below it, empty around
+    cost = ref.band_cell_windows(8, 15, 2, 24, 1.1)
+    for impl in (native, ref):
+        (lo, hi, step, full), = impl.candidate_bands(m, 8, 15, 1.0)
+        assert full[:24].any() and full[44:54, 40:50].any()  # both are dense without the cap
+        (_, _, _, kept), = impl.candidate_bands(m, 8, 15, 1.0, 24, 1.1, 1.5 * cost, "compact")
+        ys, xs = np.nonzero(kept)
+        assert len(ys) == step * step  # one cell
+        assert 44 <= ys.min() and ys.max() < 54 and 40 <= xs.min() and xs.max() < 50
+        (_, _, _, kept), = impl.candidate_bands(m, 8, 15, 1.0, 24, 1.1, 1.5 * cost, "dense")
+        ys, xs = np.nonzero(kept)
+        assert len(ys) == step * step and ys.max() < 24
+        with pytest.raises(ValueError, match="rank must be one of dense, compact"):
+            impl.candidate_bands(m, 8, 15, 1.0, 24, 1.1, 1.5 * cost, "tight")
 
 
 def test_bands_on_a_real_frame_and_strided_views() -> None:

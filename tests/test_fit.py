@@ -39,6 +39,10 @@ def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     assert 1 <= (b.cascade_stages or 0) <= 4 and b.max_balls >= 1
     v = b.record["validation"]
     assert {"precision", "recall", "f1", "split"} <= set(v) and "validation part" in v["split"]
+    # both ranks of the capped bands were run on the validation frames, and the bundle keeps the better
+    ranks = v["candidates"]["ranks"]
+    assert set(ranks) == {"dense", "compact"} and b.candidates.rank == v["candidates"]["rank"]
+    assert ranks[b.candidates.rank]["f1"] >= max(r["f1"] for r in ranks.values()) - 0.05
     names = B.read_trained_on(b)
     assert sorted(names.values()) == sorted(p.name for p in (scenes / "images").iterdir())
     report = (fitted / "report.md").read_text()

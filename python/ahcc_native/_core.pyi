@@ -108,6 +108,7 @@ def detect_balls(
     density: float,
     enlarge: float,
     max_windows: float,
+    cand_compact: bool,
     score_weights: List[float],
     score_bias: float,
     min_score: float,
@@ -119,7 +120,7 @@ def detect_balls(
 def circle_support(patch: npt.NDArray[np.uint8], cx: float, cy: float, r: float, param1: float) -> float: ...
 def candidate_bands(
     cand: npt.NDArray[np.uint8], min_size: int, max_size: int, density: float, window: int = ...,
-    scale_factor: float = ..., max_windows: float = ...
+    scale_factor: float = ..., max_windows: float = ..., compact: bool = ...
 ) -> List[Tuple[int, int, int, npt.NDArray[np.uint8]]]: ...
 def band_boxes(mask: npt.NDArray[np.uint8], step: int, grow: int) -> npt.NDArray[np.int32]: ...
 

@@ -46,6 +46,7 @@ void bind_pipeline(py::module_& m) {
            const Bound& ball_lo, const Bound& ball_hi, const Bound& field_lo, const Bound& field_hi, int margin, int min_radius,
            int max_radius, int min_blob_area, double scale_factor, int min_neighbors, int num_threads, double hough_param1,
            double hough_param2, bool cand_colour, bool cand_not_field, double density, double enlarge, double max_windows,
+           bool cand_compact,
            const std::vector<double>& score_weights, double score_bias, double min_score, int max_balls, const py::object& colour_lut,
            bool greedy_groups, bool debug) -> py::tuple {
             const cv::Mat img = mat_u8(frame, "frame", 3);
@@ -59,6 +60,7 @@ void bind_pipeline(py::module_& m) {
             p.hough_param1 = hough_param1, p.hough_param2 = hough_param2;
             p.candidates.colour = cand_colour, p.candidates.not_field = cand_not_field;
             p.candidates.density = density, p.candidates.enlarge = enlarge, p.candidates.max_windows = max_windows;
+            p.candidates.compact = cand_compact;
             p.scorer.weights = score_weights, p.scorer.bias = score_bias;
             p.min_score = min_score, p.max_balls = max_balls, p.greedy_groups = greedy_groups;
             py::array_t<uint8_t, py::array::c_style> lut;
@@ -105,7 +107,7 @@ void bind_pipeline(py::module_& m) {
         py::arg("margin"), py::arg("min_radius"), py::arg("max_radius"), py::arg("min_blob_area"), py::arg("scale_factor"),
         py::arg("min_neighbors"), py::arg("num_threads"), py::arg("hough_param1"), py::arg("hough_param2"),
         py::arg("cand_colour"), py::arg("cand_not_field"), py::arg("density"), py::arg("enlarge"), py::arg("max_windows"),
-        py::arg("score_weights"),
+        py::arg("cand_compact"), py::arg("score_weights"),
         py::arg("score_bias"), py::arg("min_score"), py::arg("max_balls"), py::arg("colour_lut").none(true),
         py::arg("greedy_groups"), py::arg("debug"));
     m.def(
@@ -119,10 +121,10 @@ void bind_pipeline(py::module_& m) {
     m.def(
         "candidate_bands",
         [](const py::array& cand, int min_size, int max_size, double density, int window, double scale_factor,
-           double max_windows) {
+           double max_windows, bool compact) {
             const cv::Mat c = mat_u8(cand, "cand", 1);
             std::vector<ahcc::CandidateBand> bands;
-            const ahcc::BandBudget budget{window, scale_factor, max_windows};
+            const ahcc::BandBudget budget{window, scale_factor, max_windows, compact};
             {
                 py::gil_scoped_release nogil;
                 bands = ahcc::candidate_bands(c, min_size, max_size, density, &budget);
@@ -132,7 +134,8 @@ void bind_pipeline(py::module_& m) {
             return out;
         },
         py::arg("cand"), py::arg("min_size"), py::arg("max_size"), py::arg("density"), py::arg("window") = 24,
-        py::arg("scale_factor") = 1.1, py::arg("max_windows") = 0.0);
+        py::arg("scale_factor") = 1.1, py::arg("max_windows") = 0.0,
+        py::arg("compact") = false);
     m.def(
         "band_boxes",
         [](const py::array& mask, int step, int grow) {

@@ -53,8 +53,8 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     const size_t stride = static_cast<size_t>(W) + 1;
     const auto at = [&](int y, int x) { return S[static_cast<size_t>(y) * stride + static_cast<size_t>(x)]; };
     struct Cell {
-        double density;
-        int index;  // row-major over the band's grid
+        double rank;  // BandBudget: the density, or the density minus the ring's
+        int index;    // row-major over the band's grid
     };
     std::vector<CandidateBand> out;
     std::vector<std::vector<Cell>> dense;
@@ -65,18 +65,27 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
         const int g = std::max(1, static_cast<int>(s / 4));
         b.step = g;
         const int gw = (W + g - 1) / g;
-        const int half = static_cast<int>(s / 2);
+        const int half = static_cast<int>(s / 2), grow = static_cast<int>(s / 4);
         std::vector<Cell> cells;
         for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
             const int cy = std::min(y0c + g / 2, H - 1);
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
+            const int oy0 = std::max(cy - half - grow, 0), oy1 = static_cast<int>(std::min<long>(cy - half + s + grow, H));
             for (int j = 0, x0c = 0; x0c < W; ++j, x0c += g) {
                 const int cx = std::min(x0c + g / 2, W - 1);
                 const int wx0 = std::max(cx - half, 0), wx1 = static_cast<int>(std::min<long>(cx - half + s, W));
                 const uint32_t n = at(wy1, wx1) - at(wy0, wx1) - at(wy1, wx0) + at(wy0, wx0);
                 const double area = static_cast<double>(wx1 - wx0) * static_cast<double>(wy1 - wy0);
                 if (n == 0 || static_cast<double>(n) < density * area) continue;
-                cells.push_back(Cell{static_cast<double>(n) / area, i * gw + j});
+                double rank = static_cast<double>(n) / area;
+                if (capped && budget->compact) {
+                    const int ox0 = std::max(cx - half - grow, 0);
+                    const int ox1 = static_cast<int>(std::min<long>(cx - half + s + grow, W));
+                    const uint32_t ring = at(oy1, ox1) - at(oy0, ox1) - at(oy1, ox0) + at(oy0, ox0) - n;
+                    const double ring_area = static_cast<double>(ox1 - ox0) * static_cast<double>(oy1 - oy0) - area;
+                    if (ring_area > 0.0) rank -= static_cast<double>(ring) / ring_area;
+                }
+                cells.push_back(Cell{rank, i * gw + j});
             }
         }
         out.push_back(std::move(b));
@@ -102,7 +111,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             const size_t keep = static_cast<size_t>(std::floor(share / cost[k] + 1e-9));
             std::vector<Cell>& cells = dense[k];
             if (keep >= cells.size()) continue;
-            std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.density > b.density; });
+            std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.rank > b.rank; });
             cells.resize(keep);
         }
     }

@@ -274,7 +274,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     if (p.use_cascade) {
         const cv::Size win = cascade->window_size();
         if (p.use_hsv) {
-            const BandBudget budget{win.width, p.scale_factor, rule.max_windows};
+            const BandBudget budget{win.width, p.scale_factor, rule.max_windows, rule.compact};
             bands = candidate_bands(cand, lo_s, hi_s, rule.density, &budget);
             for (const CandidateBand& b : bands)
                 if (b.cells) scan_band(*cascade, gray, b, p, raw);

@@ -48,6 +48,7 @@ from dataclasses import dataclass, field as dc_field, replace
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
+from .candidates import RANKS
 from .color import PROFILES, HsvProfile
 
 __all__ = ["FORMAT", "BUNDLE_FILE", "SCORE_FEATURES", "BundleError", "CandidateRule", "Scorer", "ModelBundle",
@@ -79,8 +80,10 @@ class CandidateRule:
     patterned balls); the candidates are their union, inside the field hull when the hull stage runs.
     A window is scanned when at least ``density`` of its pixels (measured per size band on a grid) are
     candidates. Windows smaller than the cascade's window are scanned on crops enlarged up to
-    ``enlarge`` times (1: not at all). ``max_windows`` caps the cascade windows a frame may cost (the
-    densest cells are kept; 0: no cap), so that a frame full of candidate colour stays fast.
+    ``enlarge`` times (1: not at all). ``max_windows`` caps the cascade windows a frame may cost (0: no
+    cap), so that a frame full of candidate colour stays fast; ``rank`` says which cells a capped band
+    keeps: ``"dense"`` (the default, and what a bundle without the key means) the densest, ``"compact"``
+    those dense inside and clear around (a ball rather than a field line, a crowd or a shirt).
     """
 
     colour: bool = True
@@ -88,6 +91,7 @@ class CandidateRule:
     density: float = 0.05
     enlarge: float = 1.0
     max_windows: float = 0.0
+    rank: str = "dense"
 
     def __post_init__(self) -> None:
         for k in ("colour", "not_field"):
@@ -100,10 +104,12 @@ class CandidateRule:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not (lo <= float(v) <= hi):
                 raise ValueError(f"candidates.{k} must be a number in [{lo}, {hi}], got {v!r}")
             object.__setattr__(self, k, float(v))
+        if self.rank not in RANKS:
+            raise ValueError(f"candidates.rank must be one of {', '.join(RANKS)}, got {self.rank!r}")
 
     def as_dict(self) -> Dict[str, Any]:
         return {"colour": self.colour, "not_field": self.not_field, "density": self.density, "enlarge": self.enlarge,
-                "max_windows": self.max_windows}
+                "max_windows": self.max_windows, "rank": self.rank}
 
 
 @dataclass(frozen=True)
@@ -216,7 +222,8 @@ def load_bundle(path: PathLike) -> ModelBundle:
     assert isinstance(fld, HsvProfile)
     cand = need("candidates", dict)
     try:
-        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge", "max_windows") if k in cand})
+        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge", "max_windows", "rank")
+                                if k in cand})
     except (TypeError, ValueError) as e:
         raise BundleError(f"{w}: candidates: {e}") from None
     pipe = need("pipeline", dict)

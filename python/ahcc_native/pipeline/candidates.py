@@ -12,9 +12,12 @@ from .. import _core
 from .._internal.layout import rows_contiguous
 from .._internal.validate import check_image, check_int
 
-__all__ = ["candidate_bands", "band_boxes"]
+__all__ = ["RANKS", "candidate_bands", "band_boxes"]
 
 Band = Tuple[int, int, int, np.ndarray]
+#: How a capped band chooses its cells: "dense" keeps the densest, "compact" those dense inside and
+#: clear around (a ball, not a field line, a crowd or a shirt).
+RANKS = ("dense", "compact")
 
 
 def check_band_args(cand: object, min_size: object, max_size: object, density: object) -> Tuple[np.ndarray, int, int, float]:
@@ -33,12 +36,13 @@ def check_band_args(cand: object, min_size: object, max_size: object, density: o
 
 
 def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float, window: int = 24,
-                    scale_factor: float = 1.1, max_windows: float = 0.0) -> List[Band]:
+                    scale_factor: float = 1.1, max_windows: float = 0.0, rank: str = "dense") -> List[Band]:
     """``[(min_size, max_size, step, mask), ...]``: per size band, the 0/255 mask of window centres whose
     grid cell is dense (at least ``density`` of the window around it is non-zero in ``cand``); with
     ``max_windows`` > 0, the bands' estimated cascade windows (for a ``window``-pixel cascade at
-    ``scale_factor``) are capped there, each band over its share keeping its densest cells
-    (``reference/candidates.py`` states the rules)."""
+    ``scale_factor``) are capped there, each band over its share keeping its best-ranked cells:
+    ``rank="dense"`` the densest, ``"compact"`` those dense inside and clear around (``RANKS``;
+    ``reference/candidates.py`` states the rules)."""
     c, lo, hi, d = check_band_args(cand, min_size, max_size, density)
     w = check_int("window", window, minimum=1)
     sf = float(scale_factor)
@@ -47,7 +51,10 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
     mw = float(max_windows)
     if not mw >= 0.0:
         raise ValueError(f"max_windows must be >= 0, got {max_windows!r}")
-    return [(int(a), int(b), int(g), m) for a, b, g, m in _core.candidate_bands(rows_contiguous(c), lo, hi, d, w, sf, mw)]
+    if rank not in RANKS:
+        raise ValueError(f"rank must be one of {', '.join(RANKS)}, got {rank!r}")
+    bands = _core.candidate_bands(rows_contiguous(c), lo, hi, d, w, sf, mw, rank == "compact")
+    return [(int(a), int(b), int(g), m) for a, b, g, m in bands]
 
 
 def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:

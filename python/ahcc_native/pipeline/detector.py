@@ -301,7 +301,7 @@ class Detector:
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
             self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
-            [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
+            c.rank == "compact", [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
             None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", debug)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:

@@ -14,8 +14,10 @@ The cap (``max_windows`` > 0): a dense cell of band ``[s0, s1]`` with step ``g``
 ``g^2 * sum(1 / max(1, step(s))^2)`` windows over ``s = s0, s0 f, s0 f^2, ... <= s1`` (``f`` the scale
 factor; ``step(s) = 2 s / window`` below twice the window, ``s / window`` above). The budget is shared
 out by water-filling: bands in order of need (stable), each taking ``min(need, left / bands left)``;
-a band over its share keeps its ``floor(share / cost + 1e-9)`` densest cells (``n / area`` descending,
-ties in row-major cell order).
+a band over its share keeps its ``floor(share / cost + 1e-9)`` best-ranked cells, in float64, descending,
+ties in row-major cell order. The rank is ``n / area`` (``rank="dense"``), or for ``rank="compact"``
+``n / area`` minus the density of the ring around the density window (the square grown by ``s // 4``
+on every side, both clipped to the frame; nothing subtracted when the ring is empty).
 
 Band boxes: 8-connected groups of dense cells, each as the box of its cells (clipped to the frame)
 grown by ``grow`` pixels on every side and clipped; boxes that overlap are merged (the first pair
@@ -48,8 +50,10 @@ def band_cell_windows(min_size: int, max_size: int, step: int, window: int, scal
 
 
 def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: float, window: int = 24,
-                    scale_factor: float = 1.1, max_windows: float = 0.0) -> List[Band]:
+                    scale_factor: float = 1.1, max_windows: float = 0.0, rank: str = "dense") -> List[Band]:
     """``[(min_size, max_size, step, mask), ...]`` of a uint8 (H, W) candidate mask (module docstring)."""
+    if rank not in ("dense", "compact"):
+        raise ValueError(f"rank must be one of dense, compact, got {rank!r}")
     if min_size < 1 or max_size < min_size:
         raise ValueError("candidate sizes must satisfy 1 <= min_size <= max_size")
     if not 0.0 <= density <= 1.0:
@@ -69,7 +73,15 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
         area = (wy1 - wy0).astype(np.float64)[:, None] * (wx1 - wx0).astype(np.float64)[None, :]
         ok = (n > 0) & (n.astype(np.float64) >= density * area)
         idx = np.flatnonzero(ok.ravel())
-        dense.append((idx, (n.astype(np.float64) / area).ravel()[idx], ok.shape))
+        key = n.astype(np.float64) / area
+        if max_windows > 0 and rank == "compact":
+            q = s // 4
+            ox0, ox1 = np.maximum(cx - s // 2 - q, 0), np.minimum(cx - s // 2 + s + q, W)
+            oy0, oy1 = np.maximum(cy - s // 2 - q, 0), np.minimum(cy - s // 2 + s + q, H)
+            ring = S[oy1][:, ox1] - S[oy0][:, ox1] - S[oy1][:, ox0] + S[oy0][:, ox0] - n
+            ring_area = (oy1 - oy0).astype(np.float64)[:, None] * (ox1 - ox0).astype(np.float64)[None, :] - area
+            key = key - np.where(ring_area > 0, ring.astype(np.float64) / np.where(ring_area > 0, ring_area, 1.0), 0.0)
+        dense.append((idx, key.ravel()[idx], ok.shape))
         bands.append((s, min(2 * s - 1, max_size), g))
         s *= 2
     if max_windows > 0:

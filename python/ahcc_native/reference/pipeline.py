@@ -221,7 +221,8 @@ class Detector(_Detector):
             chunks: List[np.ndarray] = []
             if "hsv" in st:
                 assert cand is not None
-                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density, win[0], self.scale_factor, rule.max_windows)
+                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density, win[0], self.scale_factor, rule.max_windows,
+                                          rule.rank)
                 for b in bands:
                     if b[3].any():
                         chunks += self._scan_band(gray, b)

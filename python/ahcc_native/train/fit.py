@@ -19,7 +19,7 @@
    frame and the estimated number of windows per frame are measured on the fitting frames at several
    densities; the best recall within ``window_budget`` windows is kept (then the fewest windows). In
    the bundle, no frame may ask for more than ``FRAME_CAP`` (2) times the budget: a frame full of
-   candidate colour keeps its densest cells.
+   candidate colour keeps its most compact cells (dense inside, clear around).
 5. **Cascade.** Positives: every labelled ball of the fitting frames, cropped to the window, more
    copies with the paper's augmentation (rotation +-20 deg, flip, brightness and contrast +-15 %,
    noise, scale 0.8-1.2). Negatives: the ball-free fitting frames and the ball-free parts of every
@@ -59,7 +59,7 @@ __all__ = ["FitOptions", "FitResult", "PRESETS", "fit", "ball_free_rects", "fit_
 
 PathLike = Union[str, "os.PathLike[str]"]
 DENSITIES = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
-#: A frame's candidate bands may cost at most this times the window budget (the densest cells are kept).
+#: A frame's candidate bands may cost at most this times the window budget (the most compact cells are kept).
 FRAME_CAP = 2.0
 #: Thresholds of the learned colour table tried for the candidates (ball probability x 255).
 COLOUR_THRESHOLDS = (128, 180, 217, 230, 242)
@@ -740,6 +740,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     log(f"sizes: windows {2 * r_lo}..{2 * r_hi} px, enlarge {enlarge} (balls below the {opt.window} px window: "
         f"{100 * size_fig['share_below_window']:.1f} %)")
     from ..pipeline.bundle import PARAM_DEFAULTS, CandidateRule
+    from ..pipeline.candidates import RANKS
 
     params = dict(PARAM_DEFAULTS, min_radius=r_lo, max_radius=r_hi, scale_factor=opt.scale_factor, min_neighbors=1,
                   grouping="greedy")
@@ -819,12 +820,31 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                                        "meets_precision") if k in exact})
     log(f"exact run of that point: validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, "
         f"F1 {best['f1']:.3f} at min_score {best['min_score']:.4f}")
+    rank_fig = {chosen.candidates.rank: {k: exact[k] for k in ("precision", "recall", "f1", "meets_precision")}}
+    if chosen.candidates.max_windows > 0:
+        # which cells a frame over its window budget keeps (candidates.RANKS): the rank that does better
+        # on the validation frames at that point, by the operating point's rule (dense on a tie)
+        other = next(r for r in RANKS if r != chosen.candidates.rank)
+        alt = chosen.with_(candidates=replace(chosen.candidates, rank=other))
+        ex = _operating(_run(Detector(model=alt), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
+                        opt.max_f1_cost)
+        rank_fig[other] = {k: ex[k] for k in ("precision", "recall", "f1", "meets_precision")}
+        top = max(f["f1"] for f in rank_fig.values())
+        pick = max(RANKS, key=lambda r: (rank_fig[r]["meets_precision"] and rank_fig[r]["f1"] >= top - opt.max_f1_cost,
+                                         rank_fig[r]["f1"], r == "dense"))
+        if pick == other:
+            chosen = alt
+            best.update({k: ex[k] for k in ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
+                                            "meets_precision") if k in ex})
+        log(f"cells kept over the window budget: {pick} (validation F1 {rank_fig['dense']['f1']:.3f} dense, "
+            f"{rank_fig['compact']['f1']:.3f} compact)")
     validation: Dict[str, Any] = {"split": f"validation part of the fitted frames ({len(val_items)} frames, "
                                               f"{nb(val_items)} balls; "
                            f"seeded hash of file names, seed {opt.seed}, fraction {opt.val_fraction})",
                   "level": "object", "iou": 0.5, **{k: best[k] for k in ("precision", "recall", "f1", "tp", "fp", "fn",
                                                                           "fp_per_image") if k in best},
-                  "candidates": cand_fig["chosen"], "meets_min_precision": best["meets_precision"],
+                  "candidates": {**cand_fig["chosen"], "rank": chosen.candidates.rank, "ranks": rank_fig},
+                  "meets_min_precision": best["meets_precision"],
                   "min_precision": opt.min_precision,
                   "choices": [{k: v for k, v in c.items() if k not in ("weights", "bias")} for c in choices]}
     final = chosen.with_(max_balls=best["max_balls"],

@@ -28,11 +28,16 @@ struct CandidateBand {
 /// g^2 * sum over s = s0, s0 f, s0 f^2, ... <= s1 of 1 / max(1, step(s))^2, step(s) = 2 s / window
 /// below twice the window, s / window above (the scan step in frame pixels). The budget is shared out
 /// by water-filling: bands in order of need (then band order) each get min(need, left / bands left);
-/// a band over its share keeps its densest cells (n / area in double, descending; ties by cell index).
+/// a band over its share keeps its best-ranked cells, in double, descending; ties by cell index. The
+/// rank is n / area ("dense"), or with `compact` n / area minus the density of the ring around the
+/// density window (the square grown by s / 4 on every side, both clipped to the frame; nothing
+/// subtracted when the ring is empty): a ball is dense inside and clear around, while a field line,
+/// a crowd or a white shirt is as dense around as inside.
 struct BandBudget {
     int window = 24;
     double scale_factor = 1.1;
     double max_windows = 0.0;  ///< 0: no cap
+    bool compact = false;      ///< rank cells by density minus the ring's density (else by density)
 };
 
 /// @brief The estimated windows of one dense cell of a band (BandBudget).
