@@ -46,9 +46,10 @@ setup: $(VENV)/.installed
 demo: setup
 	$(VENV)/bin/ahcc demo --out out/demo
 
-# The tests run in two processes (pytest-xdist, one per core); the ROS tests, which start a node
-# and count the frames it answers in time, run alone after them.
-XDIST ?= -n 2
+# The tests run in two processes (pytest-xdist, one per core; "worksteal" lets an idle process take
+# queued tests from the busy one, so a run does not end on one core); the ROS tests, which start a
+# node and count the frames it answers in time, run alone after them.
+XDIST ?= -n 2 --dist worksteal
 test: setup
 	$(PY) -m mypy
 	$(PY) -m pytest tests -q $(XDIST) --ignore=tests/test_ros.py
