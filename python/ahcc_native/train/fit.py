@@ -19,7 +19,7 @@
    frame and the estimated number of windows per frame are measured on the fitting frames at several
    densities; the best recall within ``window_budget`` windows is kept (then the fewest windows). In
    the bundle, no frame may ask for more than ``FRAME_CAP`` (2) times the budget: a frame full of
-   candidate colour keeps its most compact cells (dense inside, clear around).
+   candidate colour keeps its best-ranked cells (the densest or the most compact: step 7 chooses).
 5. **Cascade.** Positives: every labelled ball of the fitting frames, cropped to the window, more
    copies with the paper's augmentation (rotation +-20 deg, flip, brightness and contrast +-15 %,
    noise, scale 0.8-1.2). Negatives: the ball-free fitting frames and the ball-free parts of every
@@ -36,7 +36,8 @@
    Hough check on or off, ``max_balls`` and ``min_score`` that give the best F1 among the points with
    precision >= ``min_precision`` (0.95) when that floor costs at most ``max_f1_cost`` (0.05) of the
    best F1, else the best F1 (a floor met only by a few detections, recall near zero, is no point a
-   robot can use).
+   robot can use). Then, by the same rule at that point, which cells a frame over its window budget
+   keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
 """
@@ -59,7 +60,7 @@ __all__ = ["FitOptions", "FitResult", "PRESETS", "fit", "ball_free_rects", "fit_
 
 PathLike = Union[str, "os.PathLike[str]"]
 DENSITIES = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
-#: A frame's candidate bands may cost at most this times the window budget (the most compact cells are kept).
+#: A frame's candidate bands may cost at most this times the window budget (its best-ranked cells are kept).
 FRAME_CAP = 2.0
 #: Thresholds of the learned colour table tried for the candidates (ball probability x 255).
 COLOUR_THRESHOLDS = (128, 180, 217, 230, 242)
@@ -816,8 +817,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     exact = _operating(_run(Detector(model=chosen), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
                        opt.max_f1_cost)
     # the exact run's own threshold (its scores are the scorer's, so no weights are applied again)
-    best.update({k: exact[k] for k in ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
-                                       "meets_precision") if k in exact})
+    exact_keys = ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image", "meets_precision")
+    best.update({k: exact[k] for k in exact_keys if k in exact})
     log(f"exact run of that point: validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, "
         f"F1 {best['f1']:.3f} at min_score {best['min_score']:.4f}")
     rank_fig = {chosen.candidates.rank: {k: exact[k] for k in ("precision", "recall", "f1", "meets_precision")}}
@@ -834,8 +835,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                                          rank_fig[r]["f1"], r == "dense"))
         if pick == other:
             chosen = alt
-            best.update({k: ex[k] for k in ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
-                                            "meets_precision") if k in ex})
+            best.update({k: ex[k] for k in exact_keys if k in ex})
         log(f"cells kept over the window budget: {pick} (validation F1 {rank_fig['dense']['f1']:.3f} dense, "
             f"{rank_fig['compact']['f1']:.3f} compact)")
     validation: Dict[str, Any] = {"split": f"validation part of the fitted frames ({len(val_items)} frames, "
