@@ -97,10 +97,15 @@ SAN_TESTS ?= tests
 # received when the second core was busy) and the two 22-cascade OpenCV sweeps of test_cascade (the
 # same engine code runs in test_cascade's other tests on real photos), and test_fit (ahcc fit's whole
 # recipe, minutes of cascade training: the trainer's native code runs under ASan in test_train) and
-# test_synth (rendered scenes: NumPy and cv2 only, none of our native code). The whole suite
+# test_synth (rendered scenes: NumPy and cv2 only, none of our native code), and the error tests run
+# against the NumPy reference instead of the engine (ids with "ahcc_native.reference": no native code).
+# The fuzz tests of mutated cascade files run 100 cases per mutation there instead of 500
+# (AHCC_FUZZ_CASES; their time is the Python XML parser's, the native code they reach is small and
+# make fuzz replays its coverage-guided inputs under the sanitizer). The whole suite
 # (make test-sanitize) takes about 30 minutes here, twice the subset.
 SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py --ignore=tests/test_synth.py \
-  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv"
+  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv and not ahcc_native.reference"
+SAN_CI_ENV = AHCC_FUZZ_CASES=100
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").
 SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=malloc \
@@ -131,7 +136,7 @@ test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
 
 test-sanitize-ci: $(SAN_VENV)/.installed
-	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider $(XDIST)
+	$(SAN_ENV) $(SAN_CI_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider $(XDIST)
 
 # Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
 # each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the

@@ -21,6 +21,10 @@ tests 3 x 2,000.
 ``ahcc_native.reference`` (the NumPy reference; slow) or ``loader`` (only
 ``cascade_model.load_cascade``, no detection; for working on the loader).
 ``AHCC_FUZZ_REPORT=1`` (with ``-s``) prints how many mutants loaded and how many were rejected.
+``AHCC_FUZZ_CASES=N`` runs N cases per mutation kind instead of 500: the sanitizer subset of CI
+(``make test-sanitize-ci``) runs 100, because most of a case's time is the Python XML parser, which
+the sanitizer slows without checking it; the native loader and detector it feeds run under the
+sanitizer there, and ``make fuzz`` replays the coverage-guided ``cascade_xml`` inputs under it too.
 """
 
 from __future__ import annotations
@@ -52,7 +56,7 @@ FUZZ_FILES = [
     "haarcascade_lefteye_2splits.xml",  # two-node trees, 195 KB
 ]
 MUTATIONS = ["flip", "numbers", "delete", "duplicate", "truncate"]
-CASES_PER_MUTATION = 500  # x 4 files x 5 mutations = 10,000
+CASES_PER_MUTATION = int(os.environ.get("AHCC_FUZZ_CASES", "500"))  # x 4 files x 5 mutations = 10,000
 RANDOM_CASES = 2000  # per random-argument test
 
 LOAD_ERRORS = (CascadeError, ValueError)  # FileNotFoundError cannot happen: the file is written
