@@ -111,6 +111,9 @@ SAN_CI_ENV = AHCC_FUZZ_CASES=100
 SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=malloc \
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# The sanitizer build is optimised at -O1 (ASan's own advice), not the release -O3: on 2026-12-20 it
+# compiled in 132 s against 305 s, and 20 native-heavy tests under ASan took 160 s against 164 s.
+SAN_OPT ?= -O1 -DNDEBUG
 FUZZ_SECONDS ?= 20
 FUZZ_SEED ?= 1
 FUZZ_LONG_RUNS ?= 1000000
@@ -128,7 +131,7 @@ $(SAN_VENV)/.deps: $(VENV)/.deps
 $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
 	rm -rf build/san/wheels
 	$(SAN_VENV)/bin/pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
-	  -Ccmake.define.AHCC_SANITIZE=ON -Cbuild-dir=build/san/{wheel_tag} .
+	  -Ccmake.define.AHCC_SANITIZE=ON "-Ccmake.define.CMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" -Cbuild-dir=build/san/{wheel_tag} .
 	$(SAN_VENV)/bin/pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
 	touch $@
 
