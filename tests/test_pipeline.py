@@ -98,6 +98,49 @@ def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
         np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
 
 
+@pytest.mark.parametrize("stages, scale", [(s, 2 + i % 2) for i, s in enumerate(ALL_SUBSETS)],
+                         ids=lambda v: "+".join(v) if isinstance(v, tuple) else str(v))
+def test_native_equals_reference_on_the_analysis_image(stages: tuple, scale: int) -> None:
+    """Colour, field and candidates on every 2nd or 3rd pixel (analysis_scale, alternating over the
+    stage subsets), the cascade and Hough at full resolution: native == NumPy reference, masks, bands
+    mapped to frame sizes and blobs included."""
+    img = synthetic_frame(96 + 7 * scale, 128 + 5 * scale, scale)
+    kw = dict(stages=stages, min_neighbors=1, min_radius=4, min_blob_area=4, model="proto", analysis_scale=scale)
+    a, ia = an.Detector(**kw).detect(img, debug=True)
+    b, ib = ref.Detector(**kw).detect(img, debug=True)
+    assert len(ia.windows) > 0, "nothing reached the last stage: the comparison would be empty"
+    assert a == b
+    for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
+        np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
+    assert [x[:3] for x in ia.bands] == [x[:3] for x in ib.bands]
+    assert all(step % scale == 0 for _, _, step, _ in ia.bands)
+
+
+@pytest.mark.parametrize("h, w, f", [(480, 640, 1), (608, 800, 1), (360, 640, 1), (720, 1280, 2), (1080, 1920, 3),
+                                     (2160, 3840, 5), (960, 1280, 2), (1, 1_000_000, 1), (3, 3, 1)])
+def test_analysis_scale_for_frame_sizes(h: int, w: int, f: int) -> None:
+    from ahcc_native.pipeline.detector import analysis_scale_for
+
+    assert analysis_scale_for(h, w) == f
+
+
+def test_analysis_image_of_an_upscaled_frame_is_the_frame() -> None:
+    """A frame enlarged 2x by repeating pixels: its analysis image at scale 2 is the frame, and the
+    detector's colour masks and field hull there (margin in frame pixels: 10 for 5) are the frame's
+    own, each pixel repeated 2 x 2; the band sizes stay in frame pixels."""
+    img = cv2.imread(str(SAMPLES / "robocup_msl/20190606_r2_cam0_20190606_204236.jpg"))
+    big = np.repeat(np.repeat(img, 2, axis=0), 2, axis=1)
+    np.testing.assert_array_equal(ref.analysis_image(big, 2), img)
+    stages = ("hull", "hsv", "cascade")
+    _, small = an.Detector(model="white", stages=stages, margin=5).detect(img, debug=True)
+    det = an.Detector(model="white", stages=stages, margin=10, analysis_scale=2)
+    _, large = det.detect(big, debug=True)
+    for f in ("ball_mask", "field_mask", "roi"):
+        np.testing.assert_array_equal(getattr(large, f), np.repeat(np.repeat(getattr(small, f), 2, axis=0), 2, axis=1), err_msg=f)
+    assert small.ball_mask.any() and (small.roi == 0).any() and small.roi.any()
+    assert large.bands[0][0] == 2 * det.min_radius and large.bands[-1][1] == 2 * det.max_radius
+
+
 def _model_bundle(rule: "an.pipeline.bundle.CandidateRule", grouping: str, scored: bool, table: bool) -> "an.pipeline.bundle.ModelBundle":
     """The proto cascade with a fitted model's extras: a candidate rule, greedy grouping, a score, a colour table."""
     from ahcc_native.pipeline.bundle import PARAM_DEFAULTS, Scorer, resolve_model
@@ -243,7 +286,9 @@ def test_draw_and_panel_shapes() -> None:
     ({"num_threads": 0}, ValueError, "num_threads"), ({"profile": "lunar"}, ValueError, "profile"),
     ({"profile": 3}, TypeError, "profile"), ({"cascade": 3}, TypeError, "cascade"),
     ({"min_neighbors": 1.5}, TypeError, "min_neighbors"), ({"field": "moon"}, ValueError, "field"),
-    ({"field": (35, 50, 40)}, TypeError, "field"),
+    ({"field": (35, 50, 40)}, TypeError, "field"), ({"analysis_scale": 0}, ValueError, "analysis_scale"),
+    ({"analysis_scale": 65}, ValueError, "analysis_scale"), ({"analysis_scale": 2.0}, TypeError, "analysis_scale"),
+    ({"analysis_scale": True}, TypeError, "analysis_scale"),
 ])
 def test_bad_options(kw: dict, exc: type, name: str) -> None:
     with pytest.raises(exc, match=name):
@@ -314,3 +359,22 @@ def test_native_pipeline_equals_python_orchestration_on_real_frames(stages: tupl
             assert a == b, path.name
             for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
                 np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f"{path.name} {f}")
+
+
+def test_native_pipeline_equals_python_orchestration_on_a_full_hd_frame() -> None:
+    """A 1920x1080 frame (analysis scale 3) through every bundled fitted model (colour tables, learned
+    scores, window budgets, compact ranks): the one-call C++ pipeline == the Python data flow on the
+    native kernels, bands and score features included."""
+    img = cv2.resize(cv2.imread(str(SAMPLES / "soccer_posneg/file0DruCB.jpg"))[60:420], (1920, 1080),
+                     interpolation=cv2.INTER_LINEAR)
+    for m in ("white", "msl", "orange"):
+        a, ia = an.Detector(model=m).detect(img, debug=True)
+        b, ib = ref.Detector(model=m, kernels=native_kernels()).detect(img, debug=True)
+        assert len(ia.raw_windows) > 0, m
+        assert an.Detector(model=m).detect(img) == a, m  # without debug, empty bands are never upsampled
+        assert [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in a] == [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in b], m
+        assert [d.score for d in a] == pytest.approx([d.score for d in b], rel=1e-12, abs=1e-12)
+        for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
+            np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f"{m} {f}")
+        assert [x[:3] for x in ia.bands] == [x[:3] for x in ib.bands], m
+        np.testing.assert_allclose(ia.features, ib.features, rtol=1e-12, atol=1e-12)

@@ -115,6 +115,7 @@ def detect_balls(
     max_balls: int,
     colour_lut: Optional[npt.NDArray[np.uint8]],
     greedy_groups: bool,
+    analysis_scale: int,
     debug: bool,
 ) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...
 def circle_support(patch: npt.NDArray[np.uint8], cx: float, cy: float, r: float, param1: float) -> float: ...

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -87,6 +88,25 @@ struct Angles {
     }
 };
 
+// A mask of the analysis image at scale f, upsampled to rows x cols: pixel (y, x) takes (y / f, x / f).
+// Written run by run (a band's mask is mostly one run of zeros a row), each row copied f - 1 times.
+cv::Mat upsampled(const cv::Mat& small, int f, int rows, int cols) {
+    if (f == 1 || small.empty()) return small;
+    cv::Mat out(rows, cols, CV_8UC1);
+    for (int y0 = 0; y0 < rows; y0 += f) {
+        const uint8_t* s = small.ptr<uint8_t>(y0 / f);
+        uint8_t* d = out.ptr<uint8_t>(y0);
+        for (int j = 0, n = small.cols; j < n;) {
+            int k = j + 1;
+            while (k < n && s[k] == s[j]) ++k;
+            std::memset(d + j * f, s[j], static_cast<size_t>(std::min(k * f, cols) - j * f));
+            j = k;
+        }
+        for (int y = y0 + 1; y < std::min(y0 + f, rows); ++y) std::memcpy(out.ptr<uint8_t>(y), d, static_cast<size_t>(cols));
+    }
+    return out;
+}
+
 // The raw windows of one band: sizes from the cascade's window up on the frame; sizes below it on
 // crops of the band's boxes enlarged by up to `enlarge`, mapped back to the frame.
 void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand& band, const PipelineParams& p,
@@ -144,8 +164,28 @@ void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand&
 
 }  // namespace
 
+cv::Mat analysis_image(const cv::Mat& frame, int f) {
+    if (f < 1) throw std::invalid_argument("analysis scale must be >= 1");
+    if (frame.type() != CV_8UC3 || frame.empty()) throw std::invalid_argument("frame must be a non-empty uint8 (H, W, 3) image");
+    if (f == 1) return frame;
+    const int H = frame.rows, W = frame.cols, h = (H + f - 1) / f, w = (W + f - 1) / f;
+    cv::Mat out(h, w, CV_8UC3);
+    std::vector<int> col(static_cast<size_t>(w));
+    for (int j = 0; j < w; ++j) col[static_cast<size_t>(j)] = 3 * std::min(f * j + f / 2, W - 1);
+    for (int i = 0; i < h; ++i) {
+        const uint8_t* s = frame.ptr<uint8_t>(std::min(f * i + f / 2, H - 1));
+        uint8_t* d = out.ptr<uint8_t>(i);
+        for (int j = 0; j < w; ++j) {
+            const uint8_t* px = s + col[static_cast<size_t>(j)];
+            d[3 * j] = px[0], d[3 * j + 1] = px[1], d[3 * j + 2] = px[2];
+        }
+    }
+    return out;
+}
+
 std::vector<double> score_features(const cv::Rect& w, int neighbours, double support, const cv::Mat& gray,
-                                   const cv::Mat& ball_mask, const cv::Mat& field_mask) {
+                                   const cv::Mat& ball_mask, const cv::Mat& field_mask, int mask_scale) {
+    if (mask_scale < 1) throw std::invalid_argument("score_features: mask_scale must be >= 1");
     static const Angles A;
     static const double disc_r[4] = {0.15, 0.35, 0.55, 0.75}, ring_r[4] = {1.15, 1.3, 1.45, 1.6};
     const double cx = w.x + w.width / 2.0, cy = w.y + w.height / 2.0, R = w.width / 2.0;
@@ -163,8 +203,9 @@ std::vector<double> score_features(const cv::Rect& w, int neighbours, double sup
                 const double g = gray.at<uint8_t>(y, x);
                 ++acc.n;
                 acc.sum += g, acc.sq += g * g;
-                acc.ball += !ball_mask.empty() && ball_mask.at<uint8_t>(y, x) != 0;
-                acc.field += !field_mask.empty() && field_mask.at<uint8_t>(y, x) != 0;
+                const int my = y / mask_scale, mx = x / mask_scale;
+                acc.ball += !ball_mask.empty() && ball_mask.at<uint8_t>(my, mx) != 0;
+                acc.field += !field_mask.empty() && field_mask.at<uint8_t>(my, mx) != 0;
             }
     };
     sample(disc_r, disc);
@@ -232,9 +273,15 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     const bool scored = !p.scorer.weights.empty();
     if (scored && p.scorer.weights.size() != static_cast<size_t>(kScoreFeatures))
         throw std::invalid_argument("the scorer needs " + std::to_string(kScoreFeatures) + " weights");
+    const int f = p.analysis_scale;
+    if (f < 1 || f > std::min(bgr.rows, bgr.cols)) throw std::invalid_argument("analysis_scale must be in [1, min(H, W)]");
     const int H = bgr.rows, W = bgr.cols;
     cv::Mat gray;
     cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+    // colour, field and candidates on the analysis image (the frame itself at f == 1)
+    const cv::Mat small = analysis_image(bgr, f);
+    FieldMaskParams field_params = p.field_params;
+    field_params.margin = (field_params.margin + f - 1) / f;
 
     // colour masks: the field's for the hull, the not-field rule and the score; the ball's for the
     // colour rule and the score (one HSV pass when both are needed)
@@ -242,18 +289,18 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     const bool need_ball = p.use_hsv && (rule.colour || scored);
     cv::Mat green, ball, roi;  // roi empty = the whole frame
     if (need_ball && p.colour_lut) {
-        colour_lut_mask(bgr, p.colour_lut, ball);
-        if (need_field) hsv_mask(bgr, p.field, green);
+        colour_lut_mask(small, p.colour_lut, ball);
+        if (need_field) hsv_mask(small, p.field, green);
     } else if (need_field && need_ball) {
-        hsv_masks(bgr, p.field, green, p.ball, ball);
+        hsv_masks(small, p.field, green, p.ball, ball);
     } else if (need_field) {
-        hsv_mask(bgr, p.field, green);
+        hsv_mask(small, p.field, green);
     } else if (need_ball) {
-        hsv_mask(bgr, p.ball, ball);
+        hsv_mask(small, p.ball, ball);
     }
     if (p.use_hull) {
         cv::Mat hull;
-        if (field_hull(green, hull, p.field_params)) roi = hull;  // a kept region's hull is never empty
+        if (field_hull(green, hull, field_params)) roi = hull;  // a kept region's hull is never empty
     }
     cv::Mat cand = roi;  // empty = no restriction
     if (p.use_hsv) {
@@ -274,8 +321,24 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     if (p.use_cascade) {
         const cv::Size win = cascade->window_size();
         if (p.use_hsv) {
-            const BandBudget budget{win.width, p.scale_factor, rule.max_windows, rule.compact};
-            bands = candidate_bands(cand, lo_s, hi_s, rule.density, &budget);
+            const BandBudget budget{std::max(win.width / f, 1), p.scale_factor, rule.max_windows / (static_cast<double>(f) * f),
+                                    rule.compact};
+            const int lo_a = std::max(lo_s / f, 1), hi_a = std::max(lo_a, (hi_s + f - 1) / f);
+            bands = candidate_bands(cand, lo_a, hi_a, rule.density, &budget);
+            if (f > 1) {  // the analysis image's bands as the frame's
+                std::vector<CandidateBand> framed;
+                for (CandidateBand& b : bands) {
+                    CandidateBand fb;
+                    fb.min_size = std::max(lo_s, f * b.min_size);
+                    fb.max_size = std::min(hi_s, f * b.max_size + f - 1);
+                    if (fb.min_size > fb.max_size) continue;
+                    fb.step = f * b.step;
+                    fb.cells = b.cells;
+                    if (b.cells || debug) fb.mask = upsampled(b.mask, f, H, W);  // an empty band is not scanned
+                    framed.push_back(std::move(fb));
+                }
+                bands = std::move(framed);
+            }
             for (const CandidateBand& b : bands)
                 if (b.cells) scan_band(*cascade, gray, b, p, raw);
         } else if (level_fits(gray.size(), win, p.scale_factor, lo_s, hi_s)) {
@@ -285,7 +348,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             dp.min_size = cv::Size(lo_s, 0);
             dp.max_size = cv::Size(hi_s, H);
             dp.num_threads = p.num_threads;
-            raw = cascade->detect_multi_scale(gray, dp, cand);
+            raw = cascade->detect_multi_scale(gray, dp, upsampled(cand, f, H, W));
         }
         // one order for both paths (the engine's raw order depends on how it splits the work)
         std::sort(raw.begin(), raw.end(), [](const cv::Rect& a, const cv::Rect& b) {
@@ -313,7 +376,8 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             neigh = similar_counts(windows, raw, p.group_eps);
         }
     } else {
-        blobs = blobs_of(cand, p.min_blob_area);
+        blobs = blobs_of(cand, (p.min_blob_area + f * f - 1) / (f * f));
+        for (cv::Rect& b : blobs) b = cv::Rect(b.x * f, b.y * f, b.width * f, b.height * f);
         std::vector<cv::Rect> sq;
         for (const cv::Rect& b : blobs) {
             const int s = std::max(b.width, b.height);
@@ -333,19 +397,19 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             const int m = std::max(w / 4, 1);
             const int px = std::max(x - m, 0), py = std::max(y - m, 0);
             const cv::Mat full = gray(cv::Rect(px, py, std::min(x + w + m, W) - px, std::min(y + h + m, H) - py));
-            // windows wider than kHoughWindow are checked on every f-th pixel of their patch (the
+            // windows wider than kHoughWindow are checked on every fd-th pixel of their patch (the
             // vote grows with the patch's area times its radii: a 320-pixel window took a second)
-            const int f = (w + kHoughWindow - 1) / kHoughWindow, ws = w / f;
-            const cv::Mat patch = f == 1 ? full : every_nth(full, f);
+            const int fd = (w + kHoughWindow - 1) / kHoughWindow, ws = w / fd;
+            const cv::Mat patch = fd == 1 ? full : every_nth(full, fd);
             const int side = std::max(patch.rows, patch.cols);
             const std::vector<cv::Vec3f> circles = hough_circles(patch, 1.0, static_cast<double>(side), p.hough_param1,
                                                                  p.hough_param2, std::max(ws / 4, 1), std::max(3 * ws / 4, 2));
             bool found = false;
             for (const cv::Vec3f& c : circles) {
-                const double fx = px + static_cast<double>(c[0]) * f, fy = py + static_cast<double>(c[1]) * f;
+                const double fx = px + static_cast<double>(c[0]) * fd, fy = py + static_cast<double>(c[1]) * fd;
                 if (x <= fx && fx < x + w && y <= fy && fy < y + h) {
                     support = circle_support(patch, c[0], c[1], c[2], p.hough_param1);
-                    cx = fx, cy = fy, r = static_cast<double>(c[2]) * f;
+                    cx = fx, cy = fy, r = static_cast<double>(c[2]) * fd;
                     found = true;
                     break;
                 }
@@ -355,14 +419,14 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         const int n = neigh[i];
         double score;
         if (scored) {
-            std::vector<double> f = score_features(wdw, n, support, gray, ball, green);
+            std::vector<double> sf = score_features(wdw, n, support, gray, ball, green, f);
             double z = p.scorer.bias;
-            for (int k = 0; k < kScoreFeatures; ++k) z += p.scorer.weights[static_cast<size_t>(k)] * f[static_cast<size_t>(k)];
+            for (int k = 0; k < kScoreFeatures; ++k) z += p.scorer.weights[static_cast<size_t>(k)] * sf[static_cast<size_t>(k)];
             score = 1.0 / (1.0 + std::exp(-z));
-            if (debug) feats.push_back(std::move(f));
+            if (debug) feats.push_back(std::move(sf));
         } else {
             score = p.use_hough ? n * (1.0 + support) : n;
-            if (debug) feats.push_back(score_features(wdw, n, support, gray, ball, green));
+            if (debug) feats.push_back(score_features(wdw, n, support, gray, ball, green, f));
         }
         dets.push_back(BallDetection{x, y, w, h, cx, cy, r, score});
     }
@@ -392,12 +456,12 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         out.push_back(dets[i]);
         if (debug) out_feats.push_back(feats[i]);
     }
-    if (debug) {
-        debug->ball_mask = ball;
-        debug->field_mask = green;
+    if (debug) {  // the masks at the frame's size
+        debug->ball_mask = upsampled(ball, f, H, W);
+        debug->field_mask = upsampled(green, f, H, W);
         debug->roi_is_full = roi.empty();
-        debug->roi = roi;
-        cv::Mat shown = cand;
+        debug->roi = upsampled(roi, f, H, W);
+        cv::Mat shown = upsampled(cand, f, H, W);
         if (p.use_cascade && p.use_hsv) {
             shown = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
             for (const CandidateBand& b : bands) shown |= b.mask;

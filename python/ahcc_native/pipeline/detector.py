@@ -33,6 +33,16 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
    ``f`` (the vote's cost grows with the patch's area times its radii: one 320-pixel window took a
    second at full resolution).
 
+Large frames: the colour masks, the field hull and the candidates (stages 1-2, and the blobs
+without the cascade) are computed on the *analysis image*, every ``f``-th pixel of every ``f``-th row
+(pixel ``(i, j)`` = frame pixel ``(min(f i + f // 2, H - 1), min(f j + f // 2, W - 1))``), with
+``f = analysis_scale`` or, by default, :func:`analysis_scale_for` the frame's size (1 up to about
+640x480 pixels, 2 at 1280x720, 3 at 1920x1080). The cascade, the Hough check and the grey score
+features stay at full resolution, and every size (radii, margin, blob area, the window budget) stays
+in frame pixels: the bands of the analysis image are mapped back to frame sizes, steps and masks
+(``cpp/include/ahcc/pipeline/pipeline.hpp``, ``detect_balls``). So the cost of stages 1-2 stays near
+that of a 640x480 frame while the cascade still sees every pixel of the ball.
+
 Score: with a learned scorer (the model's ``score``), ``sigmoid(bias + weights . features)`` over the
 ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features``); otherwise
 ``neighbours * (1 + support)``, where ``support`` in [0, 1] is the fraction of 64 points on the
@@ -57,13 +67,26 @@ from .._internal.validate import check_image, check_int, check_scale_factor
 from ..engine.cascade import CascadeClassifier
 from .color import SWITCH_V, HsvProfile, PROFILES, get_profile, median_value
 
-__all__ = ["Detection", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "detect", "draw", "panel"]
+__all__ = ["Detection", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "ANALYSIS_PIXELS",
+           "analysis_scale_for", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
 # The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
 ABLATION: Tuple[Tuple[str, ...], ...] = (("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES)
 GROUP_EPS = 0.2
 HOUGH_WINDOW = 64  # the Hough check's widest window at full resolution (cpp/src/pipeline/pipeline.cpp kHoughWindow)
+#: The automatic analysis scale makes the analysis image about this many pixels (analysis_scale_for).
+ANALYSIS_PIXELS = 640 * 480
+
+
+def analysis_scale_for(height: int, width: int) -> int:
+    """The default analysis scale of an ``height`` x ``width`` frame: the integer nearest to
+    ``sqrt(H W / ANALYSIS_PIXELS)`` (halves up), at least 1 and at most ``min(H, W)``: 1 for 640x480
+    and 800x608, 2 for 1280x720, 3 for 1920x1080."""
+    f = 1
+    while (2 * f + 1) ** 2 * ANALYSIS_PIXELS <= 4 * height * width:
+        f += 1
+    return max(1, min(f, height, width))
 
 
 def _default_model_path() -> Path:
@@ -167,6 +190,9 @@ class Detector:
         max_balls: at most this many balls per frame (0: no limit); min_score: the score threshold.
         grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then of
             two balls overlapping by IoU >= 0.5 only the better one).
+        analysis_scale: colour, field and candidates on every ``f``-th pixel (module docstring, "Large
+            frames"); None: :func:`analysis_scale_for` each frame's size; 1: always full resolution.
+            A frame smaller than ``f`` on a side is analysed at ``min(H, W)``.
     """
 
     def __init__(
@@ -190,6 +216,7 @@ class Detector:
         max_balls: Optional[int] = None,
         min_score: Optional[float] = None,
         grouping: Optional[str] = None,
+        analysis_scale: Optional[int] = None,
     ) -> None:
         from .bundle import CandidateRule, ModelBundle, resolve_model
 
@@ -253,6 +280,9 @@ class Detector:
         self.grouping = prm["grouping"] if grouping is None else grouping
         if self.grouping not in ("opencv", "greedy"):
             raise ValueError(f"grouping must be 'opencv' or 'greedy', got {self.grouping!r}")
+        self.analysis_scale = None if analysis_scale is None else check_int("analysis_scale", analysis_scale, minimum=1)
+        if self.analysis_scale is not None and self.analysis_scale > 64:
+            raise ValueError(f"analysis_scale must be <= 64, got {self.analysis_scale}")
         self._clf = self._cascade(self.cascade_path, bundle.cascade_stages) if "cascade" in self.stages else None
 
     def _cascade(self, path: Union[str, Path], stages: Optional[int]) -> Any:
@@ -287,9 +317,11 @@ class Detector:
         if not isinstance(debug, (bool, np.bool_)):
             raise TypeError(f"debug must be a bool, got {type(debug).__name__}")
         prof = self.ball_profile(img)
-        return self._run(img, prof, bool(debug))
+        H, W = img.shape[:2]
+        f = analysis_scale_for(H, W) if self.analysis_scale is None else min(self.analysis_scale, H, W)
+        return self._run(img, prof, bool(debug), f)
 
-    def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
+    def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool, f: int) -> Any:
         """The whole data flow in one C++ call (``cpp/src/pipeline/pipeline.cpp``, ``detect_balls``); the NumPy
         reference (``reference/pipeline.py``) states it stage by stage and must give the same results."""
         from .. import _core
@@ -302,7 +334,7 @@ class Detector:
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
             self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
             c.rank == "compact", [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
-            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", debug)
+            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", f, debug)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:
             return dets

@@ -12,9 +12,10 @@ from .hsv_mask import hsv_mask
 from .integral import integral
 from .median_value import median_value
 from .morphology import morph_binary
-from .pipeline import Detector
+from .pipeline import Detector, analysis_image
 from .resize import bgr_to_gray, resize_linear_exact
 from .run_labels import run_labels
 
 __all__ = ["CascadeClassifier", "integral", "resize_linear_exact", "bgr_to_gray", "group_rectangles", "hsv_mask",
-           "hough_circles", "field_hull", "field_mask", "Detector", "morph_binary", "run_labels", "median_value"]
+           "hough_circles", "field_hull", "field_mask", "Detector", "analysis_image", "morph_binary", "run_labels",
+           "median_value"]

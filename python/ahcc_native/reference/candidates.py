@@ -141,8 +141,9 @@ _RING = (1.15, 1.3, 1.45, 1.6)
 
 
 def score_features(window: Tuple[int, int, int, int], neighbours: int, support: float, gray: np.ndarray,
-                   ball_mask: "np.ndarray | None", field_mask: "np.ndarray | None") -> List[float]:
-    """The ten score features of a window (``pipeline.hpp``, score_features), in plain Python floats."""
+                   ball_mask: "np.ndarray | None", field_mask: "np.ndarray | None", mask_scale: int = 1) -> List[float]:
+    """The ten score features of a window (``pipeline.hpp``, score_features), in plain Python floats; the
+    masks may be of the analysis image at ``mask_scale`` (frame pixel ``(x, y)`` read at ``(x // s, y // s)``)."""
     x, y, w, h = window
     H, W = gray.shape
     cx, cy, R = x + w / 2.0, y + h / 2.0, w / 2.0
@@ -159,8 +160,8 @@ def score_features(window: Tuple[int, int, int, int], neighbours: int, support: 
                 n += 1
                 tot += v
                 sq += v * v
-                nb += ball_mask is not None and bool(ball_mask[fy, fx])
-                nf += field_mask is not None and bool(field_mask[fy, fx])
+                nb += ball_mask is not None and bool(ball_mask[fy // mask_scale, fx // mask_scale])
+                nf += field_mask is not None and bool(field_mask[fy // mask_scale, fx // mask_scale])
         return n, nb, nf, tot, sq
 
     dn, db, df, dsum, dsq = sample(_DISC)

@@ -31,7 +31,7 @@ from .median_value import median_value
 from .resize import bgr_to_gray, resize_linear_exact
 from .run_labels import run_labels
 
-__all__ = ["Detector", "Kernels", "detect", "reference_kernels"]
+__all__ = ["Detector", "Kernels", "analysis_image", "detect", "reference_kernels"]
 
 
 @dataclass(frozen=True)
@@ -109,6 +109,24 @@ def _level_fits(img: Tuple[int, int], win: Tuple[int, int], scale_factor: float,
         f *= scale_factor
 
 
+def analysis_image(img: np.ndarray, f: int) -> np.ndarray:
+    """Every ``f``-th pixel of every ``f``-th row: pixel ``(i, j)`` of the ``(ceil(H / f), ceil(W / f))``
+    result is ``img[min(f i + f // 2, H - 1), min(f j + f // 2, W - 1)]`` (``pipeline.hpp``, analysis_image)."""
+    if f == 1:
+        return img
+    H, W = img.shape[:2]
+    rows = np.minimum(np.arange(-(-H // f)) * f + f // 2, H - 1)
+    cols = np.minimum(np.arange(-(-W // f)) * f + f // 2, W - 1)
+    return np.ascontiguousarray(img[rows][:, cols])
+
+
+def _upsampled(m: np.ndarray, f: int, shape: Tuple[int, int]) -> np.ndarray:
+    """An analysis-image mask at the frame's ``shape``: frame pixel ``(y, x)`` takes ``(y // f, x // f)``."""
+    if f == 1:
+        return m
+    return np.ascontiguousarray(m[np.arange(shape[0]) // f][:, np.arange(shape[1]) // f])
+
+
 #: With greedy grouping, a ball that overlaps a better one by this IoU is dropped.
 NMS_IOU = 0.5
 
@@ -179,10 +197,12 @@ class Detector(_Detector):
                                     max(1, _lround(h * fy))) for x, y, w, h in r.tolist()], np.int32).reshape(-1, 4))
         return out
 
-    def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool) -> Any:
-        """The data flow of ``cpp/src/pipeline/pipeline.cpp`` (``detect_balls``), stage by stage on ``self._k``."""
+    def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool, f: int) -> Any:
+        """The data flow of ``cpp/src/pipeline/pipeline.cpp`` (``detect_balls``), stage by stage on ``self._k``;
+        colour, field and candidates on the analysis image at scale ``f``."""
         k = self._k
         H, W = img.shape[:2]
+        small = analysis_image(img, f)
         full = np.full((H, W), 255, np.uint8)
         zeros = np.zeros((H, W), np.uint8)
         empty = np.zeros((0, 4), np.int32)
@@ -190,15 +210,15 @@ class Detector(_Detector):
         gray = k.bgr_to_gray(img)
         need_field = "hull" in st or ("hsv" in st and (rule.not_field or scored))
         need_ball = "hsv" in st and (rule.colour or scored)
-        green = k.hsv_mask(img, self.field.lower, self.field.upper) if need_field else None
+        green = k.hsv_mask(small, self.field.lower, self.field.upper) if need_field else None
         ball = None
         if need_ball:
             cm = self.colour_model
-            ball = k.hsv_mask(img, prof.lower, prof.upper) if cm is None else k.colour_lut_mask(img, cm.table)
+            ball = k.hsv_mask(small, prof.lower, prof.upper) if cm is None else k.colour_lut_mask(small, cm.table)
         roi: Optional[np.ndarray] = None
         if "hull" in st:
             assert green is not None
-            hull = k.field_hull(green, self.margin)
+            hull = k.field_hull(green, -(-self.margin // f))
             if hull.any():
                 roi = hull
         cand: Optional[np.ndarray] = roi
@@ -221,13 +241,19 @@ class Detector(_Detector):
             chunks: List[np.ndarray] = []
             if "hsv" in st:
                 assert cand is not None
-                bands = k.candidate_bands(cand, lo_s, hi_s, rule.density, win[0], self.scale_factor, rule.max_windows,
-                                          rule.rank)
+                lo_a = max(lo_s // f, 1)
+                hi_a = max(lo_a, -(-hi_s // f))
+                bands = k.candidate_bands(cand, lo_a, hi_a, rule.density, max(win[0] // f, 1), self.scale_factor,
+                                          rule.max_windows / (f * f), rule.rank)
+                if f > 1:  # the analysis image's bands as the frame's
+                    bands = [(max(lo_s, f * b0), min(hi_s, f * b1 + f - 1), f * g, _upsampled(m, f, (H, W)))
+                             for b0, b1, g, m in bands if max(lo_s, f * b0) <= min(hi_s, f * b1 + f - 1)]
                 for b in bands:
                     if b[3].any():
                         chunks += self._scan_band(gray, b)
             elif _level_fits((W, H), win, self.scale_factor, lo_s, hi_s):
-                chunks.append(np.asarray(self._clf.detect_multi_scale(gray, self.scale_factor, 0, (lo_s, 0), (hi_s, H), cand,
+                mask = None if cand is None else _upsampled(cand, f, (H, W))
+                chunks.append(np.asarray(self._clf.detect_multi_scale(gray, self.scale_factor, 0, (lo_s, 0), (hi_s, H), mask,
                                                                       self.num_threads), np.int32).reshape(-1, 4))
             raw = np.concatenate(chunks) if chunks else empty
             if len(raw):
@@ -244,7 +270,7 @@ class Detector(_Detector):
                 neigh = _similar_counts(windows, raw, GROUP_EPS)
         else:
             assert cand is not None
-            blobs = _blobs(cand, self.min_blob_area, self._k.run_labels)
+            blobs = _blobs(cand, -(-self.min_blob_area // (f * f)), self._k.run_labels) * f
             sq = []
             for x, y, w, h in blobs.tolist():
                 s = max(w, h)
@@ -273,15 +299,15 @@ class Detector(_Detector):
                     continue
                 support = self._k.circle_support(patch, hit[2][0], hit[2][1], hit[2][2], self.hough_param1)
                 cx, cy, r = float(hit[0]), float(hit[1]), float(hit[2][2]) * fd
-            f = score_features((x, y, w, h), int(n), support, gray, ball, green)
+            feats = score_features((x, y, w, h), int(n), support, gray, ball, green, f)
             if self.scorer is not None:
                 z = self.scorer.bias
-                for wk, fk in zip(self.scorer.weights, f):
+                for wk, fk in zip(self.scorer.weights, feats):
                     z += wk * fk
                 score = 1.0 / (1.0 + math.exp(-z))
             else:
                 score = float(n) * (1.0 + support) if "hough" in st else float(n)
-            found.append((Detection(x, y, w, h, cx, cy, r, score), f))
+            found.append((Detection(x, y, w, h, cx, cy, r, score), feats))
         found.sort(key=lambda t: (-t[0].score, t[0].y, t[0].x))
         kept: List[Tuple[Detection, List[float]]] = []
         for t in found:
@@ -296,7 +322,10 @@ class Detector(_Detector):
         dets = [d for d, _ in found]
         if not debug:
             return dets
-        shown = cand
+        def up(m: Optional[np.ndarray]) -> Optional[np.ndarray]:
+            return None if m is None else _upsampled(m, f, (H, W))
+
+        ball, green, roi, shown = up(ball), up(green), up(roi), up(cand)
         if "cascade" in st and "hsv" in st:
             shown = zeros.copy()
             for b in bands:

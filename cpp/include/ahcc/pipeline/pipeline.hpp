@@ -56,6 +56,10 @@ struct PipelineParams {
     Scorer scorer;
     double min_score = 0.0;          ///< balls scoring below this are dropped
     int max_balls = 0;               ///< at most this many balls, best first (0: no limit)
+    /// The colour masks, the field hull and the candidates are computed on the analysis image: every
+    /// f-th pixel of every f-th row (analysis_image), f = analysis_scale >= 1; the cascade, the Hough
+    /// check and the score's grey features stay at full resolution (detect_balls).
+    int analysis_scale = 1;
 };
 
 /// One ball: the window, the circle (frame coordinates) and the score.
@@ -75,7 +79,20 @@ struct PipelineDebug {
     std::vector<std::vector<double>> features;   ///< per ball of the result: score_features
 };
 
+/// @brief The analysis image of a frame at scale f >= 1: (ceil(H / f), ceil(W / f)) pixels, pixel
+/// (i, j) = frame pixel (min(f i + f / 2, H - 1), min(f j + f / 2, W - 1)); the frame itself when f == 1.
+cv::Mat analysis_image(const cv::Mat& frame, int f);
+
 /// @brief Balls in a BGR frame, best first (score descending, then y, then x; stable).
+///
+/// With analysis_scale f > 1 the ball and field masks, the hull (margin ceil(margin / f)), the
+/// candidate mask and its bands are computed on analysis_image(frame, f), sizes
+/// [max(1, lo / f), max(that, ceil(hi / f))] for the frame's window sizes [lo, hi], the budget's
+/// window width / f and max_windows / f^2 (a cell's estimated windows at full resolution are f^2
+/// times the analysis image's). Each band becomes a frame band: sizes [max(lo, f s0), min(hi,
+/// f s1 + f - 1)] (dropped when empty), step f g, its mask upsampled (frame pixel (y, x) takes
+/// analysis pixel (y / f, x / f)). Without the cascade, blobs of at least ceil(min_blob_area / f^2)
+/// analysis pixels, their boxes times f. The score samples the masks at (y / f, x / f).
 /// @param bgr      CV_8UC3, any row stride.
 /// @param cascade  the ball cascade; may be null only when `use_cascade` is false.
 /// @param debug    when not null, receives the intermediate results.
@@ -98,7 +115,9 @@ double circle_support(const cv::Mat& patch, double cx, double cy, double r, doub
 /// 0.35, 0.55 and 0.75 of the half width from the centre, ring points at 1.15, 1.3, 1.45 and 1.6,
 /// 16 angles each (t = (k + (ring index odd) / 2) 2 pi / 16), pixel (floor(x), floor(y)); points off
 /// the frame are left out, and a share or mean over no point is 0. An empty mask counts as no pixel set.
+/// The masks may be of an analysis image at scale `mask_scale`: frame pixel (x, y) is then read at
+/// (x / mask_scale, y / mask_scale).
 std::vector<double> score_features(const cv::Rect& w, int neighbours, double support, const cv::Mat& gray,
-                                   const cv::Mat& ball_mask, const cv::Mat& field_mask);
+                                   const cv::Mat& ball_mask, const cv::Mat& field_mask, int mask_scale = 1);
 
 }  // namespace ahcc
