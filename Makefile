@@ -56,11 +56,15 @@ test: setup
 	$(PY) -m pytest tests/test_ros.py -q
 	$(PY) -m pytest bench -q --benchmark-disable -m "not ratio"
 
-# The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier).
+# The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier): a
+# copy of the test venv (5 s, where a fresh venv's installs took 47 s) with the 4.x wheel replaced by
+# the newest 5.x. A copied venv's bin/ scripts still name the old venv's python, so everything in it
+# runs as `bin/python -m ...`.
 test-cv5: setup
-	rm -rf $(VENV)-cv5 && $(PYTHON) -m venv $(VENV)-cv5
-	$(VENV)-cv5/bin/pip install -q numpy "opencv-python-headless>=5" tqdm pytest pytest-xdist hypothesis scikit-image rosbags matplotlib
-	$(VENV)-cv5/bin/pip install -q --no-deps build/wheels/*.whl
+	rm -rf $(VENV)-cv5 && cp -a $(VENV) $(VENV)-cv5 && rm -f $(VENV)-cv5/.deps $(VENV)-cv5/.installed
+	$(VENV)-cv5/bin/python -m pip install -q "opencv-python-headless>=5"
+	$(VENV)-cv5/bin/python -m pip install -q --force-reinstall --no-deps build/wheels/*.whl
+	$(VENV)-cv5/bin/python -c "import cv2, sys; sys.exit(cv2.__version__.split('.')[0] != '5')"
 	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
 	$(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
 
@@ -121,18 +125,17 @@ FUZZ_TARGETS := cascade_xml vec datasets image_api
 
 .PHONY: test-sanitize test-sanitize-ci fuzz fuzz-long valgrind
 
+# The sanitizer venv is a copy of the test venv (the same packages; 5 s, where installing them again
+# took 55 s); its bin/ scripts still name the old venv's python, so it is only run as `bin/python -m`.
 $(SAN_VENV)/.deps: $(VENV)/.deps
-	rm -rf $(SAN_VENV) && $(PYTHON) -m venv $(SAN_VENV) && mkdir -p build
-	$(PIP) freeze --exclude ahcc_native --exclude-editable > build/san-requirements.txt
-	$(SAN_VENV)/bin/pip install -q --upgrade pip
-	$(SAN_VENV)/bin/pip install -q --only-binary atheris -r build/san-requirements.txt "atheris>=2.3"
+	rm -rf $(SAN_VENV) && cp -a $(VENV) $(SAN_VENV) && rm -f $(SAN_VENV)/.deps $(SAN_VENV)/.installed
 	touch $@
 
 $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
 	rm -rf build/san/wheels
-	$(SAN_VENV)/bin/pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
+	$(SAN_VENV)/bin/python -m pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
 	  -Ccmake.define.AHCC_SANITIZE=ON "-Ccmake.define.CMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" -Cbuild-dir=build/san/{wheel_tag} .
-	$(SAN_VENV)/bin/pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
+	$(SAN_VENV)/bin/python -m pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
 	touch $@
 
 test-sanitize: $(SAN_VENV)/.installed
