@@ -43,9 +43,10 @@ add_library(ahcc_kernels STATIC
 )
 if(AHCC_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(ahcc_kernels PRIVATE cpp/src/engine/cascade_avx2.cpp cpp/src/engine/integral_avx2.cpp cpp/src/engine/resize_avx2.cpp
-    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/train/train_search_avx2.cpp)
+    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/pipeline/colour_lut_avx2.cpp cpp/src/train/train_search_avx2.cpp)
   set_source_files_properties(cpp/src/engine/cascade_avx2.cpp cpp/src/engine/integral_avx2.cpp cpp/src/engine/resize_avx2.cpp
-    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/train/train_search_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+    cpp/src/pipeline/hsv_mask_avx2.cpp cpp/src/pipeline/colour_lut_avx2.cpp cpp/src/train/train_search_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(ahcc_kernels PRIVATE AHCC_HAVE_AVX2=1)
   if(AHCC_AVX512)
     target_sources(ahcc_kernels PRIVATE cpp/src/pipeline/hsv_mask_avx512.cpp cpp/src/train/train_search_avx512.cpp)

@@ -15,15 +15,25 @@ from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel, colour_cel
 from ahcc_native.reference.colour_lut import colour_lut_mask as ref_mask
 
 
-@pytest.mark.parametrize("shape", [(1, 1, 3), (7, 13, 3), (64, 81, 3)])
+@pytest.mark.parametrize("shape", [(1, 1, 3), (7, 13, 3), (64, 81, 3), (5, 200, 3), (3, 34, 3), (2, 35, 3)])
 @pytest.mark.parametrize("seed", [0, 1])
-def test_mask_equals_reference(shape: tuple, seed: int) -> None:
+def test_mask_equals_reference(shape: tuple, seed: int, simd: str) -> None:
+    """At every kernel level (the AVX2 one: 32-pixel blocks, row tails of 1-34 pixels)."""
     rng = np.random.default_rng(seed)
     img = rng.integers(0, 256, shape, dtype=np.uint8)
     lut = (rng.random(LUT_CELLS) < 0.3).astype(np.uint8) * rng.integers(1, 256, LUT_CELLS).astype(np.uint8)
     np.testing.assert_array_equal(masks.colour_lut_mask(img, lut), ref_mask(img, lut))
     view = np.concatenate([img, img], axis=1)[:, 1::2]  # a strided view
     np.testing.assert_array_equal(masks.colour_lut_mask(view, lut), ref_mask(np.ascontiguousarray(view), lut))
+
+
+def test_every_colour_at_every_level(simd: str) -> None:
+    """All 2^24 BGR colours, one table cell in three set: the kernel of this level == the NumPy rule."""
+    a = np.arange(1 << 24, dtype=np.uint32)
+    img = np.stack([(a >> 16) & 255, (a >> 8) & 255, a & 255], -1).astype(np.uint8).reshape(4096, 4096, 3)
+    lut = (np.arange(LUT_CELLS) % 3 == 0).astype(np.uint8)
+    want = np.where(lut[colour_cells(img)] != 0, 255, 0).astype(np.uint8)
+    np.testing.assert_array_equal(masks.colour_lut_mask(img, lut), want)
 
 
 def test_cell_rule() -> None:

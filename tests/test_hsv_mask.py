@@ -47,20 +47,6 @@ def all_colours() -> np.ndarray:
     return np.stack([(a >> 16) & 255, (a >> 8) & 255, a & 255], -1).astype(np.uint8).reshape(4096, 4096, 3)
 
 
-LEVELS = ["scalar", "avx2", "avx512"]
-
-
-@pytest.fixture(params=LEVELS)
-def simd(request):
-    """Every kernel level this CPU runs (a level it lacks would silently test a lower one)."""
-    best = an.simd_level()
-    if LEVELS.index(request.param) > LEVELS.index(best):
-        pytest.skip(f"this CPU runs up to {best}")  # pragma: no cover - depends on the machine
-    an.set_simd_level(request.param)
-    yield an.simd_level()
-    an.set_simd_level(best)
-
-
 @pytest.mark.parametrize("lo,hi", BOUNDS[:5] + WRAPS[:1])
 def test_all_colours(all_colours: np.ndarray, simd: str, lo, hi) -> None:
     check(all_colours, lo, hi, reference=False)

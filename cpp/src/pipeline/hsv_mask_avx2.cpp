@@ -2,6 +2,7 @@
 // Compiled with -mavx2; called only when the CPU has it. Integer arithmetic with the scalar path's
 // formulas (the tables computed exactly in float, see hsv8()), so results equal it bit for bit.
 #include "ahcc/pipeline/hsv_mask.hpp"
+#include "bgr_avx2.hpp"
 #include "hsv_rows.hpp"
 
 #include <immintrin.h>
@@ -25,15 +26,8 @@ struct Hsv {
 
 // 8 pixels at p; reads bytes p[0..27] (pixels use 0..23).
 inline Hsv hsv8(const uint8_t* p) {
-    const __m256i raw = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    // low 128-bit lane <- bytes 0..15 (pixels 0-3), high lane <- bytes 12..27 (pixels 4-7)
-    const __m256i x = _mm256_permutevar8x32_epi32(raw, _mm256_setr_epi32(0, 1, 2, 3, 3, 4, 5, 6));
-    const __m256i kb = _mm256_setr_epi8(0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1,
-                                        0, -1, -1, -1, 3, -1, -1, -1, 6, -1, -1, -1, 9, -1, -1, -1);
-    const __m256i one = _mm256_set1_epi32(1);  // byte offsets of g, r after b
-    const __m256i b = _mm256_shuffle_epi8(x, kb);
-    const __m256i g = _mm256_shuffle_epi8(x, _mm256_add_epi32(kb, one));
-    const __m256i r = _mm256_shuffle_epi8(x, _mm256_add_epi32(kb, _mm256_add_epi32(one, one)));
+    const Bgr8 px = load_bgr8(p);
+    const __m256i b = px.b, g = px.g, r = px.r;
     const __m256i v = _mm256_max_epi32(b, _mm256_max_epi32(g, r));
     const __m256i d = _mm256_sub_epi32(v, _mm256_min_epi32(b, _mm256_min_epi32(g, r)));
     const __m256i half = _mm256_set1_epi32(1 << 11);
