@@ -60,7 +60,7 @@ def test_split_search(benchmark: pytest.FixtureRequest) -> None:
     rects, weights, tilted = features(TrainParams())
     s, y, w = _data(300)
     benchmark.group = "train"
-    r = benchmark.pedantic(_core.train_best_split, args=(s, rects, weights, tilted, False, y, w, 1), rounds=1, iterations=1)
+    r = benchmark.pedantic(_core.train.best_split, args=(s, rects, weights, tilted, False, y, w, 1), rounds=1, iterations=1)
     assert r[0] >= 0
     t = benchmark.stats.stats.median if benchmark.stats else None  # type: ignore[union-attr]
     if t:
@@ -79,7 +79,7 @@ def test_thread_scaling() -> None:
     for _ in range(5):
         for threads in (1, 2):
             t0, c0 = time.perf_counter(), time.process_time()
-            results[threads] = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
+            results[threads] = _core.train.best_split(s, rects, weights, tilted, False, y, w, threads)
             times[threads].append(time.perf_counter() - t0)
             cpu[threads].append(time.process_time() - c0)
     assert results[1] == results[2]

@@ -245,8 +245,8 @@ def native_kernels() -> "Kernels":
     from ahcc_native.reference.pipeline import Kernels
 
     def support(patch: np.ndarray, cx: float, cy: float, r: float, param1: float) -> float:
-        return float(_core.circle_support(rows_contiguous(patch), cx, cy, r, param1))
+        return float(_core.pipeline.circle_support(rows_contiguous(patch), cx, cy, r, param1))
 
     return Kernels(an.CascadeClassifier, an.hsv_mask, an.field_hull, an.hough_circles, an.bgr_to_gray,
                    an.group_rectangles, an.resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask,
-                   group_greedy, support, lambda m: _core.run_labels(rows_contiguous(m)), an.median_value)
+                   group_greedy, support, lambda m: _core.pipeline.run_labels(rows_contiguous(m)), an.median_value)

@@ -120,7 +120,7 @@ def test_edges_native_and_reference_equal_cv2_wheel() -> None:
             for blur in (False, True):
                 g = cv2.GaussianBlur(img, (5, 5), 1.5) if blur else img
                 theirs = _cv2_edges(g, t)
-                for native, ref, cv in zip(_core.hough_edges(g, t), ref_hough_edges(g, t), theirs):
+                for native, ref, cv in zip(_core.pipeline.hough_edges(g, t), ref_hough_edges(g, t), theirs):
                     np.testing.assert_array_equal(native, cv)
                     np.testing.assert_array_equal(ref, cv)
 
@@ -152,11 +152,11 @@ def test_circle_support_native_equals_reference() -> None:
             cx, cy = float(rng.uniform(-2, w + 2)), float(rng.uniform(-2, h + 2))
             r, p1 = float(rng.uniform(1, max(h, w) / 2)), float(rng.choice([20.0, 55.5, 100.0, 300.0]))
             want = circle_support(img, cx, cy, r, p1)
-            assert _core.circle_support(img, cx, cy, r, p1) == want
+            assert _core.pipeline.circle_support(img, cx, cy, r, p1) == want
             seen.add(want)
     assert len(seen) > 10 and max(seen) > 0.5  # the circles hit edges, not only empty patches
     with pytest.raises(ValueError, match="param1"):
-        _core.circle_support(np.zeros((8, 8), np.uint8), 4, 4, 2, 0.5)
+        _core.pipeline.circle_support(np.zeros((8, 8), np.uint8), 4, 4, 2, 0.5)
 
 
 # --- agreement with cv2.HoughCircles on real circle photos ---------------------------------------------
@@ -322,10 +322,10 @@ def test_bad_input(fn: object, kwargs: dict, exc: type, name: str) -> None:
 
 def test_core_refuses_what_would_be_undefined() -> None:
     with pytest.raises(ValueError):
-        _core.hough_circles(G, 1000.0, 5.0, 100.0, 10.0, 3, 4)
+        _core.pipeline.hough_circles(G, 1000.0, 5.0, 100.0, 10.0, 3, 4)
     with pytest.raises(ValueError):
-        _core.hough_circles(G, 1.0, 5.0, 100.0, 10.0, 0, 10**6)
-    assert _core.hough_circles(np.zeros((1, 1), np.uint8), 1.0, 1.0, 1.0, 1.0, 0, 0).shape == (0, 3)
+        _core.pipeline.hough_circles(G, 1.0, 5.0, 100.0, 10.0, 0, 10**6)
+    assert _core.pipeline.hough_circles(np.zeros((1, 1), np.uint8), 1.0, 1.0, 1.0, 1.0, 0, 0).shape == (0, 3)
 
 
 def test_flat_and_tiny_images_return_empty() -> None:

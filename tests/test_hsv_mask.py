@@ -71,7 +71,7 @@ def test_odd_shapes(simd: str, shape) -> None:
 
 
 def test_two_ranges_in_one_pass(simd: str) -> None:
-    """_core.hsv_masks (the pipeline's field + ball pass) gives each range's hsv_mask, at every SIMD level,
+    """_core.pipeline.hsv_masks (the pipeline's field + ball pass) gives each range's hsv_mask, at every SIMD level,
     on row lengths around the vector widths and on strided views."""
     from ahcc_native import _core
 
@@ -81,7 +81,7 @@ def test_two_ranges_in_one_pass(simd: str) -> None:
     frames.append(rng.integers(0, 256, (40, 90, 3), dtype=np.uint8)[3:37:2, 1:85])
     for frame in frames:
         for (lo_a, hi_a), (lo_b, hi_b) in pairs:
-            a, b = _core.hsv_masks(frame, lo_a, hi_a, lo_b, hi_b)
+            a, b = _core.pipeline.hsv_masks(frame, lo_a, hi_a, lo_b, hi_b)
             np.testing.assert_array_equal(a, cv_mask(frame, lo_a, hi_a))
             np.testing.assert_array_equal(b, cv_mask(frame, lo_b, hi_b))
 
@@ -90,7 +90,7 @@ def test_two_ranges_all_colours(all_colours: np.ndarray, simd: str) -> None:
     from ahcc_native import _core
 
     (lo_a, hi_a), (lo_b, hi_b) = BOUNDS[3], WRAPS[0]
-    a, b = _core.hsv_masks(all_colours, lo_a, hi_a, lo_b, hi_b)
+    a, b = _core.pipeline.hsv_masks(all_colours, lo_a, hi_a, lo_b, hi_b)
     np.testing.assert_array_equal(a, cv_mask(all_colours, lo_a, hi_a))
     np.testing.assert_array_equal(b, cv_mask(all_colours, lo_b, hi_b))
 

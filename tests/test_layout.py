@@ -5,6 +5,8 @@ Layers, bottom to top: ``_internal`` (and the compiled ``_core``), ``engine``, `
 ``reference/`` may use the argument checks, the data types and ``Detector``'s argument handling, but
 never a native kernel: it imports neither ``_core`` nor cv2 (``reference/field_mask.py`` excepted: its
 hull fill is OpenCV's by name, as in the native code), and it runs with every ``_core`` function broken.
+The compiled ``_core`` has one submodule per native layer (``engine``, ``pipeline``, ``train``); a layer
+calls only its own and those below it, and the stubs in ``_core/*.pyi`` list exactly what each one has.
 """
 
 from __future__ import annotations
@@ -106,6 +108,68 @@ def test_the_checker_sees_an_upward_import(tmp_path: Path) -> None:
     assert _layer(found[0]) not in BELOW["engine"] and _layer(found[1]) in BELOW["engine"]
 
 
+NATIVE_LAYERS = ("engine", "pipeline", "train")
+
+
+def _core_uses(path: Path) -> List[Tuple[int, str]]:
+    """(line, submodule) for every ``_core.<submodule>`` attribute in ``path``."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "_core":
+            out.append((node.lineno, node.attr))
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").endswith("_core"):
+            out += [(node.lineno, a.name) for a in node.names]
+    return out
+
+
+def test_native_calls_point_down_the_layers() -> None:
+    """``_core.pipeline`` is called from the pipeline and above, never from the engine; ``_core.train``
+    only from train (and the layers above it)."""
+    bad, seen = [], set()
+    for path, module in _modules():
+        own = _layer(module)
+        for line, sub in _core_uses(path):
+            seen.add(sub)
+            if own in BELOW and sub in NATIVE_LAYERS and sub != own and sub not in BELOW[own]:
+                bad.append(f"{path.name}:{line} ({module}) calls _core.{sub}")
+    assert not bad, "\n".join(bad)
+    assert set(NATIVE_LAYERS) <= seen, "the check saw no call of some native layer: is it reading the sources?"
+
+
+def test_the_native_call_checker_sees_an_upward_call(tmp_path: Path) -> None:
+    p = tmp_path / "cascade.py"
+    p.write_text("from .. import _core\nx = _core.pipeline.hsv_mask\nfrom .._core import train\n")
+    assert sorted(_core_uses(p)) == [(2, "pipeline"), (3, "train")]
+    assert all(sub not in BELOW["engine"] and sub != "engine" for _, sub in _core_uses(p))
+
+
+def _stub_names(path: Path) -> Set[str]:
+    tree = ast.parse(path.read_text(), str(path))
+    names = set()
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            names.add(node.name)
+        elif isinstance(node, ast.ImportFrom) and node.level == 1 and node.module is None:
+            names |= {a.asname or a.name for a in node.names}
+    return {n for n in names if not n.startswith("_")}
+
+
+def test_stubs_list_exactly_the_compiled_names() -> None:
+    """``_core/__init__.pyi`` and one stub per submodule: each names every public function and class the
+    compiled module has, and nothing it lacks (so mypy checks every call against a real signature)."""
+    from ahcc_native import _core
+
+    stubs = PKG / "_core"
+    if not stubs.is_dir():
+        stubs = SOURCE_PKG / "_core"
+    compiled = {n for n in dir(_core) if not n.startswith("_")}
+    assert _stub_names(stubs / "__init__.pyi") == compiled
+    assert set(NATIVE_LAYERS) <= compiled
+    for sub in NATIVE_LAYERS:
+        mod = getattr(_core, sub)
+        assert _stub_names(stubs / f"{sub}.pyi") == {n for n in dir(mod) if not n.startswith("_")}, sub
+
+
 def test_reference_imports_no_native_kernel() -> None:
     bad = []
     for path, module in _modules():
@@ -139,9 +203,11 @@ def test_reference_pipeline_runs_with_every_native_kernel_broken(monkeypatch: py
     def broken(*args: object, **kwargs: object) -> None:
         raise AssertionError("a native kernel ran under the reference pipeline")
 
-    for name in dir(_core):
-        if not name.startswith("__") and callable(getattr(_core, name)) and not isinstance(getattr(_core, name), type):
-            monkeypatch.setattr(_core, name, broken)
+    for mod in [_core] + [getattr(_core, sub) for sub in NATIVE_LAYERS]:
+        for name in dir(mod):
+            fn = getattr(mod, name)
+            if not name.startswith("__") and callable(fn) and not isinstance(fn, type):
+                monkeypatch.setattr(mod, name, broken)
     with pytest.raises(AssertionError, match="native kernel ran"):
         an.Detector(**kw).detect(img)
     assert ref.Detector(**kw).detect(img) == want

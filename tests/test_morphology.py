@@ -41,7 +41,7 @@ def test_random_masks(name: str, dilate: bool, shape: tuple) -> None:
     for density in (0.05, 0.5, 0.95):
         src = ((rng.random(shape) < density) * 255).astype(np.uint8)
         want = cv2_morph(src, k, dilate)
-        np.testing.assert_array_equal(_core.morph_binary(src, k, dilate), want)
+        np.testing.assert_array_equal(_core.pipeline.morph_binary(src, k, dilate), want)
         np.testing.assert_array_equal(ref.morph_binary(src, k, dilate), want)
 
 
@@ -52,7 +52,7 @@ def test_grey_images_and_strided_views(dilate: bool) -> None:
     big = rng.integers(0, 256, (80, 121), dtype=np.uint8)
     for k in (KERNELS["ellipse5"], KERNELS["ellipse9"], KERNELS["rect3x5"]):
         for src in (big, big[3:70:2, 5:101], big[:, 1:]):
-            np.testing.assert_array_equal(_core.morph_binary(src, k, dilate), cv2_morph(np.ascontiguousarray(src), k, dilate))
+            np.testing.assert_array_equal(_core.pipeline.morph_binary(src, k, dilate), cv2_morph(np.ascontiguousarray(src), k, dilate))
 
 
 @pytest.mark.parametrize("dilate", [False, True])
@@ -65,7 +65,7 @@ def test_kernels_wider_than_a_word(dilate: bool) -> None:
     for name, k in wide.items():
         for shape in ((5, 200), (40, 129), (7, 64), (3, 63)):
             src = ((rng.random(shape) < (0.1 if dilate else 0.97)) * 255).astype(np.uint8)
-            np.testing.assert_array_equal(_core.morph_binary(src, k, dilate), cv2_morph(src, k, dilate), err_msg=f"{name} {shape}")
+            np.testing.assert_array_equal(_core.pipeline.morph_binary(src, k, dilate), cv2_morph(src, k, dilate), err_msg=f"{name} {shape}")
 
 
 @pytest.mark.parametrize("dilate", [False, True])
@@ -77,17 +77,17 @@ def test_masks_that_are_not_0_255_keep_their_values(dilate: bool) -> None:
     almost = ones * 255
     almost[17, 70] = 128
     for src in (ones, almost):
-        got = _core.morph_binary(src, k, dilate)
+        got = _core.pipeline.morph_binary(src, k, dilate)
         np.testing.assert_array_equal(got, cv2_morph(src, k, dilate))
-    assert set(np.unique(_core.morph_binary(ones, k, dilate))) <= {0, 1}
+    assert set(np.unique(_core.pipeline.morph_binary(ones, k, dilate))) <= {0, 1}
 
 
 def test_border_pixels_never_erode_or_dilate() -> None:
     """Full masks stay full under erosion and empty ones empty under dilation (the default border)."""
     k = KERNELS["ellipse7"]
     full, empty = np.full((9, 10), 255, np.uint8), np.zeros((9, 10), np.uint8)
-    np.testing.assert_array_equal(_core.morph_binary(full, k, False), full)
-    np.testing.assert_array_equal(_core.morph_binary(empty, k, True), empty)
+    np.testing.assert_array_equal(_core.pipeline.morph_binary(full, k, False), full)
+    np.testing.assert_array_equal(_core.pipeline.morph_binary(empty, k, True), empty)
 
 
 def test_real_field_masks() -> None:
@@ -104,14 +104,14 @@ def test_real_field_masks() -> None:
     for img in frames:
         g = an.hsv_mask(img, fp.lower, fp.upper)
         for dilate in (False, True):
-            np.testing.assert_array_equal(_core.morph_binary(g, k, dilate), cv2_morph(g, k, dilate))
+            np.testing.assert_array_equal(_core.pipeline.morph_binary(g, k, dilate), cv2_morph(g, k, dilate))
 
 
 def test_bad_input() -> None:
     k = KERNELS["ellipse5"]
     with pytest.raises(ValueError, match="empty"):
-        _core.morph_binary(np.zeros((0, 4), np.uint8), k, True)
+        _core.pipeline.morph_binary(np.zeros((0, 4), np.uint8), k, True)
     with pytest.raises(ValueError, match="empty"):
-        _core.morph_binary(np.zeros((4, 4), np.uint8), np.zeros((0, 3), np.uint8), True)
+        _core.pipeline.morph_binary(np.zeros((4, 4), np.uint8), np.zeros((0, 3), np.uint8), True)
     with pytest.raises(TypeError):
-        _core.morph_binary(np.zeros((4, 4), np.float32), k, True)
+        _core.pipeline.morph_binary(np.zeros((4, 4), np.float32), k, True)

@@ -24,7 +24,7 @@ def label_image(runs: np.ndarray, shape: tuple) -> np.ndarray:
 
 
 def check(mask: np.ndarray) -> None:
-    runs, comps = _core.run_labels(mask)
+    runs, comps = _core.pipeline.run_labels(mask)
     rruns, rcomps = ref.run_labels(mask)
     np.testing.assert_array_equal(runs, rruns)
     np.testing.assert_array_equal(comps, rcomps)
@@ -55,7 +55,7 @@ def test_diagonal_touch_and_row_tails() -> None:
     m[4, 3:18] = 255  # a gap of one column to (3, 1): separate
     m[5, 18] = 1  # diagonal neighbour of (4, 17)
     check(m)
-    runs, comps = _core.run_labels(m)
+    runs, comps = _core.pipeline.run_labels(m)
     assert len(comps) == 3
 
 
@@ -68,6 +68,6 @@ def test_strided_views() -> None:
 
 def test_bad_input() -> None:
     with pytest.raises(TypeError):
-        _core.run_labels(np.zeros((4, 4), np.int32))
+        _core.pipeline.run_labels(np.zeros((4, 4), np.int32))
     with pytest.raises((TypeError, ValueError)):
-        _core.run_labels(np.zeros((4, 4, 3), np.uint8))
+        _core.pipeline.run_labels(np.zeros((4, 4, 3), np.uint8))

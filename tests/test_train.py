@@ -64,13 +64,13 @@ def fast_run(tmp_path_factory: pytest.TempPathFactory) -> Tuple[Path, train.Trai
 
 @pytest.mark.parametrize("mode,count", [(0, 162336), (1, 210400), (2, 261600)])
 def test_haar_feature_counts_24x24(mode: int, count: int) -> None:
-    rects, weights, tilted = _core.train_haar_features(24, 24, mode)
+    rects, weights, tilted = _core.train.haar_features(24, 24, mode)
     assert len(rects) == count
     assert bool(tilted.any()) == (mode == 2)
 
 
 def test_lbp_features_fit_the_window() -> None:
-    rects, _, _ = _core.train_lbp_features(19, 13)
+    rects, _, _ = _core.train.lbp_features(19, 13)
     r = rects[:, 0]
     assert len(r) > 0 and (r[:, 0] + 3 * r[:, 2] <= 19).all() and (r[:, 1] + 3 * r[:, 3] <= 13).all()
     assert len({tuple(x) for x in r.tolist()}) == len(r)
@@ -89,8 +89,8 @@ def _windows(n: int, w: int, h: int, seed: int) -> np.ndarray:
 @pytest.mark.parametrize("mode", [0, 1, 2])
 def test_haar_values_match_reference(mode: int) -> None:
     s = _windows(23, 11, 13, mode)
-    rects, weights, tilted = _core.train_haar_features(11, 13, mode)
-    got = _core.train_feature_values(s, rects, weights, tilted, False, 2)
+    rects, weights, tilted = _core.train.haar_features(11, 13, mode)
+    got = _core.train.feature_values(s, rects, weights, tilted, False, 2)
     want = ref.feature_values(s, rects, weights, tilted, False)
     np.testing.assert_array_equal(got, want)
     assert (got[:, 0] == 0).all()
@@ -98,8 +98,8 @@ def test_haar_values_match_reference(mode: int) -> None:
 
 def test_lbp_values_match_reference() -> None:
     s = _windows(31, 13, 12, 5)
-    rects, weights, tilted = _core.train_lbp_features(13, 12)
-    got = _core.train_feature_values(s, rects, weights, tilted, True, 1)
+    rects, weights, tilted = _core.train.lbp_features(13, 12)
+    got = _core.train.feature_values(s, rects, weights, tilted, True, 1)
     np.testing.assert_array_equal(got, ref.feature_values(s, rects, weights, tilted, True))
     assert got.max() <= 255 and len(np.unique(got)) > 20
 
@@ -108,14 +108,14 @@ def test_lbp_values_match_reference() -> None:
 def test_best_split_matches_reference(seed: int) -> None:
     rng = np.random.default_rng(seed)
     s = _windows(64, 12, 12, seed)
-    rects, weights, tilted = _core.train_haar_features(12, 12, 0)
+    rects, weights, tilted = _core.train.haar_features(12, 12, 0)
     y = np.where(rng.random(64) < 0.4, 1.0, -1.0).astype(np.float32)
     w = rng.random(64)
     w[rng.random(64) < 0.15] = 0.0  # trimmed samples take no part
     w /= w.sum()
     want = ref.best_split(s, rects, weights, tilted, False, y, w)
     for threads in (1, 2, 3):
-        got = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
+        got = _core.train.best_split(s, rects, weights, tilted, False, y, w, threads)
         assert got == want, (threads, got, want)
     assert want[0] >= 0
 
@@ -196,7 +196,7 @@ def test_split_search_is_the_same_at_every_simd_level(n: int, trimmed: float) ->
     """The vector root search (eight features per register) against the scalar one, on real windows
     with trimmed (zero-weight) samples, a feature count that is not a multiple of eight, 1 and 2 threads."""
     rng = np.random.default_rng(n)
-    rects, weights, tilted = _core.train_haar_features(WIN, WIN, 0)
+    rects, weights, tilted = _core.train.haar_features(WIN, WIN, 0)
     keep = np.sort(rng.choice(len(rects), 2005, replace=False))
     rects, weights, tilted = rects[keep], weights[keep], tilted[keep]
     s = _windows(n, WIN, WIN, n)
@@ -210,7 +210,7 @@ def test_split_search_is_the_same_at_every_simd_level(n: int, trimmed: float) ->
             if _core.set_simd_level(level) != level:
                 continue
             for threads in (1, 2):
-                got[(level, threads)] = _core.train_best_split(s, rects, weights, tilted, False, y, w, threads)
+                got[(level, threads)] = _core.train.best_split(s, rects, weights, tilted, False, y, w, threads)
     finally:
         _core.set_simd_level(was)
     assert len(set(got.values())) == 1, got
@@ -227,10 +227,10 @@ def _mining_images() -> List[np.ndarray]:
     return out
 
 
-def _trainer(threads: int) -> "_core.CascadeTrainer":
+def _trainer(threads: int) -> "_core.train.CascadeTrainer":
     p = train.TrainParams(**FAST)  # type: ignore[arg-type]
     rects, weights, tilted = train.features(p)
-    return _core.CascadeTrainer(rects, weights, tilted, False, WIN, WIN, train.BOOSTS.index(p.boost), p.min_hit_rate,
+    return _core.train.CascadeTrainer(rects, weights, tilted, False, WIN, WIN, train.BOOSTS.index(p.boost), p.min_hit_rate,
                                 p.max_false_alarm, p.weight_trim_rate, p.max_depth, p.max_weak, threads)
 
 

@@ -1,4 +1,4 @@
-// Bindings of the image kernels: integral, exact resize, grey conversion, SIMD selection.
+// Bindings of the image kernels (integral, exact resize, grey conversion) and of the SIMD selection.
 #include <opencv2/imgproc.hpp>
 
 #include "ahcc/engine/cpu_features.hpp"
@@ -54,6 +54,10 @@ void bind_image(py::module_& m) {
             return out;
         },
         py::arg("bgr"));
+}
+
+// The vector level every kernel dispatches on (one setting for all layers: the top of _core).
+void bind_cpu(py::module_& m) {
     m.def("simd_level", []() { return ahcc::simd_level_name(ahcc::simd_level()); });
     m.def("best_simd_level", []() { return ahcc::simd_level_name(ahcc::best_simd_level()); });
     m.def(

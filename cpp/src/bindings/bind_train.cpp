@@ -94,13 +94,13 @@ using NegTuple = std::tuple<int64_t, int64_t, int, int, int, int, int, int, floa
 }  // namespace
 
 void bind_train(py::module_& m) {
-    m.def("train_haar_features", [](int w, int h, int mode) {
+    m.def("haar_features", [](int w, int h, int mode) {
         if (mode < 0 || mode > 2) throw py::value_error("mode must be 0 (BASIC), 1 (CORE) or 2 (ALL)");
         return to_arrays(ahcc::haar_features(w, h, static_cast<ahcc::HaarMode>(mode)));
     });
-    m.def("train_lbp_features", [](int w, int h) { return to_arrays(ahcc::lbp_features(w, h)); });
+    m.def("lbp_features", [](int w, int h) { return to_arrays(ahcc::lbp_features(w, h)); });
     m.def(
-        "train_feature_values",
+        "feature_values",
         [](const py::array& samples, const py::array& rects, const py::array& weights, const py::array& tilted, bool lbp,
            int threads) {
             int n, h, w;
@@ -117,7 +117,7 @@ void bind_train(py::module_& m) {
         },
         py::arg("samples"), py::arg("rects"), py::arg("weights"), py::arg("tilted"), py::arg("lbp"), py::arg("threads"));
     m.def(
-        "train_best_split",
+        "best_split",
         [](const py::array& samples, const py::array& rects, const py::array& weights, const py::array& tilted, bool lbp,
            const py::array& y, const py::array& sw, int threads) {
             int n, h, w;

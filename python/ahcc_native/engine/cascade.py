@@ -17,9 +17,9 @@ __all__ = ["CascadeClassifier"]
 PathLike = Union[str, "os.PathLike[str]"]
 
 
-def _core_cascade(m: CascadeModel) -> "_core.Cascade":
+def _core_cascade(m: CascadeModel) -> "_core.engine.Cascade":
     lbp = m.feature_type == "LBP"
-    return _core.Cascade(
+    return _core.engine.Cascade(
         m.feature_type,
         m.window_size[0],
         m.window_size[1],

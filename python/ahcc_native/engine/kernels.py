@@ -20,7 +20,7 @@ def integral(gray: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     ``y < Y`` and ``|X - 1 - x| <= Y - 1 - y`` (the 45-degree integral).
     """
     g = check_image("gray", gray, allow_color=False)
-    s, q, t = _core.integral(rows_contiguous(g))
+    s, q, t = _core.engine.integral(rows_contiguous(g))
     return s, q, t
 
 
@@ -28,7 +28,7 @@ def resize_linear_exact(gray: np.ndarray, dsize: Sequence[int]) -> np.ndarray:
     """``cv2.resize(gray, dsize, interpolation=cv2.INTER_LINEAR_EXACT)`` bit for bit (uint8 grey)."""
     g = check_image("gray", gray, allow_color=False)
     w, h = check_dsize("dsize", dsize)
-    return _core.resize_linear_exact(rows_contiguous(g), w, h)
+    return _core.engine.resize_linear_exact(rows_contiguous(g), w, h)
 
 
 def bgr_to_gray(image: np.ndarray) -> np.ndarray:
@@ -39,7 +39,7 @@ def bgr_to_gray(image: np.ndarray) -> np.ndarray:
     img = check_image("image", image)
     if img.ndim == 2:
         return img
-    return _core.bgr_to_gray(rows_contiguous(img))
+    return _core.engine.bgr_to_gray(rows_contiguous(img))
 
 
 def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.ndarray:
@@ -54,7 +54,7 @@ def group_rectangles(rects: object, min_neighbors: int, eps: float = 0.2) -> np.
     r = check_rects("rects", rects)
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
     e = check_positive_real("eps", eps)
-    return _core.group_rectangles(np.ascontiguousarray(r), mn, e)
+    return _core.engine.group_rectangles(np.ascontiguousarray(r), mn, e)
 
 
 def group_greedy(rects: object, min_neighbors: int, eps: float = 0.2) -> "tuple[np.ndarray, np.ndarray]":
@@ -63,5 +63,5 @@ def group_greedy(rects: object, min_neighbors: int, eps: float = 0.2) -> "tuple[
     r = check_rects("rects", rects)
     mn = check_int("min_neighbors", min_neighbors, minimum=0)
     e = check_positive_real("eps", eps)
-    g, c = _core.group_greedy(r, mn, e)
+    g, c = _core.engine.group_greedy(r, mn, e)
     return g, c

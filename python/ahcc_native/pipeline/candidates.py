@@ -53,7 +53,7 @@ def candidate_bands(cand: np.ndarray, min_size: int, max_size: int, density: flo
         raise ValueError(f"max_windows must be >= 0, got {max_windows!r}")
     if rank not in RANKS:
         raise ValueError(f"rank must be one of {', '.join(RANKS)}, got {rank!r}")
-    bands = _core.candidate_bands(rows_contiguous(c), lo, hi, d, w, sf, mw, rank == "compact")
+    bands = _core.pipeline.candidate_bands(rows_contiguous(c), lo, hi, d, w, sf, mw, rank == "compact")
     return [(int(a), int(b), int(g), m) for a, b, g, m in bands]
 
 
@@ -63,5 +63,5 @@ def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:
     m = check_image("mask", mask, allow_color=False)
     g = check_int("step", step, minimum=1)
     gr = check_int("grow", grow, minimum=0)
-    out: np.ndarray = _core.band_boxes(rows_contiguous(m), g, gr)
+    out: np.ndarray = _core.pipeline.band_boxes(rows_contiguous(m), g, gr)
     return out

@@ -114,7 +114,7 @@ def median_value(frame: np.ndarray) -> int:
     from .. import _core
     from .._internal.layout import rows_contiguous
 
-    return int(_core.median_value(rows_contiguous(check_frame("frame", frame))))
+    return int(_core.pipeline.median_value(rows_contiguous(check_frame("frame", frame))))
 
 
 def auto_profile(frame: np.ndarray, tolerance: float = 0.0, switch_v: int = SWITCH_V) -> HsvProfile:

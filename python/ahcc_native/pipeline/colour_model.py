@@ -68,7 +68,7 @@ class ColourModel:
         from .._internal.layout import rows_contiguous
         from .._internal.validate_hsv import check_frame
 
-        return _core.colour_lut_mask(rows_contiguous(check_frame("frame", frame)), self.table)
+        return _core.pipeline.colour_lut_mask(rows_contiguous(check_frame("frame", frame)), self.table)
 
     def save(self, path: PathLike) -> None:
         Path(path).write_bytes(self.probabilities.tobytes())

@@ -328,7 +328,7 @@ class Detector:
         from .._internal.layout import rows_contiguous
 
         fp, st, c, sc = self.field, self.stages, self.candidates, self.scorer
-        arr, info = _core.detect_balls(
+        arr, info = _core.pipeline.detect_balls(
             rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,

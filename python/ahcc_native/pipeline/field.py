@@ -68,7 +68,7 @@ def field_hull(
     """
     g = check_image("green", green, allow_color=False)
     m, a, f, o, c = check_hull_args(margin, min_area, keep_fraction, open_size, close_size)
-    return _core.field_hull(rows_contiguous(g), m, a, f, o, c)
+    return _core.pipeline.field_hull(rows_contiguous(g), m, a, f, o, c)
 
 
 def field_mask(

@@ -66,7 +66,7 @@ def check_hough_args(
     if hi > MAX_EXTENT:
         raise ValueError(f"max_radius must be <= {MAX_EXTENT}, got {hi}")
     # OpenCV's radius histogram size, float32 cvRound((maxR - minR) / dp * 10), from the kernel itself
-    if hi >= 0 and _core.hough_radius_bins(dpf, lo, hi, h, w) < 1:
+    if hi >= 0 and _core.pipeline.hough_radius_bins(dpf, lo, hi, h, w) < 1:
         raise ValueError(f"dp = {dpf!r} is too large for the radius range [{lo}, {hi}]: the radius histogram would be empty")
     return HoughArgs(g, dpf, md, p1, p2, lo, hi)
 
@@ -90,7 +90,7 @@ def hough_circles(
     a = _plain_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
     if a is None:  # anything unusual: the full checks (which raise on bad input)
         a = check_hough_args(gray, dp, min_dist, param1, param2, min_radius, max_radius)
-    return _core.hough_circles(rows_contiguous(a.gray), a.dp, a.min_dist, a.param1, a.param2, a.min_radius, a.max_radius)
+    return _core.pipeline.hough_circles(rows_contiguous(a.gray), a.dp, a.min_dist, a.param1, a.param2, a.min_radius, a.max_radius)
 
 
 _REAL = (float, int)
@@ -118,6 +118,6 @@ def _plain_args(
     lo, hi = min_radius, max_radius
     if not (1.0 <= dpf <= max(h, w) and 0.0 < md < math.inf and 0.0 < p1 <= _MAX_PARAM and 0.0 < p2 <= _MAX_PARAM):
         return None
-    if not (0 <= lo <= MAX_EXTENT and -(2**31) <= hi <= MAX_EXTENT) or (hi >= 0 and _core.hough_radius_bins(dpf, lo, hi, h, w) < 1):
+    if not (0 <= lo <= MAX_EXTENT and -(2**31) <= hi <= MAX_EXTENT) or (hi >= 0 and _core.pipeline.hough_radius_bins(dpf, lo, hi, h, w) < 1):
         return None
     return HoughArgs(gray, dpf, md, p1, p2, lo, hi)

@@ -23,7 +23,7 @@ def hsv_mask(frame: np.ndarray, lower: Sequence[int], upper: Sequence[int]) -> n
     """
     f = check_frame("frame", frame)
     lo, hi = check_bounds(lower, upper)
-    return _core.hsv_mask(rows_contiguous(f), lo, hi)
+    return _core.pipeline.hsv_mask(rows_contiguous(f), lo, hi)
 
 
 def colour_lut_mask(frame: np.ndarray, lut: np.ndarray) -> np.ndarray:
@@ -33,4 +33,4 @@ def colour_lut_mask(frame: np.ndarray, lut: np.ndarray) -> np.ndarray:
     t = np.asarray(lut)
     if t.dtype != np.uint8 or t.shape != (32768,):
         raise ValueError(f"lut must be uint8 of shape (32768,), got {t.dtype} {t.shape}")
-    return _core.colour_lut_mask(rows_contiguous(f), np.ascontiguousarray(t))
+    return _core.pipeline.colour_lut_mask(rows_contiguous(f), np.ascontiguousarray(t))

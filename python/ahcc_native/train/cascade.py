@@ -147,8 +147,8 @@ def features(p: TrainParams) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     from .. import _core
 
     if p.feature == "LBP":
-        return _core.train_lbp_features(p.width, p.height)
-    return _core.train_haar_features(p.width, p.height, MODES.index(p.mode))
+        return _core.train.lbp_features(p.width, p.height)
+    return _core.train.haar_features(p.width, p.height, MODES.index(p.mode))
 
 
 # --- inputs ---------------------------------------------------------------------------------------
@@ -479,7 +479,7 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
         raise ValueError(f"no background image is at least {p.width}x{p.height} (e.g. {small[0]})")
     rects, weights, tilted = features(p)
     lbp = p.feature == "LBP"
-    trainer = _core.CascadeTrainer(rects, weights, tilted, lbp, p.width, p.height, BOOSTS.index(p.boost), p.min_hit_rate,
+    trainer = _core.train.CascadeTrainer(rects, weights, tilted, lbp, p.width, p.height, BOOSTS.index(p.boost), p.min_hit_rate,
                                    p.max_false_alarm, p.weight_trim_rate, p.max_depth, p.max_weak, nthreads)
     trainer.set_backgrounds(backgrounds)
     outdir = Path(out)
