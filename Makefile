@@ -59,13 +59,15 @@ test: setup
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier): a
 # copy of the test venv (5 s, where a fresh venv's installs took 47 s) with the 4.x wheel replaced by
 # the newest 5.x. A copied venv's bin/ scripts still name the old venv's python, so everything in it
-# runs as `bin/python -m ...`.
+# runs as `bin/python -m ...`. The fuzz tests of mutated cascade files run 100 cases per mutation there
+# instead of 500 (AHCC_FUZZ_CASES): they reach the XML parser and the engine, which do not change with
+# the OpenCV wheel, and `make test` has just run all 500.
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && cp -a $(VENV) $(VENV)-cv5 && rm -f $(VENV)-cv5/.deps $(VENV)-cv5/.installed
 	$(VENV)-cv5/bin/python -m pip install -q "opencv-python-headless>=5"
 	$(VENV)-cv5/bin/python -m pip install -q --force-reinstall --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -c "import cv2, sys; sys.exit(cv2.__version__.split('.')[0] != '5')"
-	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
+	AHCC_FUZZ_CASES=100 $(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
 	$(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
@@ -112,7 +114,12 @@ SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.p
 SAN_CI_ENV = AHCC_FUZZ_CASES=100
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").
-SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=malloc \
+# Python keeps its own small-object allocator (pymalloc) by default: the native code reads NumPy buffers
+# and std:: containers, which come from malloc and are checked either way, and PYTHONMALLOC=malloc slows
+# the Python-bound tests under ASan (2026-12-21: a mutated-cascade fuzz test 14.9 s against 7.4 s, five
+# mixed tests 175 s against 143 s). `make test-sanitize SAN_PYTHONMALLOC=malloc` checks Python's objects too.
+SAN_PYTHONMALLOC ?= pymalloc
+SAN_ENV = LD_PRELOAD=$$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libstdc++.so) PYTHONMALLOC=$(SAN_PYTHONMALLOC) \
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # The sanitizer build is optimised at -O1 (ASan's own advice), not the release -O3: on 2026-12-20 it

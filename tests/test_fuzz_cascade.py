@@ -25,6 +25,8 @@ tests 3 x 2,000.
 (``make test-sanitize-ci``) runs 100, because most of a case's time is the Python XML parser, which
 the sanitizer slows without checking it; the native loader and detector it feeds run under the
 sanitizer there, and ``make fuzz`` replays the coverage-guided ``cascade_xml`` inputs under it too.
+The OpenCV 5 run (``make test-cv5``) runs 100 too: the parser and the engine do not change with the
+OpenCV wheel, and ``make test`` has just run all 500 against the same build.
 """
 
 from __future__ import annotations
