@@ -11,7 +11,8 @@
             white-ball scenes (``ahcc synth``, seed 22, 32-panel, modern and coloured patterns, 70 % rendered
             into training frames of the three sets clear of their balls); all with ``--part all`` (every
             frame there is already a training frame). The candidate window budget is then lowered to
-            ``WHITE_MAX_WINDOWS``, its capped frames keeping their ``WHITE_RANK`` cells (see there).
+            ``WHITE_MAX_WINDOWS``, its capped frames keeping their ``WHITE_RANK`` cells, and the field
+            profile's lowest hue follows each frame's turf down to ``WHITE_FIELD_HUE_FLOOR`` (see there).
 
 Held-out figures (index % 5 == 4 per folder, ``datasets.split``; no model saw them) come from the
 same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_ball, image level on
@@ -53,6 +54,16 @@ FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"]}
 # fit never used (not among the boxed ones) it found a ball in 66.2 % of them, against 60.3 %.
 WHITE_MAX_WINDOWS = 10000.0
 WHITE_RANK = "compact"
+# The fit's field profile starts at hue 52, but a quarter of the soccer_posneg training photos have a
+# yellow-green turf (median hue 30-39 among their saturated lower-half pixels; 161 of 627), where the
+# field hull then covers a sliver of the frame and the ball lies outside it. On the 290 soccer_posneg
+# training photos with a ball that the fit never used and its 130 negative training photos (2026-12-21),
+# a fixed lowest field hue of 52 / 42 / 35 / 28 / 22 found a ball in 66.2 / 70.3 / 71.4 / 76.2 / 54.8 % of
+# the positives and in 16 / 16 / 12 / 14 / 9 of the negatives (without the hull stage: 61.0 % and 17);
+# but 28 for every frame cut white's object F1 on the robocup_msl training frames from 52.6 % to 16.5 %.
+# So the lowest hue follows each frame's turf (Detector.field_profile: its median saturated hue - 4, not
+# below this floor): 79.0 % of those positives, 13 of the negatives, and 52.6 % on robocup_msl unchanged.
+WHITE_FIELD_HUE_FLOOR = 28
 RENDERED = ["--n", "400", "--ball", "white", "--seed", "22", "--patterns", "pentagons", "pentagons", "modern", "modern",
             "coloured", "--clear-of-balls", "--no-progress"]
 
@@ -169,6 +180,7 @@ def main() -> None:
             record = json.loads((r.bundle / "model.json").read_text())
             record["candidates"]["max_windows"] = WHITE_MAX_WINDOWS
             record["candidates"]["rank"] = WHITE_RANK
+            record["pipeline"]["field_hue_floor"] = WHITE_FIELD_HUE_FLOOR
             (r.bundle / "model.json").write_text(json.dumps(record, indent=1))
             dst = MODELS / name
             if dst.exists():
@@ -201,7 +213,7 @@ def main() -> None:
                                "scripts/data/soccer_posneg_train_balls.txt) and its negative training images, the "
                                "robocup_msl training split and 400 rendered white-ball scenes; the candidate window "
                                f"budget lowered to {WHITE_MAX_WINDOWS:,.0f} for speed, capped frames keeping their "
-                               f"{WHITE_RANK} cells (validation part of the fitted frames at the fit's budget: "
+                               f"{WHITE_RANK} cells, the field's lowest hue following each frame's turf down to {WHITE_FIELD_HUE_FLOOR} (validation part of the fitted frames at the fit's budget: "
                                f"precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
                 "training_data": [
                     {"set": "soccer_posneg", "use": "207 training-split positives with boxes (how they were made: the "

@@ -67,7 +67,7 @@ from .._internal.validate import check_image, check_int, check_scale_factor
 from ..engine.cascade import CascadeClassifier
 from .color import SWITCH_V, HsvProfile, PROFILES, get_profile, median_value
 
-__all__ = ["Detection", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "ANALYSIS_PIXELS",
+__all__ = ["Detection", "turf_hue", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "ANALYSIS_PIXELS",
            "analysis_scale_for", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
@@ -138,6 +138,23 @@ class DebugInfo:
     features: np.ndarray = field(default_factory=lambda: np.zeros((0, 10)))
 
 
+def turf_hue(frame: np.ndarray) -> Optional[int]:
+    """The median hue (OpenCV's 0..179) of the saturated pixels (S > 60, V > 40) among every 4th pixel of
+    every 4th row of the frame's lower half, where a robot's camera sees its field; None when fewer than
+    100 of them are saturated. NumPy only, so that the pipeline and its reference share it."""
+    px = frame[frame.shape[0] // 2::4, ::4].reshape(-1, 3).astype(np.int32)
+    b, g, r = px[:, 0], px[:, 1], px[:, 2]
+    v = px.max(1)
+    d = v - px.min(1)
+    keep = (v > 40) & (d * 255 > 60 * v)
+    if int(keep.sum()) < 100:
+        return None
+    b, g, r, v, d = b[keep], g[keep], r[keep], v[keep], d[keep]
+    h = np.where(v == r, 60 * (g - b) / d, np.where(v == g, 120 + 60 * (b - r) / d, 240 + 60 * (r - g) / d))
+    h = np.round(np.where(h < 0, h + 360, h) / 2).astype(np.int32) % 180
+    return int(np.sort(h)[len(h) // 2])
+
+
 def _real(name: str, v: object, minimum: float, maximum: float = float("inf")) -> float:
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Real, np.floating, np.integer)):
         raise TypeError(f"{name} must be a real number, got {type(v).__name__}")
@@ -185,6 +202,8 @@ class Detector:
         model: a bundled model's name (``ahcc_native.models()``), a bundle folder or its ``model.json``,
             a cascade XML file, or a ``ModelBundle``; None: the default model.
         field: the field colour: a name in ``PROFILES`` or an :class:`HsvProfile` (a wrapping hue is allowed).
+            A model's ``field_hue_floor`` lets its lowest hue follow each frame's turf down to that
+            floor (:meth:`field_profile`: a yellow-green turf that the profile would leave out).
         candidates: the candidate rule (``bundle.CandidateRule``).
         (A model's learned colour table, ``colour_model``, is the ball colour unless ``profile`` is given.)
         max_balls: at most this many balls per frame (0: no limit); min_score: the score threshold.
@@ -277,6 +296,7 @@ class Detector:
         self.max_balls = check_int("max_balls", bundle.max_balls if max_balls is None else max_balls, minimum=0)
         self.min_score = _real("min_score", bundle.min_score if min_score is None else min_score, -1e12, 1e12)
         self.scorer = bundle.scorer
+        self.field_hue_floor = int(prm.get("field_hue_floor", 0))
         self.grouping = prm["grouping"] if grouping is None else grouping
         if self.grouping not in ("opencv", "greedy"):
             raise ValueError(f"grouping must be 'opencv' or 'greedy', got {self.grouping!r}")
@@ -296,6 +316,17 @@ class Detector:
     def __repr__(self) -> str:
         name = self.model if self.model is not None else self.cascade_path
         return f"Detector({name!r}, profile={self.profile!r}, stages={self.stages!r})"
+
+    def field_profile(self, frame: np.ndarray) -> HsvProfile:
+        """The field colour for this frame: the model's field profile, whose lowest hue is lowered to
+        ``turf_hue(frame) - 4`` (not below the model's ``field_hue_floor``) on a yellow-green turf.
+        A floor of 0 (the default), or a wrapping hue, keeps the profile as it is."""
+        fp, floor = self.field, self.field_hue_floor
+        if not floor or floor >= fp.lower[0] or fp.lower[0] > fp.upper[0]:
+            return fp
+        hue = turf_hue(frame)
+        lo = fp.lower[0] if hue is None else min(fp.lower[0], max(floor, hue - 4))
+        return fp if lo == fp.lower[0] else HsvProfile(fp.name, (lo, fp.lower[1], fp.lower[2]), fp.upper)
 
     def ball_profile(self, frame: np.ndarray) -> HsvProfile:
         if isinstance(self.profile, HsvProfile):
@@ -327,7 +358,7 @@ class Detector:
         from .. import _core
         from .._internal.layout import rows_contiguous
 
-        fp, st, c, sc = self.field, self.stages, self.candidates, self.scorer
+        fp, st, c, sc = self.field_profile(img), self.stages, self.candidates, self.scorer
         arr, info = _core.pipeline.detect_balls(
             rows_contiguous(img), None if self._clf is None else self._clf._impl, "hull" in st, "hsv" in st,
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,

@@ -210,7 +210,8 @@ class Detector(_Detector):
         gray = k.bgr_to_gray(img)
         need_field = "hull" in st or ("hsv" in st and (rule.not_field or scored))
         need_ball = "hsv" in st and (rule.colour or scored)
-        green = k.hsv_mask(small, self.field.lower, self.field.upper) if need_field else None
+        fld = self.field_profile(img)
+        green = k.hsv_mask(small, fld.lower, fld.upper) if need_field else None
         ball = None
         if need_ball:
             cm = self.colour_model
