@@ -9,6 +9,7 @@ option(AHCC_WERROR "Treat compiler warnings as errors" OFF)
 option(AHCC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(AHCC_AVX2 "Compile the AVX2 kernels (selected at run time when the CPU has AVX2)" ON)
 option(AHCC_AVX512 "Compile the AVX-512 kernels (selected at run time when the CPU has AVX-512 F/BW/VL)" ON)
+option(AHCC_ROS_NODE "Build the C++ ROS 1 node ahcc_ros_node when roscpp and the message packages are found" ON)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
@@ -37,6 +38,8 @@ add_library(ahcc_kernels STATIC
   cpp/src/pipeline/pipeline.cpp
   cpp/src/pipeline/candidates.cpp
   cpp/src/pipeline/colour_lut.cpp
+  cpp/src/stream/plan.cpp
+  cpp/src/stream/tracker.cpp
   cpp/src/train/train_features.cpp
   cpp/src/train/train_boost.cpp
   cpp/src/train/train_cascade.cpp
@@ -67,6 +70,7 @@ pybind11_add_module(_core MODULE
   cpp/src/bindings/bind_field.cpp
   cpp/src/bindings/bind_pipeline.cpp
   cpp/src/bindings/bind_train.cpp
+  cpp/src/bindings/bind_stream.cpp
 )
 target_link_libraries(_core PRIVATE ahcc_kernels)
 target_compile_options(_core PRIVATE ${AHCC_WARN_FLAGS})
@@ -79,3 +83,26 @@ if(AHCC_SANITIZE)
 endif()
 
 install(TARGETS _core DESTINATION ahcc_native)
+
+# The C++ ROS 1 node (cpp/src/stream/ros_node.cpp): built when Debian's roscpp and message packages are
+# installed (apt-get install libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev),
+# skipped with a message otherwise; installed beside the package's scripts (the venv's bin/).
+if(AHCC_ROS_NODE)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(ROS1 QUIET IMPORTED_TARGET roscpp sensor_msgs geometry_msgs std_msgs)
+  endif()
+  if(ROS1_FOUND)
+    add_executable(ahcc_ros_node cpp/src/stream/ros_node.cpp)
+    target_link_libraries(ahcc_ros_node PRIVATE ahcc_kernels PkgConfig::ROS1)
+    target_compile_options(ahcc_ros_node PRIVATE -Wall -Wextra)
+    if(DEFINED SKBUILD_SCRIPTS_DIR)
+      install(TARGETS ahcc_ros_node DESTINATION ${SKBUILD_SCRIPTS_DIR})
+    else()
+      install(TARGETS ahcc_ros_node DESTINATION bin)
+    endif()
+    message(STATUS "ahcc_ros_node: built (roscpp ${ROS1_roscpp_VERSION})")
+  else()
+    message(STATUS "ahcc_ros_node: not built (roscpp or the message packages not found by pkg-config)")
+  endif()
+endif()

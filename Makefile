@@ -7,8 +7,10 @@ PIP := $(PY) -m pip
 # The tests compare against OpenCV 4.x, the last series with cv2.CascadeClassifier.
 CV4 ?= opencv-python-headless>=4.8,<5
 APT_PACKAGES := make g++ cmake pkg-config python3 python3-venv python3-dev libopencv-dev opencv-data
-# ROS 1 (Debian's ros-core, rospy and the message packages) for `ahcc ros` and tests/test_ros.py.
+# ROS 1 (Debian's ros-core, rospy and the message packages) for `ahcc ros` and tests/test_ros.py;
+# roscpp and the C++ message headers for the C++ node, ahcc_ros_node (`ahcc ros --native`).
 APT_PACKAGES += ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs
+APT_PACKAGES += libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
 SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' -o -name '*.json' \) 2>/dev/null)
 
 .PHONY: all setup system demo test test-cv5 bench models adapt-curve typecheck clean
@@ -17,7 +19,8 @@ all: test
 
 # System packages: installed when run as root, otherwise the exact command is printed.
 system:
-	@if pkg-config --exists opencv4 2>/dev/null && [ -d /usr/share/opencv4/haarcascades ] && command -v rosmaster >/dev/null \
+	@if pkg-config --exists opencv4 roscpp sensor_msgs geometry_msgs std_msgs 2>/dev/null && [ -d /usr/share/opencv4/haarcascades ] \
+	  && command -v rosmaster >/dev/null \
 	  && [ -d /usr/lib/python3/dist-packages/sensor_msgs ] && [ -d /usr/lib/python3/dist-packages/geometry_msgs ]; then :; \
 	elif [ "$$(id -u)" = 0 ]; then \
 	  echo "installing system packages: $(APT_PACKAGES)"; \
@@ -59,7 +62,8 @@ test: setup
 # The package must also import and run beside an OpenCV 5 wheel (which has no CascadeClassifier): a
 # copy of the test venv (5 s, where a fresh venv's installs took 47 s) with the 4.x wheel replaced by
 # the newest 5.x. A copied venv's bin/ scripts still name the old venv's python, so everything in it
-# runs as `bin/python -m ...`. The fuzz tests of mutated cascade files run 100 cases per mutation there
+# runs as `bin/python -m ...`. The ROS tests run the Python node alone there (AHCC_ROS_NODES): the C++
+# node loads no cv2 wheel, and its plan is written and checked against the Detector by test_plan. The fuzz tests of mutated cascade files run 100 cases per mutation there
 # instead of 500 (AHCC_FUZZ_CASES): they reach the XML parser and the engine, which do not change with
 # the OpenCV wheel, and `make test` has just run all 500.
 test-cv5: setup
@@ -68,7 +72,7 @@ test-cv5: setup
 	$(VENV)-cv5/bin/python -m pip install -q --force-reinstall --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -c "import cv2, sys; sys.exit(cv2.__version__.split('.')[0] != '5')"
 	AHCC_FUZZ_CASES=100 $(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
-	$(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
+	AHCC_ROS_NODES=python $(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
 # robocup_msl training splits) and measure every bundled model on the held-out frames (index % 5 == 4)
@@ -141,7 +145,8 @@ $(SAN_VENV)/.deps: $(VENV)/.deps
 $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)
 	rm -rf build/san/wheels
 	$(SAN_VENV)/bin/python -m pip wheel -q --no-build-isolation --no-deps -w build/san/wheels \
-	  -Ccmake.define.AHCC_SANITIZE=ON "-Ccmake.define.CMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" -Cbuild-dir=build/san/{wheel_tag} .
+	  -Ccmake.define.AHCC_SANITIZE=ON -Ccmake.define.AHCC_ROS_NODE=OFF "-Ccmake.define.CMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" \
+	  -Cbuild-dir=build/san/{wheel_tag} .
 	$(SAN_VENV)/bin/python -m pip install -q --force-reinstall --no-deps build/san/wheels/*.whl
 	touch $@
 

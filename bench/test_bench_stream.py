@@ -10,7 +10,11 @@
   ahcc_native.stream.ros``, defaults), and a probe node that publishes the same frames as ``sensor_msgs/Image``
   bgr8 at 30 fps for 10 s and timestamps every ``/ahcc/ball`` message it gets back. Latency =
   receive time - publish time (same clock, matched by header stamp); dropped = frames without a ball
-  message. Target (issue 6): p95 < 10 ms. Records ``out/bench/ros_latency.json``.
+  message. Target (issue 6): p95 < 10 ms. Records ``out/bench/ros_latency.json``. The same with the
+  C++ node (``--native``; issue 17's target: p95 <= 4 ms, nothing dropped): ``out/bench/ros_latency_native.json``.
+* ``test_native_node_survives_malformed_messages`` (``ratio``): 1,000 malformed messages (four
+  kinds) at 200 per second to the C++ node, then real frames in lockstep: every real frame is
+  answered, every message is counted, SIGINT then SIGTERM end it with status 0 and its counters.
 
 These frames are used for speed only (no accuracy is scored on them).
 """
@@ -100,17 +104,19 @@ def test_video_throughput(tmp_path: Path) -> None:
 
 @needs_shared_data
 @pytest.mark.ratio
-def test_ros_latency() -> None:
-    from ros_support import RosMaster, node_output, ros_available, run_probe, start_node, stop_node
+@pytest.mark.parametrize("kind", ["python", "native"])
+def test_ros_latency(kind: str) -> None:
+    from ros_support import RosMaster, native_missing, node_output, ros_available, run_probe, start_node, stop_node
 
-    reason = ros_available()
+    reason = ros_available() or (native_missing() if kind == "native" else None)
     if reason:
         pytest.skip(reason)
+    target = 10.0 if kind == "python" else 4.0
     frames = [{"path": str(f), "rotate": "cw", "tag": f.name} for f in orange_vga()]
     n = 300
     plan_frames = (frames * (n // len(frames) + 1))[:n]
     with RosMaster() as m:
-        node = start_node(m, [])
+        node = start_node(m, [], kind=kind)
         try:
             res = run_probe(m, {"image_topic": "/camera/image_raw", "ball_topic": "/ahcc/ball", "ack_topic": None,
                                 "mode": "rate", "fps": 30.0, "timeout": 3.0, "frames": plan_frames})
@@ -126,13 +132,47 @@ def test_ros_latency() -> None:
     answered = len({b["stamp_ns"] for b in res["balls"]})
     span = res["sent"][-1]["t"] - res["sent"][0]["t"]
     p50, p95 = (float(np.percentile(lat, q)) for q in (50, 95)) if lat else (float("nan"),) * 2
-    record("ros_latency", {
+    record("ros_latency" if kind == "python" else "ros_latency_native", {"node": kind,
         "data": "orange_ball, all 23 frames (speed only), rotated to 640x480, bgr8, cycled",
         "frames_sent": len(sent), "publish_fps": round((len(sent) - 1) / span, 2), "ball_messages": len(lat),
         "latency_ms_median": round(p50, 2), "latency_ms_p95": round(p95, 2),
-        "dropped_share": round(1 - answered / len(sent), 3), "node": summary, "target_p95_ms": 10.0,
+        "dropped_share": round(1 - answered / len(sent), 3), "counters": summary, "target_p95_ms": target,
         "note": "the node's detect_ms is the detector's time per frame; latency - receive_to_publish = transport"})
     assert lat, "no ball message received"
     # the percentiles cover answered frames only: every frame sent must have reached the detector
     assert summary["received"] == len(sent) and summary["dropped_stale"] == 0 and summary["errors"] == 0, summary
-    assert p95 < 10.0, f"p95 latency {p95:.1f} ms (median {p50:.1f} ms, dropped {1 - answered / len(sent):.0%}), target 10 ms"
+    assert p95 <= target, f"p95 latency {p95:.1f} ms (median {p50:.1f} ms, dropped {1 - answered / len(sent):.0%}), target {target} ms"
+
+
+@needs_shared_data
+@pytest.mark.ratio
+def test_native_node_survives_malformed_messages() -> None:
+    import json
+    import signal
+
+    from ros_support import RosMaster, native_missing, node_output, ros_available, run_probe, start_node, stop_node
+
+    reason = ros_available() or native_missing()
+    if reason:
+        pytest.skip(reason)
+    bad = [{"malformed": k, "tag": "bad"} for k in ("short", "step", "zero", "yuv422")] * 250
+    good = [{"path": str(f), "rotate": "cw", "tag": f.name} for f in orange_vga()[:5]]
+    topics = {"image_topic": "/camera/image_raw", "ball_topic": "/ahcc/ball", "ack_topic": "/ahcc/annotated"}
+    with RosMaster() as m:
+        node = start_node(m, ["--annotated-topic", "/ahcc/annotated"], kind="native")
+        try:
+            flood = run_probe(m, dict(topics, mode="rate", fps=200.0, timeout=2.0, frames=bad))
+            after = run_probe(m, dict(topics, mode="lockstep", timeout=20.0, frames=good))
+            alive = node.poll() is None
+        finally:
+            node.send_signal(signal.SIGTERM)  # SIGTERM here; tests/test_ros.py stops the nodes with SIGINT
+            rc = stop_node(node)
+        out = node_output(m)
+    summary = [json.loads(s)["ahcc_ros"] for s in out["out"].splitlines() if s.startswith('{"ahcc_ros"')][0]
+    record("ros_native_malformed", {"malformed_sent": len(flood["sent"]), "frames_after": len(after["sent"]),
+                                    "answered_after": len(after["acks"]), "exit_status": rc, "counters": summary})
+    assert alive and rc == 0, out
+    assert len(after["acks"]) == len(good), "a real frame after the flood was not processed"
+    assert summary["processed"] == len(good) and summary["errors"] == 0, summary
+    assert summary["malformed"] + summary["dropped_stale"] + summary["processed"] == summary["received"], summary
+    assert summary["received"] >= 0.9 * (len(flood["sent"]) + len(good)), summary

@@ -3,7 +3,8 @@
 * :func:`ros_available` -- whether Debian's ROS (roscore, rospy, the message packages) is installed.
 * :class:`RosMaster` -- ``rosmaster --core`` on 127.0.0.1 at a free port (ROS_MASTER_URI, ROS_IP set,
   ROS_HOME/ROS_LOG_DIR in a temporary folder), stopped with SIGINT.
-* :func:`start_node` -- ``python -m ahcc_native.stream.ros`` as a subprocess of this interpreter (the venv's).
+* :func:`start_node` -- ``python -m ahcc_native.stream.ros`` as a subprocess of this interpreter (the venv's),
+  or with ``--native`` the C++ node that takes its place (``kind``, :data:`NODE_KINDS`).
 * the probe (``python tests/ros_support.py PLAN.json RESULT.json``): a separate ROS node that publishes the
   plan's frames as ``sensor_msgs/Image`` and records every ball message (and annotated image) it gets
   back. It runs in its own process so that rospy's global state (one init_node per process, its
@@ -95,10 +96,35 @@ class RosMaster:
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 
-def start_node(master: RosMaster, args: Sequence[str] = (), name: str = "node") -> subprocess.Popen:
-    """``python -m ahcc_native.stream.ros ARGS`` (stdout and stderr to files in the master's folder)."""
+#: The nodes the tests run: the Python one, and the C++ one that ``--native`` puts in its place
+#: (``AHCC_ROS_NODES=python`` runs the first alone: the OpenCV 5 run, where the C++ program, which
+#: loads no cv2 wheel, would only repeat itself).
+NODE_KINDS = tuple(k for k in os.environ.get("AHCC_ROS_NODES", "python,native").split(",") if k in ("python", "native"))
+
+
+def native_missing() -> Optional[str]:
+    """None when the C++ node was built with the installed package, else why not. With
+    ``AHCC_REQUIRE_ROS_NODE=1`` (CI) a missing node is a failure, not a reason to skip."""
+    from ahcc_native.stream.ros import NATIVE_HINT, native_node_path
+
+    if native_node_path() is not None:
+        return None
+    reason = f"the C++ node ahcc_ros_node was not built (roscpp missing): {NATIVE_HINT}"
+    if os.environ.get("AHCC_REQUIRE_ROS_NODE") == "1":
+        raise AssertionError(reason + " -- and AHCC_REQUIRE_ROS_NODE=1 requires it")
+    return reason
+
+
+def node_command(kind: str) -> List[str]:
+    """The command that starts a node of ``kind`` (one of NODE_KINDS) with this interpreter."""
+    assert kind in ("python", "native"), kind
+    return [sys.executable, "-m", "ahcc_native.stream.ros"] + (["--native"] if kind == "native" else [])
+
+
+def start_node(master: RosMaster, args: Sequence[str] = (), name: str = "node", kind: str = "python") -> subprocess.Popen:
+    """``python -m ahcc_native.stream.ros [--native] ARGS`` (stdout and stderr to files in the master's folder)."""
     with open(os.path.join(master.tmp, f"{name}.out"), "w") as out, open(os.path.join(master.tmp, f"{name}.err"), "w") as err:
-        return subprocess.Popen([sys.executable, "-m", "ahcc_native.stream.ros", *args], env=master.env, stdout=out, stderr=err)
+        return subprocess.Popen([*node_command(kind), *args], env=master.env, stdout=out, stderr=err)
 
 
 def node_output(master: RosMaster, name: str = "node") -> Dict[str, str]:

@@ -17,7 +17,7 @@ from typing import Any, Dict, List, Tuple
 
 import pytest
 
-from ros_support import RosMaster, node_output, ros_available, run_probe, start_node, stop_node
+from ros_support import NODE_KINDS, RosMaster, native_missing, node_command, node_output, ros_available, run_probe, start_node, stop_node
 from support import SHARED_DATA, needs_shared_data
 
 _reason = ros_available()
@@ -50,8 +50,22 @@ def master():
         yield m
 
 
-def _node(master: RosMaster, *extra: str, name: str = "node"):
-    return start_node(master, ["--annotated-topic", TOPICS["ack_topic"], "--max-coast", str(MAX_COAST), *extra], name)
+@pytest.fixture(params=NODE_KINDS)
+def kind(request: pytest.FixtureRequest) -> str:
+    """Each test runs with the Python node and with the C++ node (``--native``) in its place."""
+    if request.param == "native":
+        reason = native_missing()
+        if reason:
+            pytest.skip(reason)
+    return str(request.param)
+
+
+#: The probe's results of the first test, per node kind, for the comparison of the two nodes.
+RESULTS: Dict[str, Dict[str, Any]] = {}
+
+
+def _node(master: RosMaster, kind: str, *extra: str, name: str = "node"):
+    return start_node(master, ["--annotated-topic", TOPICS["ack_topic"], "--max-coast", str(MAX_COAST), *extra], name, kind)
 
 
 def _summary(master: RosMaster, name: str = "node") -> Dict[str, Any]:
@@ -63,7 +77,7 @@ def _summary(master: RosMaster, name: str = "node") -> Dict[str, Any]:
 
 
 @needs_shared_data
-def test_positions_against_labels_malformed_and_shutdown(master: RosMaster) -> None:
+def test_positions_against_labels_malformed_and_shutdown(master: RosMaster, kind: str) -> None:
     from ahcc_native.data import split_of
 
     names = sorted(p.stem for p in (MSL / "images").glob("*.jpg"))
@@ -73,14 +87,14 @@ def test_positions_against_labels_malformed_and_shutdown(master: RosMaster) -> N
     items: List[Dict[str, Any]] = []
     for f in FRAMES[:2]:
         items.append({"path": path[f], "repeat": REPEAT, "tag": f})
-    for kind in ("short", "step", "zero", "yuv422"):
-        items.append({"malformed": kind, "tag": "bad", "wait": 1.0})
+    for bad in ("short", "step", "zero", "yuv422"):
+        items.append({"malformed": bad, "tag": "bad", "wait": 1.0})
     for f in FRAMES[2:]:
         items.append({"path": path[f], "repeat": REPEAT, "tag": f})
     # the same scene as rgb8 gives the same answer; mono8 is decoded and processed (no colour: no ball expected)
     items.append({"path": path[FRAMES[-1]], "repeat": 1, "tag": "rgb8", "encoding": "rgb8"})
     items.append({"path": path[FRAMES[-1]], "repeat": 1, "tag": "mono8", "encoding": "mono8"})
-    node = _node(master, "--model", "msl")
+    node = _node(master, kind, "--model", "msl")
     try:
         result = run_probe(master, dict(TOPICS, mode="lockstep", timeout=20.0, frames=items))
     finally:
@@ -109,10 +123,33 @@ def test_positions_against_labels_malformed_and_shutdown(master: RosMaster) -> N
     bgr = balls[[s for s in sent if s["tag"] == FRAMES[-1]][-1]["stamp_ns"]]
     rgb = balls[[s for s in sent if s["tag"] == "rgb8"][-1]["stamp_ns"]]
     assert (rgb["x"], rgb["y"], rgb["z"]) == pytest.approx((bgr["x"], bgr["y"], bgr["z"]), abs=0.5)
+    RESULTS[kind] = result
 
 
 @needs_shared_data
-def test_slow_frames_are_dropped_not_queued(master: RosMaster) -> None:
+def test_native_node_publishes_what_the_python_node_publishes() -> None:
+    """The C++ node runs the Python Detector's plan and the same tracker: on the frames of the test
+    above, message for message, the same ball (x, y, z to 1e-9 px) for the same frame."""
+    if "native" not in NODE_KINDS:
+        pytest.skip("AHCC_ROS_NODES leaves the C++ node out")
+    reason = native_missing()
+    if reason:
+        pytest.skip(reason)
+    assert set(RESULTS) == {"python", "native"}, f"the test above must have run with both nodes first, ran with {sorted(RESULTS)}"
+
+    def balls(result: Dict[str, Any]) -> List[Tuple[str, Tuple[float, float, float]]]:
+        tag = {s["stamp_ns"]: (i, s["tag"]) for i, s in enumerate(result["sent"])}
+        return sorted((tag[b["stamp_ns"]], (b["x"], b["y"], b["z"])) for b in result["balls"])
+
+    py, cc = balls(RESULTS["python"]), balls(RESULTS["native"])
+    assert [t for t, _ in py] == [t for t, _ in cc], "the two nodes answered different frames"
+    assert len(py) >= len(FRAMES) * REPEAT
+    for (t, a), (_, b) in zip(py, cc):
+        assert a == pytest.approx(b, abs=1e-9), f"frame {t}: Python node {a}, C++ node {b}"
+
+
+@needs_shared_data
+def test_slow_frames_are_dropped_not_queued(master: RosMaster, kind: str) -> None:
     """Frames at 60 fps while detection takes far longer than 1/60 s (the permissive prototype model on a
     cluttered photo: about 0.5 s a frame): the callback takes every frame, the worker processes only the
     latest, every frame is accounted for, and the node still stops cleanly."""
@@ -120,7 +157,7 @@ def test_slow_frames_are_dropped_not_queued(master: RosMaster) -> None:
     from ahcc_native.data import sample_frames
 
     f = str(next(p for p in sample_frames() if p.name == "astronaut.jpg"))
-    node = _node(master, "--ball-topic", "/ahcc/ball2", "--model", str(model_path("proto")), name="node2")
+    node = _node(master, kind, "--ball-topic", "/ahcc/ball2", "--model", str(model_path("proto")), name="node2")
     try:
         result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball2", mode="rate", fps=60.0, timeout=3.0,
                                         frames=[{"path": f, "repeat": 60}]))
@@ -136,7 +173,7 @@ def test_slow_frames_are_dropped_not_queued(master: RosMaster) -> None:
     assert len(result["acks"]) == s["processed"]
 
 
-def test_node_without_master_stops_on_sigint(tmp_path: Path) -> None:
+def test_node_without_master_stops_on_sigint(tmp_path: Path, kind: str) -> None:
     """No master at the URI: rospy waits for one; SIGINT must still end the node with status 0."""
     import os
     import signal
@@ -147,7 +184,7 @@ def test_node_without_master_stops_on_sigint(tmp_path: Path) -> None:
 
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{free_port()}", ROS_IP="127.0.0.1", ROS_HOME=str(tmp_path),
                ROS_LOG_DIR=str(tmp_path / "log"))
-    p = subprocess.Popen([sys.executable, "-m", "ahcc_native.stream.ros"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p = subprocess.Popen(node_command(kind), env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     time.sleep(4.0)
     assert p.poll() is None, p.communicate()
     p.send_signal(signal.SIGINT)
@@ -159,23 +196,41 @@ def test_node_without_master_stops_on_sigint(tmp_path: Path) -> None:
     assert p.returncode == 0, (out, err)
 
 
-def test_bad_parameter_is_a_clear_error() -> None:
+def test_bad_parameter_is_a_clear_error(kind: str) -> None:
     import subprocess
-    import sys
 
-    p = subprocess.run([sys.executable, "-m", "ahcc_native.stream.ros", "--max-coast", "x"], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([*node_command(kind), "--max-coast", "x"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 2 and "--max-coast" in p.stderr
 
 
+@pytest.mark.parametrize("args, says", [(["--max-coast", "x"], "--max-coast"), (["--gate"], "--gate"),
+                                        (["--model", "msl"], "--model"), (["--plan", "/nonexistent.plan"], "/nonexistent.plan")])
+def test_cpp_node_rejects_bad_arguments(args: List[str], says: str) -> None:
+    """The C++ program itself (not behind ``--native``, whose Python parser sees the flags first):
+    exit status 2 and a message naming the argument or the file, before any ROS master is needed."""
+    import subprocess
+
+    from ahcc_native.stream.ros import native_node_path
+
+    reason = native_missing()
+    if reason:
+        pytest.skip(reason)
+    exe = native_node_path()
+    assert exe is not None
+    p = subprocess.run([exe, *args], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2 and says in p.stderr, (p.returncode, p.stderr)
+
+
 @needs_shared_data
-def test_ahcc_ros_command_takes_ros_parameters(master: RosMaster) -> None:
+def test_ahcc_ros_command_takes_ros_parameters(master: RosMaster, kind: str) -> None:
     """``ahcc ros`` with private parameters given the ROS way (``_name:=value``) instead of flags."""
     import subprocess
     import sys
 
     f = str(MSL / "images" / f"{FRAMES[3]}.jpg")
     with open(Path(master.tmp) / "node3.out", "w") as out, open(Path(master.tmp) / "node3.err", "w") as err:
-        node = subprocess.Popen([sys.executable, "-m", "ahcc_native.cli.main", "ros", "_ball_topic:=/ahcc/ball3",
+        native = ["--native"] if kind == "native" else []
+        node = subprocess.Popen([sys.executable, "-m", "ahcc_native.cli.main", "ros", *native, "_ball_topic:=/ahcc/ball3",
                                  "_annotated_topic:=/ahcc/annotated3", "__name:=ahcc3"], env=master.env, stdout=out, stderr=err)
     try:
         result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball3", ack_topic="/ahcc/annotated3", mode="lockstep",

@@ -9,6 +9,7 @@
 #include "convert.hpp"
 
 namespace py = pybind11;
+using ahcc_py::balls_to_array;
 using ahcc_py::mat_u8;
 using ahcc_py::rects_to_array;
 
@@ -76,14 +77,7 @@ void bind_pipeline(py::module_& m) {
                 py::gil_scoped_release nogil;
                 dets = ahcc::detect_balls(img, cascade, p, debug ? &info : nullptr);
             }
-            py::array_t<double> out({static_cast<py::ssize_t>(dets.size()), static_cast<py::ssize_t>(8)});
-            auto v = out.mutable_unchecked<2>();
-            for (size_t i = 0; i < dets.size(); ++i) {
-                const auto k = static_cast<py::ssize_t>(i);
-                const ahcc::BallDetection& d = dets[i];
-                v(k, 0) = d.x, v(k, 1) = d.y, v(k, 2) = d.w, v(k, 3) = d.h;
-                v(k, 4) = d.cx, v(k, 5) = d.cy, v(k, 6) = d.r, v(k, 7) = d.score;
-            }
+            py::array_t<double> out = balls_to_array(dets);
             if (!debug) return py::make_tuple(out, py::none()).cast<py::tuple>();
             py::dict d;
             d["ball_mask"] = mask_or_none(info.ball_mask);

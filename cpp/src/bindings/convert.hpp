@@ -7,6 +7,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "ahcc/pipeline/pipeline.hpp"
+
 namespace ahcc_py {
 
 namespace py = pybind11;
@@ -37,6 +39,19 @@ inline py::array_t<int32_t> rects_to_array(const std::vector<cv::Rect>& rects) {
         v(k, 1) = rects[i].y;
         v(k, 2) = rects[i].width;
         v(k, 3) = rects[i].height;
+    }
+    return out;
+}
+
+// Balls as float64 (N, 8): x, y, w, h, cx, cy, r, score.
+inline py::array_t<double> balls_to_array(const std::vector<ahcc::BallDetection>& dets) {
+    py::array_t<double> out({static_cast<py::ssize_t>(dets.size()), static_cast<py::ssize_t>(8)});
+    auto v = out.mutable_unchecked<2>();
+    for (size_t i = 0; i < dets.size(); ++i) {
+        const auto k = static_cast<py::ssize_t>(i);
+        const ahcc::BallDetection& d = dets[i];
+        v(k, 0) = d.x, v(k, 1) = d.y, v(k, 2) = d.w, v(k, 3) = d.h;
+        v(k, 4) = d.cx, v(k, 5) = d.cy, v(k, 6) = d.r, v(k, 7) = d.score;
     }
     return out;
 }

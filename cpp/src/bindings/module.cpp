@@ -11,6 +11,7 @@ void bind_hough(py::module_& m);
 void bind_field(py::module_& m);
 void bind_pipeline(py::module_& m);
 void bind_train(py::module_& m);
+void bind_stream(py::module_& m);
 
 // One compiled module, one submodule per layer (the same layers as cpp/src/<layer>/ and the Python
 // subpackages); the SIMD selection, which every layer's kernels follow, stays at the top.
@@ -37,4 +38,6 @@ PYBIND11_MODULE(_core, m) {
     bind_pipeline(pipeline);
     py::module_ train = m.def_submodule("train", "cascade training: feature pools, boosting, negative mining");
     bind_train(train);
+    py::module_ stream = m.def_submodule("stream", "the plan detector and the tracker of the C++ ROS node");
+    bind_stream(stream);
 }

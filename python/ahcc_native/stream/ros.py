@@ -25,6 +25,10 @@ match its data) is logged (throttled) and counted (``malformed``); an exception 
 logged and counted (``errors``). Neither stops the node. SIGINT and SIGTERM stop it cleanly (exit 0),
 printing one JSON line of counters and timings to stdout.
 
+The C++ node: ``--native`` builds the Detector here, writes its plan (``ahcc_native.pipeline.plan``) and
+replaces this process with ``ahcc_ros_node`` (``cpp/src/stream/ros_node.cpp``), which runs the same
+topics, parameters, track output, counters and shutdown without Python (:func:`run_native`).
+
 Python: rospy comes from Debian (``apt-get install ros-core python3-rospy python3-sensor-msgs
 python3-geometry-msgs``) and lives in ``/usr/lib/python3/dist-packages``, while this package runs in
 its own virtual environment with NumPy 2. :func:`import_rospy` appends that folder at the END of
@@ -51,7 +55,8 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["DIST_PACKAGES", "PARAMS", "RosUnavailable", "import_rospy", "BallNode", "add_arguments", "main"]
+__all__ = ["DIST_PACKAGES", "PARAMS", "RosUnavailable", "import_rospy", "BallNode", "add_arguments", "main", "native_node_path",
+           "run_native"]
 
 DIST_PACKAGES = "/usr/lib/python3/dist-packages"
 APT_HINT = "apt-get install ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs"
@@ -226,6 +231,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         p.add_argument("--" + name.replace("_", "-"), dest=name, type=_bool if typ is bool else typ, default=None,
                        help=f"{help_} (ROS param ~{name}, default {default!r})")
     p.add_argument("--node-name", default="ahcc", help="ROS node name (default ahcc)")
+    p.add_argument("--native", action="store_true",
+                   help="run the C++ node (ahcc_ros_node) with the same topics, parameters and counters: the model is "
+                        "written as a plan and the C++ program replaces this process (model and profile: flags or "
+                        "_model:=/_profile:= only)")
     p.add_argument("remappings", nargs="*", metavar="NAME:=VALUE", help="ROS remappings and _param:=value settings")
 
 
@@ -249,11 +258,75 @@ def _resolve(rospy: Any, args: argparse.Namespace) -> Dict[str, Any]:
 SWITCH_INTERVAL_S = 0.0005
 
 
+NATIVE_NODE = "ahcc_ros_node"
+NATIVE_HINT = ("apt-get install libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev, then reinstall "
+               "the package (pip install .)")
+
+
+def native_node_path() -> Optional[str]:
+    """The C++ node's executable: in this interpreter's scripts folder (a venv's ``bin/``, where the
+    package's build installs it when roscpp was found), else on ``PATH``; None when it was not built."""
+    import shutil
+    import sysconfig
+
+    for folder in (sysconfig.get_path("scripts"), os.path.dirname(sys.executable)):
+        exe = os.path.join(folder, NATIVE_NODE)
+        if os.path.isfile(exe) and os.access(exe, os.X_OK):
+            return exe
+    return shutil.which(NATIVE_NODE)
+
+
+def native_argv(args: argparse.Namespace, exe: str, plan: str) -> List[str]:
+    """The C++ node's command line for these arguments: the plan, every flag given, the remappings
+    (``_model:=`` and ``_profile:=`` are the plan's business and are left out)."""
+    argv = [exe, "--plan", plan, "--delete-plan", "--node-name", args.node_name]
+    for name, (typ, _default, _help) in PARAMS.items():
+        v = getattr(args, name, None)
+        if v is None or name in ("model", "profile"):
+            continue
+        argv += ["--" + name.replace("_", "-"), ("true" if v else "false") if typ is bool else str(v)]
+    return argv + [r for r in args.remappings if r.split(":=", 1)[0] not in ("_model", "_profile")]
+
+
+def run_native(args: argparse.Namespace) -> int:
+    """``--native``: build the Detector here (every check of the Python node), write its plan
+    (``pipeline.plan``) to a temporary file and replace this process with ``ahcc_ros_node``, which reads
+    and removes the plan. The model and profile come from the flags or ``_model:=`` / ``_profile:=``
+    (the flag wins); a value on the ROS parameter server is not read for these two."""
+    import tempfile
+
+    from ..pipeline.detector import Detector
+    from ..pipeline.plan import write_plan
+
+    exe = native_node_path()
+    if exe is None:
+        raise RosUnavailable(f"the C++ node {NATIVE_NODE} was not built with this package: {NATIVE_HINT}")
+    given = dict(r.split(":=", 1) for r in args.remappings)
+    model = args.model if args.model is not None else given.get("_model", "")
+    profile = args.profile if args.profile is not None else given.get("_profile", "")
+    detector = Detector(model=model or None, profile=profile or None)
+    fd, plan = tempfile.mkstemp(prefix="ahcc-plan-", suffix=".txt")
+    os.close(fd)
+    try:
+        write_plan(detector, plan)
+        argv = native_argv(args, exe, plan)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os.execv(exe, argv)
+    except BaseException:
+        os.unlink(plan)
+        raise
+    return 0  # pragma: no cover (execv does not return)
+
+
 def run(args: argparse.Namespace) -> int:
-    """Run the node until SIGINT/SIGTERM or a ROS shutdown; returns the exit status (0)."""
+    """Run the node until SIGINT/SIGTERM or a ROS shutdown; returns the exit status (0). With
+    ``args.native``, the C++ node replaces this process (:func:`run_native`)."""
     for r in args.remappings:
         if ":=" not in r:
             raise ValueError(f"unexpected argument {r!r} (ROS remappings look like name:=value)")
+    if getattr(args, "native", False):
+        return run_native(args)
     rospy, sensor_msgs, geometry_msgs = import_rospy()
     stop = threading.Event()
 
