@@ -40,6 +40,7 @@ add_library(ahcc_kernels STATIC
   cpp/src/pipeline/colour_lut.cpp
   cpp/src/stream/plan.cpp
   cpp/src/stream/tracker.cpp
+  cpp/src/stream/latency.cpp
   cpp/src/train/train_features.cpp
   cpp/src/train/train_boost.cpp
   cpp/src/train/train_cascade.cpp

@@ -14,7 +14,10 @@
   C++ node (``--native``; issue 17's target: p95 <= 4 ms, nothing dropped): ``out/bench/ros_latency_native.json``.
 * ``test_native_node_survives_malformed_messages`` (``ratio``): 1,000 malformed messages (four
   kinds) at 200 per second to the C++ node, then real frames in lockstep: every real frame is
-  answered, every message is counted, SIGINT then SIGTERM end it with status 0 and its counters.
+  answered, every message is counted, SIGTERM ends it with status 0 and its counters.
+* ``test_native_node_rss_over_100k_frames`` (``ratio``): the C++ node's RSS after 1,000 frames and
+  after 110,000 more (80x60 frames at 2,500 per second): growth within 1 MB (issue 17).
+  Records ``out/bench/ros_native_rss.json``.
 
 These frames are used for speed only (no accuracy is scored on them).
 """
@@ -176,3 +179,47 @@ def test_native_node_survives_malformed_messages() -> None:
     assert summary["processed"] == len(good) and summary["errors"] == 0, summary
     assert summary["malformed"] + summary["dropped_stale"] + summary["processed"] == summary["received"], summary
     assert summary["received"] >= 0.9 * (len(flood["sent"]) + len(good)), summary
+
+
+def _rss_bytes(pid: int) -> int:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) * 1024
+    raise RuntimeError(f"no VmRSS for process {pid}")
+
+
+@needs_shared_data
+@pytest.mark.ratio
+def test_native_node_rss_over_100k_frames(tmp_path: Path) -> None:
+    """Issue 17's memory line: the C++ node's RSS after 1,000 frames and after 100,000 more, within
+    1 MB. Small frames (an orange_ball frame shrunk to 80x60) at 2,500 per second, so that the run
+    takes a minute and the node, not the transport, is what runs 100,000 times."""
+    import json
+
+    from ros_support import RosMaster, native_missing, node_output, ros_available, run_probe, start_node, stop_node
+
+    reason = ros_available() or native_missing()
+    if reason:
+        pytest.skip(reason)
+    small = tmp_path / "small.png"
+    cv2.imwrite(str(small), cv2.resize(cv2.imread(str(orange_vga()[0])), (80, 60), interpolation=cv2.INTER_AREA))
+    topics = {"image_topic": "/camera/image_raw", "ball_topic": "/ahcc/ball", "ack_topic": None}
+    with RosMaster() as m:
+        node = start_node(m, [], kind="native")
+        try:
+            run_probe(m, dict(topics, mode="rate", fps=2500.0, timeout=1.0, frames=[{"path": str(small), "repeat": 1000}]))
+            rss_1k = _rss_bytes(node.pid)
+            run_probe(m, dict(topics, mode="rate", fps=2500.0, timeout=2.0, frames=[{"path": str(small), "repeat": 110_000}]),
+                      timeout=900.0)
+            rss_end = _rss_bytes(node.pid)
+        finally:
+            rc = stop_node(node)
+        out = node_output(m)
+    assert rc == 0, out
+    summary = [json.loads(s)["ahcc_ros"] for s in out["out"].splitlines() if s.startswith('{"ahcc_ros"')][0]
+    growth = rss_end - rss_1k
+    record("ros_native_rss", {"frames_sent": 111_000, "counters": summary, "rss_after_1k_mb": round(rss_1k / 2**20, 2),
+                              "rss_at_end_mb": round(rss_end / 2**20, 2), "growth_kb": round(growth / 1024, 1),
+                              "target_growth_kb": 1024})
+    assert summary["processed"] >= 101_000, f"only {summary['processed']} frames processed: {summary}"
+    assert growth <= 2**20, f"RSS grew by {growth / 1024:.0f} KB between 1,000 and {summary['processed']} frames"

@@ -108,10 +108,7 @@ def test_the_checker_sees_an_upward_import(tmp_path: Path) -> None:
     assert _layer(found[0]) not in BELOW["engine"] and _layer(found[1]) in BELOW["engine"]
 
 
-NATIVE_LAYERS = ("engine", "pipeline", "train")
-#: Every compiled submodule: the layers the package calls, and ``stream`` (the C++ ROS node's plan
-#: detector and tracker, bound for the tests that hold them equal to the Python ones).
-COMPILED_LAYERS = NATIVE_LAYERS + ("stream",)
+NATIVE_LAYERS = ("engine", "pipeline", "train", "stream")
 
 
 def _core_uses(path: Path) -> List[Tuple[int, str]]:
@@ -167,8 +164,8 @@ def test_stubs_list_exactly_the_compiled_names() -> None:
         stubs = SOURCE_PKG / "_core"
     compiled = {n for n in dir(_core) if not n.startswith("_")}
     assert _stub_names(stubs / "__init__.pyi") == compiled
-    assert set(COMPILED_LAYERS) <= compiled
-    for sub in COMPILED_LAYERS:
+    assert set(NATIVE_LAYERS) <= compiled
+    for sub in NATIVE_LAYERS:
         mod = getattr(_core, sub)
         assert _stub_names(stubs / f"{sub}.pyi") == {n for n in dir(mod) if not n.startswith("_")}, sub
 
@@ -206,7 +203,7 @@ def test_reference_pipeline_runs_with_every_native_kernel_broken(monkeypatch: py
     def broken(*args: object, **kwargs: object) -> None:
         raise AssertionError("a native kernel ran under the reference pipeline")
 
-    for mod in [_core] + [getattr(_core, sub) for sub in COMPILED_LAYERS]:
+    for mod in [_core] + [getattr(_core, sub) for sub in NATIVE_LAYERS]:
         for name in dir(mod):
             fn = getattr(mod, name)
             if not name.startswith("__") and callable(fn) and not isinstance(fn, type):

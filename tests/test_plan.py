@@ -175,3 +175,18 @@ def test_a_missing_plan_file_and_a_non_detector_are_errors(tmp_path: Path) -> No
     with pytest.raises(TypeError, match="Detector"):
         plan_text("orange")
     assert GOOD.startswith(PLAN_HEADER + "\n")
+
+
+def test_latency_stats_percentiles_in_fixed_memory() -> None:
+    """The nodes' timings (cpp/include/ahcc/stream/latency.hpp): percentiles within 0.5 % of NumPy's."""
+    rng = np.random.default_rng(2)
+    v = np.concatenate([rng.lognormal(1.5, 0.6, 50_000), rng.uniform(0.002, 0.01, 100), [250.0, 4000.0]])
+    st = _core.stream.LatencyStats()
+    assert st.count == 0 and np.isnan(st.percentile(50))
+    for x in v:
+        st.add(float(x))
+    assert st.count == len(v)
+    for q in (0, 5, 50, 95, 99, 100):
+        assert st.percentile(q) == pytest.approx(np.percentile(v, q), rel=0.005), q
+    with pytest.raises(ValueError, match="q must be"):
+        st.percentile(101)

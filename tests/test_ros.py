@@ -88,7 +88,7 @@ def test_positions_against_labels_malformed_and_shutdown(master: RosMaster, kind
     for f in FRAMES[:2]:
         items.append({"path": path[f], "repeat": REPEAT, "tag": f})
     for bad in ("short", "step", "zero", "yuv422"):
-        items.append({"malformed": bad, "tag": "bad", "wait": 1.0})
+        items.append({"malformed": bad, "tag": "bad", "wait": 0.3})
     for f in FRAMES[2:]:
         items.append({"path": path[f], "repeat": REPEAT, "tag": f})
     # the same scene as rgb8 gives the same answer; mono8 is decoded and processed (no colour: no ball expected)
@@ -159,7 +159,7 @@ def test_slow_frames_are_dropped_not_queued(master: RosMaster, kind: str) -> Non
     f = str(next(p for p in sample_frames() if p.name == "astronaut.jpg"))
     node = _node(master, kind, "--ball-topic", "/ahcc/ball2", "--model", str(model_path("proto")), name="node2")
     try:
-        result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball2", mode="rate", fps=60.0, timeout=3.0,
+        result = run_probe(master, dict(TOPICS, ball_topic="/ahcc/ball2", mode="rate", fps=60.0, timeout=2.0,
                                         frames=[{"path": f, "repeat": 60}]))
         time.sleep(0.5)
     finally:

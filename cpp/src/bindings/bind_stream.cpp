@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ahcc/stream/latency.hpp"
 #include "ahcc/stream/plan.hpp"
 #include "ahcc/stream/tracker.hpp"
 #include "convert.hpp"
@@ -78,4 +79,9 @@ void bind_stream(py::module_& m) {
                 return py::make_tuple(ahcc::track_state_name(o.state), o.x, o.y, o.vx, o.vy, o.r, o.matched, o.hits, o.misses, o.frame);
             },
             py::arg("dets"), py::arg("dt"));
+    py::class_<ahcc::LatencyStats>(m, "LatencyStats")
+        .def(py::init<>())
+        .def("add", &ahcc::LatencyStats::add, py::arg("ms"))
+        .def_property_readonly("count", &ahcc::LatencyStats::count)
+        .def("percentile", &ahcc::LatencyStats::percentile, py::arg("q"));
 }

@@ -29,6 +29,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "ahcc/stream/latency.hpp"
 #include "ahcc/stream/plan.hpp"
 #include "ahcc/stream/tracker.hpp"
 
@@ -273,16 +274,6 @@ cv::Mat annotate(const cv::Mat& img, const std::vector<ahcc::BallDetection>& det
     return out;
 }
 
-/// NumPy's default percentile (linear between the closest ranks), or NaN for no value.
-double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    const double pos = q / 100.0 * static_cast<double>(v.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(pos));
-    const size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
-}
-
 std::string json_ms(double v) {
     if (std::isnan(v)) return "null";
     char b[48];
@@ -315,10 +306,10 @@ public:
         std::ostringstream s;
         s << "{\"received\": " << received_ << ", \"processed\": " << processed_ << ", \"dropped_stale\": " << dropped_stale_
           << ", \"malformed\": " << malformed_ << ", \"errors\": " << errors_ << ", \"published\": " << published_
-          << ", \"detect_ms_median\": " << json_ms(percentile(detect_ms_, 50))
-          << ", \"detect_ms_p95\": " << json_ms(percentile(detect_ms_, 95))
-          << ", \"receive_to_publish_ms_median\": " << json_ms(percentile(process_ms_, 50))
-          << ", \"receive_to_publish_ms_p95\": " << json_ms(percentile(process_ms_, 95)) << "}";
+          << ", \"detect_ms_median\": " << json_ms(detect_ms_.percentile(50))
+          << ", \"detect_ms_p95\": " << json_ms(detect_ms_.percentile(95))
+          << ", \"receive_to_publish_ms_median\": " << json_ms(process_ms_.percentile(50))
+          << ", \"receive_to_publish_ms_p95\": " << json_ms(process_ms_.percentile(95)) << "}";
         return s.str();
     }
 
@@ -370,7 +361,7 @@ private:
         }
         const Clock::time_point t0 = Clock::now();
         const std::vector<ahcc::BallDetection> dets = detector_.detect(img);
-        detect_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        detect_ms_.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         const ahcc::TrackOut track = tracker_.update(dets, dt);
         if (track.state == ahcc::TrackState::tracking || (track.state == ahcc::TrackState::coasting && publish_coasting_)) {
             geometry_msgs::PointStamped out;
@@ -389,7 +380,7 @@ private:
             pub_img_.publish(im);
         }
         ++processed_;
-        process_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t_in).count());
+        process_ms_.add(std::chrono::duration<double, std::milli>(Clock::now() - t_in).count());
     }
 
     const ahcc::PlanDetector& detector_;
@@ -406,7 +397,7 @@ private:
     bool stop_ = false;
     long long received_ = 0, dropped_stale_ = 0;                           // the callback's (under mu_)
     long long processed_ = 0, malformed_ = 0, errors_ = 0, published_ = 0;  // the worker's
-    std::vector<double> detect_ms_, process_ms_;
+    ahcc::LatencyStats detect_ms_, process_ms_;  // fixed memory, however long the node runs
 };
 
 /// The plan path from --plan or a `_plan:=FILE` argument (before the master is up), or "".

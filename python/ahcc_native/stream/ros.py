@@ -53,8 +53,6 @@ import time
 import warnings
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-import numpy as np
-
 __all__ = ["DIST_PACKAGES", "PARAMS", "RosUnavailable", "import_rospy", "BallNode", "add_arguments", "main", "native_node_path",
            "run_native"]
 
@@ -120,8 +118,11 @@ class BallNode:
         self.publish_coasting = publish_coasting
         self.stats: Dict[str, int] = {"received": 0, "processed": 0, "dropped_stale": 0, "malformed": 0,
                                       "errors": 0, "published": 0}
-        self._detect_ms: List[float] = []
-        self._process_ms: List[float] = []
+        from .. import _core
+
+        # the timings' percentiles in fixed memory, however long the node runs (cpp/include/ahcc/stream/latency.hpp)
+        self._detect_ms = _core.stream.LatencyStats()
+        self._process_ms = _core.stream.LatencyStats()
         self._cv = threading.Condition()
         self._latest: Optional[Tuple[Any, float, int]] = None
         self._last_received = 0
@@ -181,7 +182,7 @@ class BallNode:
             return
         t0 = time.perf_counter()
         dets = self.detector.detect(img)
-        self._detect_ms.append(1e3 * (time.perf_counter() - t0))
+        self._detect_ms.add(1e3 * (time.perf_counter() - t0))
         track = self.tracker.update(dets, float(dt))
         if track.state == "tracking" or (track.state == "coasting" and self.publish_coasting):
             out = self._gm.PointStamped()
@@ -198,7 +199,7 @@ class BallNode:
             im.data = ann.tobytes()
             self.pub_img.publish(im)
         self.stats["processed"] += 1
-        self._process_ms.append(1e3 * (time.perf_counter() - t_in))
+        self._process_ms.add(1e3 * (time.perf_counter() - t_in))
 
     def close(self) -> None:
         """Stop taking frames and end the worker (it finishes the frame in hand)."""
@@ -209,8 +210,8 @@ class BallNode:
         self._worker.join(timeout=10.0)
 
     def summary(self) -> Dict[str, Any]:
-        def q(v: List[float], p: float) -> Optional[float]:
-            return round(float(np.percentile(v, p)), 3) if v else None
+        def q(v: Any, p: float) -> Optional[float]:
+            return round(float(v.percentile(p)), 3) if v.count else None
 
         return dict(self.stats, detect_ms_median=q(self._detect_ms, 50), detect_ms_p95=q(self._detect_ms, 95),
                     receive_to_publish_ms_median=q(self._process_ms, 50), receive_to_publish_ms_p95=q(self._process_ms, 95))
