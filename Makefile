@@ -108,13 +108,16 @@ SAN_TESTS ?= tests
 # same engine code runs in test_cascade's other tests on real photos), and test_fit (ahcc fit's whole
 # recipe, minutes of cascade training: the trainer's native code runs under ASan in test_train) and
 # test_synth (rendered scenes: NumPy and cv2 only, none of our native code), and the error tests run
-# against the NumPy reference instead of the engine (ids with "ahcc_native.reference": no native code).
+# against the NumPy reference instead of the engine (ids with "ahcc_native.reference": no native code), and
+# test_field_hue's comparison with the NumPy reference pipeline (36 s of NumPy under ASan for one native
+# detect(), which test_plan runs on the same frame and model).
 # The fuzz tests of mutated cascade files run 100 cases per mutation there instead of 500
 # (AHCC_FUZZ_CASES; their time is the Python XML parser's, the native code they reach is small and
 # make fuzz replays its coverage-guided inputs under the sanitizer). The whole suite
 # (make test-sanitize) takes about 30 minutes here, twice the subset.
 SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py --ignore=tests/test_synth.py \
-  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv and not ahcc_native.reference"
+  -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv and not ahcc_native.reference \
+  and not native_and_reference_agree_where_the_field_moves"
 SAN_CI_ENV = AHCC_FUZZ_CASES=100
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").

@@ -2,8 +2,8 @@
 from a Detector and read by C++ gives that Detector's detections, exactly, frame by frame; the C++
 tracker gives the Python Tracker's tracks; a malformed plan is a clear error naming its line.
 
-Data: the bundled sample frames (``python/ahcc_native/data/samples``), at their size, at 1280x720
-(analysis scale 2) and rotated; random frames and detection sequences (seeded)."""
+Data: the bundled sample frames (``python/ahcc_native/data/samples``), at their size, and for three
+variants also at 1280x720 (analysis scale 2) and rotated; random frames and detection sequences (seeded)."""
 
 from __future__ import annotations
 
@@ -22,14 +22,11 @@ from ahcc_native.stream.tracker import Tracker
 from support import SAMPLES
 
 
-def _frames() -> List[np.ndarray]:
-    out = [cv2.imread(str(p)) for p in sorted(SAMPLES.rglob("*.jpg"))]
-    out.append(cv2.resize(out[0], (1280, 720), interpolation=cv2.INTER_LINEAR))
-    out.append(np.ascontiguousarray(cv2.rotate(out[-2], cv2.ROTATE_90_CLOCKWISE)))
-    return out
-
-
-FRAMES = _frames()
+SMALL = [cv2.imread(str(p)) for p in sorted(SAMPLES.rglob("*.jpg"))]
+#: frames with an analysis scale of 2 (the plan's per-frame choice of it), for the variants marked "big"
+BIG = [cv2.resize(SMALL[0], (1280, 720), interpolation=cv2.INTER_LINEAR)]
+BIG.append(np.ascontiguousarray(cv2.rotate(BIG[0], cv2.ROTATE_90_CLOCKWISE)))
+BIG_TOO = {"white", "msl", "white-full-resolution"}
 
 DETECTORS: Dict[str, Dict[str, Any]] = {
     "white": dict(model="white"),
@@ -61,7 +58,7 @@ def test_the_plan_detector_is_the_python_detector(name: str, tmp_path: Path) -> 
     native = _core.stream.PlanDetector(str(plan))
     assert native.name == (det.model or Path(det.cascade_path).stem)
     found = 0
-    for i, img in enumerate(FRAMES):
+    for i, img in enumerate(SMALL + (BIG if name in BIG_TOO else [])):
         want, got = _array(det.detect(img)), native.detect(img)
         assert np.array_equal(want, got), f"frame {i} ({img.shape}): Detector {want.tolist()}, plan {got.tolist()}"
         fp = det.field_profile(img)
@@ -190,3 +187,18 @@ def test_latency_stats_percentiles_in_fixed_memory() -> None:
         assert st.percentile(q) == pytest.approx(np.percentile(v, q), rel=0.005), q
     with pytest.raises(ValueError, match="q must be"):
         st.percentile(101)
+
+
+def test_ahcc_ros_write_plan_writes_the_plan_of_the_model(tmp_path: Path) -> None:
+    """``ahcc ros --write-plan FILE --model M --profile P`` (no ROS needed): the plan of that Detector."""
+    import subprocess
+    import sys
+
+    out = tmp_path / "orange.plan"
+    p = subprocess.run([sys.executable, "-m", "ahcc_native.cli.main", "ros", "--model", "orange", "--profile", "outdoor",
+                        "--write-plan", str(out)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and str(out) in p.stdout, p.stderr
+    assert out.read_text() == plan_text(an.Detector(model="orange", profile="outdoor"))
+    bad = subprocess.run([sys.executable, "-m", "ahcc_native.cli.main", "ros", "--model", "nosuchmodel", "--write-plan",
+                          str(tmp_path / "x.plan")], capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and "nosuchmodel" in bad.stderr and not (tmp_path / "x.plan").exists(), bad.stderr

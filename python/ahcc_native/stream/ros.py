@@ -236,6 +236,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="run the C++ node (ahcc_ros_node) with the same topics, parameters and counters: the model is "
                         "written as a plan and the C++ program replaces this process (model and profile: flags or "
                         "_model:=/_profile:= only)")
+    p.add_argument("--write-plan", metavar="FILE", default=None,
+                   help="write the plan of the model (and profile) to FILE for ahcc_ros_node --plan FILE, and exit")
     p.add_argument("remappings", nargs="*", metavar="NAME:=VALUE", help="ROS remappings and _param:=value settings")
 
 
@@ -289,6 +291,26 @@ def native_argv(args: argparse.Namespace, exe: str, plan: str) -> List[str]:
     return argv + [r for r in args.remappings if r.split(":=", 1)[0] not in ("_model", "_profile")]
 
 
+def _plan_detector(args: argparse.Namespace) -> Any:
+    """The Detector of ``--native`` and ``--write-plan``: model and profile from the flags, else from
+    ``_model:=`` / ``_profile:=``."""
+    from ..pipeline.detector import Detector
+
+    given = dict(r.split(":=", 1) for r in args.remappings)
+    model = args.model if args.model is not None else given.get("_model", "")
+    profile = args.profile if args.profile is not None else given.get("_profile", "")
+    return Detector(model=model or None, profile=profile or None)
+
+
+def write_plan_only(args: argparse.Namespace) -> int:
+    """``--write-plan FILE``: the plan of the model (and profile) for ``ahcc_ros_node --plan FILE``; no ROS needed."""
+    from ..pipeline.plan import write_plan
+
+    path = write_plan(_plan_detector(args), args.write_plan)
+    print(f"ahcc ros: plan written to {path} (run: {NATIVE_NODE} --plan {path})")
+    return 0
+
+
 def run_native(args: argparse.Namespace) -> int:
     """``--native``: build the Detector here (every check of the Python node), write its plan
     (``pipeline.plan``) to a temporary file and replace this process with ``ahcc_ros_node``, which reads
@@ -296,16 +318,12 @@ def run_native(args: argparse.Namespace) -> int:
     (the flag wins); a value on the ROS parameter server is not read for these two."""
     import tempfile
 
-    from ..pipeline.detector import Detector
     from ..pipeline.plan import write_plan
 
     exe = native_node_path()
     if exe is None:
         raise RosUnavailable(f"the C++ node {NATIVE_NODE} was not built with this package: {NATIVE_HINT}")
-    given = dict(r.split(":=", 1) for r in args.remappings)
-    model = args.model if args.model is not None else given.get("_model", "")
-    profile = args.profile if args.profile is not None else given.get("_profile", "")
-    detector = Detector(model=model or None, profile=profile or None)
+    detector = _plan_detector(args)
     fd, plan = tempfile.mkstemp(prefix="ahcc-plan-", suffix=".txt")
     os.close(fd)
     try:
@@ -326,6 +344,8 @@ def run(args: argparse.Namespace) -> int:
     for r in args.remappings:
         if ":=" not in r:
             raise ValueError(f"unexpected argument {r!r} (ROS remappings look like name:=value)")
+    if getattr(args, "write_plan", None):
+        return write_plan_only(args)
     if getattr(args, "native", False):
         return run_native(args)
     rospy, sensor_msgs, geometry_msgs = import_rospy()
