@@ -135,7 +135,7 @@ SAN_OPT ?= -O1 -DNDEBUG
 FUZZ_SECONDS ?= 20
 FUZZ_SEED ?= 1
 FUZZ_LONG_RUNS ?= 1000000
-FUZZ_TARGETS := cascade_xml vec datasets image_api
+FUZZ_TARGETS := cascade_xml vec datasets image_api plan
 
 .PHONY: test-sanitize test-sanitize-ci fuzz fuzz-long valgrind
 

@@ -6,6 +6,7 @@ Every seed is a real file or made from one:
   with only the features those stages use, renumbered (new layout: HAAR, HAAR with tilted features,
   LBP; the old haartraining layout keeps its inline rectangles), plus three cascades our trainer wrote
   (HAAR BASIC depth 1, HAAR ALL depth 2, LBP) on 12x12 crops of the bundled sample frames.
+* ``plan``: plans of the short cascades above and of a colour-only pipeline (``plan_seeds``).
 * ``vec``: ``samples.write_vec`` files of 12x12, 24x24 and 24x12 crops of the sample frames.
 * ``datasets``: the bundled robocup_msl YOLO label file, a VOC annotation, an info file and a bg file
   naming the assets, each behind the target's layout and cut bytes (see fuzz_datasets.py).
@@ -98,6 +99,19 @@ def trained_cascades(out: Path) -> None:
     shutil.rmtree(tmp)
 
 
+def plan_seeds(cascades: Path, out: Path) -> None:
+    """Plans (pipeline.plan) of the short cascades in ``cascades`` and of a colour-only pipeline."""
+    import ahcc_native as an
+    from ahcc_native.pipeline.plan import plan_text
+
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("lbp_frontalface_improved_1st", "frontalface_default_2st", "russian_plate_tilted_1st", "old_licence_plate_1st"):
+        det = an.Detector(cascade=str(cascades / f"{name}.xml"), stages=("hsv", "cascade"), profile="indoor", min_radius=6,
+                          max_radius=24)
+        (out / f"{name}.plan").write_text(plan_text(det))
+    (out / "colour_only.plan").write_text(plan_text(an.Detector(model="orange", stages=("hull", "hsv"), profile="indoor")))
+
+
 def main() -> None:
     from ahcc_native.data import opencv_cascade
     from ahcc_native.train.samples import write_vec
@@ -106,7 +120,7 @@ def main() -> None:
         shutil.rmtree(CORPUS)
     if ASSETS.exists():
         shutil.rmtree(ASSETS)
-    for t in ("cascade_xml", "vec", "datasets", "image_api"):
+    for t in ("cascade_xml", "vec", "datasets", "image_api", "plan"):
         (CORPUS / t).mkdir(parents=True)
     ASSETS.mkdir()
     frames = _frames()
@@ -118,6 +132,8 @@ def main() -> None:
     (c / "lbp_frontalface_improved_1st.xml").write_bytes(cut_new_layout(opencv_cascade("lbpcascade_frontalface_improved.xml"), 1))
     (c / "old_licence_plate_1st.xml").write_bytes(cut_old_layout(opencv_cascade("haarcascade_licence_plate_rus_16stages.xml"), 1))
     trained_cascades(c)
+
+    plan_seeds(c, CORPUS / "plan")
 
     greys = [cv2.cvtColor(f, cv2.COLOR_BGR2GRAY) for f in frames]
     v = CORPUS / "vec"

@@ -34,7 +34,7 @@ from pathlib import Path
 FUZZ = Path(__file__).resolve().parent
 ROOT = FUZZ.parent
 OUT = ROOT / "out" / "fuzz"
-TARGETS = ("cascade_xml", "vec", "datasets", "image_api")
+TARGETS = ("cascade_xml", "vec", "datasets", "image_api", "plan")
 DONE = re.compile(r"Done (\d+) runs in (\d+) second")
 STATUS = re.compile(r"#(\d+)\s+\w+.*?exec/s: (\d+) rss: (\d+)Mb")
 

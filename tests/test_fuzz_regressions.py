@@ -57,7 +57,7 @@ def test_crash_input_replays_cleanly(target: str, path: Path) -> None:
 
 def test_seed_corpora_run_cleanly() -> None:
     # the harnesses themselves: every seed goes through its target's check without a report
-    for name in ("cascade_xml", "vec", "datasets"):
+    for name in ("cascade_xml", "vec", "datasets", "plan"):
         check = _target(name).check
         seeds = sorted((FUZZ / "corpus" / name).iterdir())
         assert seeds, name

@@ -202,3 +202,16 @@ def test_ahcc_ros_write_plan_writes_the_plan_of_the_model(tmp_path: Path) -> Non
     bad = subprocess.run([sys.executable, "-m", "ahcc_native.cli.main", "ros", "--model", "nosuchmodel", "--write-plan",
                           str(tmp_path / "x.plan")], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "nosuchmodel" in bad.stderr and not (tmp_path / "x.plan").exists(), bad.stderr
+
+
+@pytest.mark.parametrize("value", ["2147483647", "-2147483648"])
+def test_a_plan_rectangle_at_int32_extremes_is_refused_not_overflowed(tmp_path: Path, value: str) -> None:
+    """The engine's window check (cascade.cpp) adds a rectangle's x and width in 64 bits: a plan reaches
+    it without the Python loader's checks (UBSan reported the signed overflow; fuzz/regressions/plan)."""
+    lines = GOOD.splitlines()
+    k = next(i for i, line in enumerate(lines) if line.startswith("rects "))
+    t = lines[k].split()
+    t[2] = value
+    lines[k] = " ".join(t)
+    with pytest.raises(ValueError, match="feature 0 rectangle 0 outside the window"):
+        _core.stream.PlanDetector(_plan(tmp_path, "\n".join(lines) + "\n"))

@@ -79,14 +79,16 @@ Model prepare(CascadeData d) {
     m.num_features = static_cast<int>(nfeat);
     for (size_t f = 0; f < nfeat; ++f) {
         if (lbp) {
-            const int* q = &d.rects[f * 4];
+            // in 64 bits: a model read from a plan file reaches these checks with any int32 values
+            const int* r = &d.rects[f * 4];
+            const long long q[4] = {r[0], r[1], r[2], r[3]};
             if (q[2] <= 0 || q[3] <= 0 || q[0] < 0 || q[1] < 0 || q[0] + 3 * q[2] > m.W || q[1] + 3 * q[3] > m.H)
                 bad("LBP feature " + std::to_string(f) + " outside the window");
             continue;
         }
         for (int r = 0; r < 3; ++r) {
             const int* q = &d.rects[f * 12 + static_cast<size_t>(r) * 4];
-            const int x = q[0], y = q[1], w = q[2], h = q[3];
+            const long long x = q[0], y = q[1], w = q[2], h = q[3];  // 64 bits: no overflow on any int32
             const bool ok = d.tilted[f] ? (w >= 0 && h >= 0 && x - h >= 0 && y >= 0 && x + w <= m.W && y + w + h <= m.H)
                                         : (w >= 0 && h >= 0 && x >= 0 && y >= 0 && x + w <= m.W && y + h <= m.H);
             if (!ok) bad("feature " + std::to_string(f) + " rectangle " + std::to_string(r) + " outside the window");
