@@ -63,15 +63,17 @@ test: setup
 # copy of the test venv (5 s, where a fresh venv's installs took 47 s) with the 4.x wheel replaced by
 # the newest 5.x. A copied venv's bin/ scripts still name the old venv's python, so everything in it
 # runs as `bin/python -m ...`. The ROS tests run the Python node alone there (AHCC_ROS_NODES): the C++
-# node loads no cv2 wheel, and its plan is written and checked against the Detector by test_plan. The fuzz tests of mutated cascade files run 100 cases per mutation there
-# instead of 500 (AHCC_FUZZ_CASES): they reach the XML parser and the engine, which do not change with
-# the OpenCV wheel, and `make test` has just run all 500.
+# node loads no cv2 wheel, and its plan is written and checked against the Detector by test_plan.
+# tests/test_fuzz_cascade.py does not run there: it imports no cv2 and feeds only the engine (the XML
+# loader and the native code), which imports no cv2 either, so its results cannot change with the
+# wheel; `make test` has just run it against the same build.
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && cp -a $(VENV) $(VENV)-cv5 && rm -f $(VENV)-cv5/.deps $(VENV)-cv5/.installed
 	$(VENV)-cv5/bin/python -m pip install -q "opencv-python-headless>=5"
 	$(VENV)-cv5/bin/python -m pip install -q --force-reinstall --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -c "import cv2, sys; sys.exit(cv2.__version__.split('.')[0] != '5')"
-	AHCC_FUZZ_CASES=100 $(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py
+	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py \
+	  --ignore=tests/test_fuzz_cascade.py
 	AHCC_ROS_NODES=python $(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
@@ -111,14 +113,29 @@ SAN_TESTS ?= tests
 # against the NumPy reference instead of the engine (ids with "ahcc_native.reference": no native code), and
 # test_field_hue's comparison with the NumPy reference pipeline (36 s of NumPy under ASan for one native
 # detect(), which test_plan runs on the same frame and model).
-# The fuzz tests of mutated cascade files run 100 cases per mutation there instead of 500
-# (AHCC_FUZZ_CASES; their time is the Python XML parser's, the native code they reach is small and
-# make fuzz replays its coverage-guided inputs under the sanitizer). The whole suite
-# (make test-sanitize) takes about 30 minutes here, twice the subset.
+# The fuzz tests of mutated cascade files stay out too (their time is the Python XML parser's; the
+# loader and the engine they feed run under the sanitizer when make fuzz replays the coverage-guided
+# cascade_xml inputs, which reach further). SAN_CI_DESELECT leaves out single tests whose native code
+# runs under the sanitizer in a cheaper test of the same subset, measured under ASan on 2026-12-21:
+# - test_train's mining against the NumPy reader with two stages (101 s: the reference drives the
+#   cascade one window per call; the native mining runs in the stage-0 variants and in every training);
+# - test_train's scalar-root retraining (49 s: test_split_search_is_the_same_at_every_simd_level
+#   compares the scalar and vector root searches directly);
+# - seven of the nine stage subsets of the native-against-Python-orchestration comparison (73 s: every
+#   subset runs natively in test_native_equals_reference_on_the_analysis_image);
+# - two of the six tree sizes of test_deep_haar_trees (22 s: 7, 8, 32 and 33 nodes keep every size
+#   class of the vector walk and its edges).
+# The whole suite (make test-sanitize) takes about 30 minutes here, three times the subset.
+SAN_CI_DESELECT := $(addprefix --deselect ,\
+  tests/test_train.py::test_mining_follows_the_reference_reader[2-1] \
+  tests/test_train.py::test_mining_follows_the_reference_reader[2-2] \
+  tests/test_train.py::test_vector_root_search_does_not_change_the_result \
+  $(foreach s,cascade cascade+hough hull+cascade hull+cascade+hough hsv+cascade hsv+cascade+hough hull+hsv+cascade,\
+    tests/test_pipeline.py::test_native_pipeline_equals_python_orchestration_on_real_frames[$(s)]) \
+  tests/test_cascade.py::test_deep_haar_trees[3] tests/test_cascade.py::test_deep_haar_trees[12])
 SAN_CI_TESTS ?= tests --ignore=tests/test_reference.py --ignore=tests/test_ros.py --ignore=tests/test_fit.py --ignore=tests/test_synth.py \
   -k "not equals_opencv_on_real_photos and not truncated_cascades_equal_opencv and not ahcc_native.reference \
-  and not native_and_reference_agree_where_the_field_moves"
-SAN_CI_ENV = AHCC_FUZZ_CASES=100
+  and not native_and_reference_agree_where_the_field_moves and not test_mutated_cascade" $(SAN_CI_DESELECT)
 # libstdc++ is preloaded too: Python does not link it, and ASan's __cxa_throw interceptor must find it
 # at start-up (else the first C++ exception aborts with "CHECK failed: real___cxa_throw").
 # Python keeps its own small-object allocator (pymalloc) by default: the native code reads NumPy buffers
@@ -157,7 +174,7 @@ test-sanitize: $(SAN_VENV)/.installed
 	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_TESTS) -q -p no:cacheprovider
 
 test-sanitize-ci: $(SAN_VENV)/.installed
-	$(SAN_ENV) $(SAN_CI_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider $(XDIST)
+	$(SAN_ENV) $(SAN_VENV)/bin/python -m pytest $(SAN_CI_TESTS) -q -p no:cacheprovider $(XDIST)
 
 # Fuzzing (fuzz/README.md): every target FUZZ_SECONDS (CI: 20 s each), or FUZZ_LONG_RUNS executions
 # each, coverage-guided in the plain build; then every input the fuzzer kept, the seeds and the

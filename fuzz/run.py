@@ -22,6 +22,7 @@ status is non-zero when any target crashed or reported an error.
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import json
 import os
 import re
@@ -112,23 +113,31 @@ def main() -> int:
     ap.add_argument("--runs", type=int, default=0, help="executions per target instead of a time")
     ap.add_argument("--max-len", type=int, default=8192, help="largest input libFuzzer makes (bytes)")
     ap.add_argument("--seed", type=int, default=0, help="libFuzzer's -seed (0: a new one each run)")
+    ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
+                    help="targets fuzzed at once, one process each (default: 2, or 1 on a one-core machine)")
     ap.add_argument("--replay", action="store_true", help="run the kept inputs through check() instead of fuzzing")
     a = ap.parse_args()
     unknown = [t for t in a.targets if t not in TARGETS]
     if unknown:
         ap.error(f"unknown target(s) {', '.join(unknown)}; known: {', '.join(TARGETS)}")
+    if a.jobs < 1:
+        ap.error(f"--jobs must be at least 1, got {a.jobs}")
     if a.replay:
         return 1 if replay(a.targets or list(TARGETS)) else 0
     OUT.mkdir(parents=True, exist_ok=True)
     bad = 0
-    for name in a.targets or TARGETS:
-        r = run_target(name, a.seconds, a.runs, a.max_len, a.seed)
-        ok = r["exit_status"] == 0 and not r["crashes"] and not r["sanitizer_report"]
-        bad += not ok
-        print(f"fuzz {name}: {'ok' if ok else 'FAILED'}: {r['executions']} executions in {r['seconds']} s "
-              f"({r['exec_per_s']}/s), rss {r['rss_mb_first']} -> {r['rss_mb_last']} MB, corpus {r['corpus_files']}"
-              + (f", crashes {r['crashes']}" if r["crashes"] else "") + ("" if ok else f"; see {OUT / name / 'log.txt'}"),
-              flush=True)
+    names = a.targets or list(TARGETS)
+    # each target is its own single-threaded libFuzzer process: --jobs of them at once, one per core
+    # (2026-12-21, two targets 15 s each: 82-91 % of the executions each ran alone, in half the time)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        results = pool.map(lambda name: run_target(name, a.seconds, a.runs, a.max_len, a.seed), names)
+        for name, r in zip(names, results):
+            ok = r["exit_status"] == 0 and not r["crashes"] and not r["sanitizer_report"]
+            bad += not ok
+            print(f"fuzz {name}: {'ok' if ok else 'FAILED'}: {r['executions']} executions in {r['seconds']} s "
+                  f"({r['exec_per_s']}/s), rss {r['rss_mb_first']} -> {r['rss_mb_last']} MB, corpus {r['corpus_files']}"
+                  + (f", crashes {r['crashes']}" if r["crashes"] else "") + ("" if ok else f"; see {OUT / name / 'log.txt'}"),
+                  flush=True)
     return 1 if bad else 0
 
 

@@ -95,7 +95,9 @@ def to_gray(img: np.ndarray) -> np.ndarray:
 def rect_set(rects: np.ndarray) -> List[tuple]:
     """Rectangles as a sorted list of tuples (order depends on threading, the set does not)."""
     a = np.asarray(rects).reshape(-1, 4)
-    return sorted(map(tuple, a.tolist()))
+    # sorted by NumPy first (Python's sort of 10^5 tuples took a third of the OpenCV sweeps' time)
+    a = a[np.lexsort(a.T[::-1])]
+    return list(map(tuple, a.tolist()))
 
 
 # --- cascade files derived from the installed ones --------------------------------------------

@@ -21,12 +21,11 @@ tests 3 x 2,000.
 ``ahcc_native.reference`` (the NumPy reference; slow) or ``loader`` (only
 ``cascade_model.load_cascade``, no detection; for working on the loader).
 ``AHCC_FUZZ_REPORT=1`` (with ``-s``) prints how many mutants loaded and how many were rejected.
-``AHCC_FUZZ_CASES=N`` runs N cases per mutation kind instead of 500: the sanitizer subset of CI
-(``make test-sanitize-ci``) runs 100, because most of a case's time is the Python XML parser, which
-the sanitizer slows without checking it; the native loader and detector it feeds run under the
-sanitizer there, and ``make fuzz`` replays the coverage-guided ``cascade_xml`` inputs under it too.
-The OpenCV 5 run (``make test-cv5``) runs 100 too: the parser and the engine do not change with the
-OpenCV wheel, and ``make test`` has just run all 500 against the same build.
+``AHCC_FUZZ_CASES=N`` runs N cases per mutation kind instead of 500 (most of a case's time is the
+Python XML parser). Neither the sanitizer subset of CI (``make test-sanitize-ci``) nor the OpenCV 5 run
+(``make test-cv5``) runs the mutation tests: ``make fuzz`` replays the coverage-guided ``cascade_xml``
+inputs, which reach further, under the sanitizer, and this module imports no cv2 and feeds only the
+engine, which imports none either.
 """
 
 from __future__ import annotations
