@@ -13,7 +13,7 @@ APT_PACKAGES += ros-core python3-rospy python3-sensor-msgs python3-geometry-msgs
 APT_PACKAGES += libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
 SOURCES := pyproject.toml CMakeLists.txt $(shell find cpp python -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.py' -o -name '*.pyi' -o -name '*.xml' -o -name '*.json' \) 2>/dev/null)
 
-.PHONY: all setup system demo test test-cv5 bench models adapt-curve typecheck clean
+.PHONY: all setup system demo test test-cv5 test-cv5-ci bench models adapt-curve typecheck clean
 
 all: test
 
@@ -33,7 +33,9 @@ system:
 $(VENV)/.deps: | system
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
-	$(PIP) install -q "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" tqdm \
+# --no-compile: Python compiles a module when it is first imported (a fresh install byte-compiled every
+# module of every package: 51 s against 21 s on 2026-12-21)
+	$(PIP) install -q --no-compile "scikit-build-core>=0.10" "pybind11>=2.12" ninja numpy "$(CV4)" tqdm \
 	  pytest pytest-benchmark pytest-xdist hypothesis scikit-image "mypy==2.5.0" rosbags matplotlib atheris
 	touch $@
 
@@ -67,14 +69,24 @@ test: setup
 # tests/test_fuzz_cascade.py does not run there: it imports no cv2 and feeds only the engine (the XML
 # loader and the native code), which imports no cv2 either, so its results cannot change with the
 # wheel; `make test` has just run it against the same build.
+CV5_TESTS ?= tests --ignore=tests/test_ros.py --ignore=tests/test_fuzz_cascade.py
 test-cv5: setup
 	rm -rf $(VENV)-cv5 && cp -a $(VENV) $(VENV)-cv5 && rm -f $(VENV)-cv5/.deps $(VENV)-cv5/.installed
-	$(VENV)-cv5/bin/python -m pip install -q "opencv-python-headless>=5"
+	$(VENV)-cv5/bin/python -m pip install -q --no-compile "opencv-python-headless>=5"
 	$(VENV)-cv5/bin/python -m pip install -q --force-reinstall --no-deps build/wheels/*.whl
 	$(VENV)-cv5/bin/python -c "import cv2, sys; sys.exit(cv2.__version__.split('.')[0] != '5')"
-	$(VENV)-cv5/bin/python -m pytest tests -q -p no:cacheprovider $(XDIST) --ignore=tests/test_ros.py \
-	  --ignore=tests/test_fuzz_cascade.py
+	$(VENV)-cv5/bin/python -m pytest $(CV5_TESTS) -q -p no:cacheprovider $(XDIST)
 	AHCC_ROS_NODES=python $(VENV)-cv5/bin/python -m pytest tests/test_ros.py -q -p no:cacheprovider
+
+# CI checks OpenCV 5 in two runs instead of a third whole one: the sanitizer subset (test-sanitize-ci)
+# runs beside the 5.x wheel (SAN_OPENCV), and test-cv5-ci runs, beside it in the plain build, the
+# modules that the subset leaves out and that call cv2 (ahcc fit and rendered scenes: image reading,
+# warping, blurring and encoding) and the Python ROS node. The rest of what the subset leaves out
+# checks the engine or the NumPy reference against OpenCV (a 4.x claim, which make test checks) or
+# against each other; `make test-cv5` runs the whole suite beside 5.x.
+CV5_CI_TESTS := tests/test_fit.py tests/test_synth.py
+test-cv5-ci:
+	$(MAKE) test-cv5 CV5_TESTS="$(CV5_CI_TESTS)"
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
 # robocup_msl training splits) and measure every bundled model on the held-out frames (index % 5 == 4)
@@ -157,9 +169,15 @@ FUZZ_TARGETS := cascade_xml vec datasets image_api plan
 .PHONY: test-sanitize test-sanitize-ci fuzz fuzz-long valgrind
 
 # The sanitizer venv is a copy of the test venv (the same packages; 5 s, where installing them again
-# took 55 s); its bin/ scripts still name the old venv's python, so it is only run as `bin/python -m`.
+# took 55 s) with SAN_OPENCV, the newest OpenCV 5 wheel by default: the sanitizer subset then checks
+# the package beside 5.x too (see test-cv5-ci); its tests that compare against cv2.CascadeClassifier
+# skip there, and their native code runs under the sanitizer in the engine-against-NumPy-reference
+# tests on the same cascades. `make test-sanitize SAN_OPENCV="opencv-python-headless<5"` runs beside
+# 4.x. Its bin/ scripts still name the old venv's python, so it is only run as `bin/python -m`.
+SAN_OPENCV ?= opencv-python-headless>=5
 $(SAN_VENV)/.deps: $(VENV)/.deps
 	rm -rf $(SAN_VENV) && cp -a $(VENV) $(SAN_VENV) && rm -f $(SAN_VENV)/.deps $(SAN_VENV)/.installed
+	$(SAN_VENV)/bin/python -m pip install -q --no-compile "$(SAN_OPENCV)"
 	touch $@
 
 $(SAN_VENV)/.installed: $(SAN_VENV)/.deps $(SOURCES)

@@ -7,7 +7,7 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Callable, Optional, Sequence, Tuple
+from typing import Callable, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -62,30 +62,40 @@ def cmd_cascade(args: argparse.Namespace) -> int:
     return 0
 
 
+# The bundled model made for each sample folder's ball (data/samples/README.md); the demo runs each
+# frame with its folder's model unless --model names one for every frame.
+DEMO_MODELS = {"soccer_posneg": "white", "orange_ball": "orange", "robocup_msl": "msl"}
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     import cv2
 
-    from ..pipeline.detector import Detector
     from ..data import sample_frames
+    from ..pipeline.detector import Detector, draw, panel
+    from ..pipeline.registry import DEFAULT_MODEL_NAME
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     cv2.setNumThreads(1)
-    det = Detector(model=args.model)
-    colour = "learned colour table" if det.colour_model is not None else f"profile {det.profile}"
-    print(f"AHCC pipeline demo: model {det.model} ({det.bundle.path or det.cascade_path}), stages {'+'.join(det.stages)}, "
-          f"{colour}, OpenCV {cv2.__version__}")
+    detectors: Dict[str, Detector] = {}
+    print(f"AHCC pipeline demo, OpenCV {cv2.__version__}: "
+          + (f"model {args.model} on every frame" if args.model else
+             "each sample folder with the bundled model made for its ball (--model M: one model for all)"))
     panel_done = False
     for f in sample_frames():
+        model = args.model or DEMO_MODELS.get(f.parent.name, DEFAULT_MODEL_NAME)
+        if model not in detectors:
+            det = detectors[model] = Detector(model=model)
+            colour = "learned colour table" if det.colour_model is not None else f"profile {det.profile}"
+            print(f"model {det.model} ({det.bundle.path or det.cascade_path}): stages {'+'.join(det.stages)}, {colour}")
+        det = detectors[model]
         img = _read(str(f))
         dets, info = det.detect(img, debug=True)
         ms = _median_ms(lambda: det.detect(img), 3)
         name = f"{f.parent.name}/{f.name}" if f.parent.name != "samples" else f.name
-        print(f"  {name}: {img.shape[1]}x{img.shape[0]}, searched {100 * (info.candidates > 0).mean():.1f} % of the frame, "
-              f"{len(info.windows)} windows, {len(dets)} balls {[(d.x, d.y, d.w, d.h, round(d.score, 2)) for d in dets[:3]]}, "
-              f"{ms:.1f} ms")
-        from ..pipeline.detector import draw, panel
-
+        print(f"  {name} [{det.model}]: {img.shape[1]}x{img.shape[0]}, searched {100 * (info.candidates > 0).mean():.1f} % "
+              f"of the frame, {len(info.windows)} windows, {len(dets)} balls "
+              f"{[(d.x, d.y, d.w, d.h, round(d.score, 2)) for d in dets[:3]]}, {ms:.1f} ms")
         cv2.imwrite(str(out / (f.stem + "_balls.jpg")), draw(img, dets))
         if not panel_done and dets:
             cv2.imwrite(str(out / "panel.jpg"), panel(img, info, dets))
@@ -99,7 +109,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     d = sub.add_parser("demo", help="run on the bundled sample frames and write annotated images")
     d.add_argument("--out", default="out/demo", help="folder for the annotated images (default out/demo)")
-    d.add_argument("--model", default=None, help="a bundled model's name or a bundle folder (default: the default model)")
+    d.add_argument("--model", default=None,
+                   help="a bundled model's name or a bundle folder for every frame (default: each sample folder's own model)")
     d.set_defaults(func=cmd_demo)
     c = sub.add_parser("cascade", help="run an OpenCV cascade XML file on images (one JSON line per image)")
     c.add_argument("cascade", help="cascade XML file (OpenCV's new or old layout)")
