@@ -14,16 +14,19 @@ Two families:
   and its contiguous copy.
 
 Everything is derandomised and database-free, so CI sees the same cases on every run.  The
-mutation tests total 4 files x 5 mutation kinds x 500 = 10,000 cases, the random-argument
+mutation tests total 4 files x 5 mutation kinds x 200 = 4,000 cases, the random-argument
 tests 3 x 2,000.
 
 ``AHCC_FUZZ_IMPL`` picks the implementation: ``ahcc_native`` (default, the C++ engine),
 ``ahcc_native.reference`` (the NumPy reference; slow) or ``loader`` (only
 ``cascade_model.load_cascade``, no detection; for working on the loader).
 ``AHCC_FUZZ_REPORT=1`` (with ``-s``) prints how many mutants loaded and how many were rejected.
-``AHCC_FUZZ_CASES=N`` runs N cases per mutation kind instead of 500 (most of a case's time is the
-Python XML parser). Neither the sanitizer subset of CI (``make test-sanitize-ci``) nor the OpenCV 5 run
-(``make test-cv5``) runs the mutation tests: ``make fuzz`` replays the coverage-guided ``cascade_xml``
+``AHCC_FUZZ_CASES=N`` runs N cases per mutation kind instead of 200 (most of a case's time is the
+Python XML parser: 500 took about 165 of the suite's 1,140 worker-seconds of ``make test`` on 2026-12-21;
+``AHCC_FUZZ_CASES=2000 .venv/bin/python -m pytest tests/test_fuzz_cascade.py -n 2`` is a longer sweep,
+and ``make fuzz`` runs the coverage-guided ``cascade_xml`` target in every CI run). Neither the
+sanitizer subset of CI (``make test-sanitize-ci``) nor the OpenCV 5 run (``make test-cv5``) runs the
+mutation tests: ``make fuzz`` replays the coverage-guided ``cascade_xml``
 inputs, which reach further, under the sanitizer, and this module imports no cv2 and feeds only the
 engine, which imports none either.
 """
@@ -57,7 +60,7 @@ FUZZ_FILES = [
     "haarcascade_lefteye_2splits.xml",  # two-node trees, 195 KB
 ]
 MUTATIONS = ["flip", "numbers", "delete", "duplicate", "truncate"]
-CASES_PER_MUTATION = int(os.environ.get("AHCC_FUZZ_CASES", "500"))  # x 4 files x 5 mutations = 10,000
+CASES_PER_MUTATION = int(os.environ.get("AHCC_FUZZ_CASES", "200"))  # x 4 files x 5 mutations = 4,000
 RANDOM_CASES = 2000  # per random-argument test
 
 LOAD_ERRORS = (CascadeError, ValueError)  # FileNotFoundError cannot happen: the file is written
