@@ -10,7 +10,7 @@ libFuzzer), so this is mutation fuzzing of the seeds; ``make fuzz`` replays what
 
 Seeds (fuzz/corpus/plan/): plans written by ``pipeline.plan.plan_text`` for the one- and two-stage
 cascades of fuzz/corpus/cascade_xml (HAAR, tilted HAAR, LBP, the old layout) and for a colour-only
-pipeline (``cascade none``), each with a fixed ball profile (the colour table's 65 KB line is longer
+pipeline (``cascade none``, with an 8-pixel border), each with a fixed ball profile (the colour table's 65 KB line is longer
 than the fuzzer's inputs).
 """
 

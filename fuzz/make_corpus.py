@@ -109,7 +109,8 @@ def plan_seeds(cascades: Path, out: Path) -> None:
         det = an.Detector(cascade=str(cascades / f"{name}.xml"), stages=("hsv", "cascade"), profile="indoor", min_radius=6,
                           max_radius=24)
         (out / f"{name}.plan").write_text(plan_text(det))
-    (out / "colour_only.plan").write_text(plan_text(an.Detector(model="orange", stages=("hull", "hsv"), profile="indoor")))
+    (out / "colour_only.plan").write_text(plan_text(an.Detector(model="orange", stages=("hull", "hsv"), profile="indoor",
+                                                               border=8)))
 
 
 def main() -> None:

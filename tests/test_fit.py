@@ -29,7 +29,7 @@ def fitted(scenes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     # every step of the recipe, on a small cascade (a 16 x 16 window and few samples: seconds, not minutes)
     out = tmp_path_factory.mktemp("fit") / "model"
     fit([scenes], out, preset="fast", threads=1, progress=None, stages=4, stage_choices=2, score_frames=30,
-        bootstrap_stages=2, window=16, num_neg=400, min_positives=200, max_positives=400)
+        bootstrap_stages=2, window=16, num_neg=400, min_positives=200, max_positives=400, border="auto")
     return out
 
 
@@ -55,6 +55,9 @@ def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     assert "## Operating points tried (validation)" in report and "## Log" in report
     for png in ("confusion.png", "pr_curve.png"):
         assert (fitted / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # a quarter of the rendered balls are cut by the frame's edge: the frame is scanned inside a border
+    border = b.record["fit"]["sizes"]["border"]
+    assert border["cut_share"] > 0.02 and b.params["border"] == border["pixels"] == 2 * 16
     boot = b.record["fit"]["bootstrap"]
     assert boot["probe_stages"] == 2 and boot["hard_negatives"] >= 1  # the bootstrapping round ran
     assert not (fitted.parent / "model.work").exists()

@@ -26,7 +26,7 @@ SMALL = [cv2.imread(str(p)) for p in sorted(SAMPLES.rglob("*.jpg"))]
 #: frames with an analysis scale of 2 (the plan's per-frame choice of it), for the variants marked "big"
 BIG = [cv2.resize(SMALL[0], (1280, 720), interpolation=cv2.INTER_LINEAR)]
 BIG.append(np.ascontiguousarray(cv2.rotate(BIG[0], cv2.ROTATE_90_CLOCKWISE)))
-BIG_TOO = {"white", "msl", "white-full-resolution"}
+BIG_TOO = {"white", "msl", "white-full-resolution", "msl-border"}
 
 DETECTORS: Dict[str, Dict[str, Any]] = {
     "white": dict(model="white"),
@@ -41,6 +41,8 @@ DETECTORS: Dict[str, Dict[str, Any]] = {
     "msl-hough-opencv-groups": dict(model="msl", stages=("hsv", "cascade", "hough"), grouping="opencv", min_neighbors=1,
                                     min_score=-1.0, max_balls=0),
     "white-full-resolution": dict(model="white", analysis_scale=1),
+    # a border around the frame (boxes clipped back to it), every window kept
+    "msl-border": dict(model="msl", border=48, min_score=-1.0, max_balls=0),
 }
 
 
@@ -149,6 +151,7 @@ def _edit(key: str, value: str) -> str:
     (_edit("scorer", "2 1.0 2.0 0.0"), "0 or 10 weights"),
     (_edit("colour_lut", "hex 00ff"), "colour_lut"),
     (_edit("grouping", "average"), "grouping must be"),
+    (_edit("border", "600"), "border must be in [0, 512]"),
 ])
 def test_a_bad_plan_is_a_clear_error_naming_its_line(tmp_path: Path, text: str, says: str) -> None:
     path = _plan(tmp_path, text)

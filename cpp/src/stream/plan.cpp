@@ -29,7 +29,7 @@ const std::set<std::string> kCascadeArrays = {"stage_thresholds", "stage_tree_co
 const std::set<std::string> kKeys = {"name", "stages", "cascade", "ball", "colour_lut", "field", "field_hue_floor",
                                      "margin", "min_radius", "max_radius", "min_blob_area", "scale_factor",
                                      "min_neighbors", "num_threads", "hough_param1", "hough_param2", "candidates",
-                                     "scorer", "min_score", "max_balls", "grouping", "analysis_scale"};
+                                     "scorer", "min_score", "max_balls", "grouping", "analysis_scale", "border"};
 
 /// One `key value...` line: its tokens after the key, its number and its raw remainder.
 struct Line {
@@ -304,6 +304,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
         p.greedy_groups = l.tokens[0] == "greedy";
     }
     plan.analysis_scale = static_cast<int>(rd.int_key("analysis_scale", 0, 64));
+    plan.border = static_cast<int>(rd.int_key("border", 0, 512));
     rd.check_all_read();
     return plan;
 }
@@ -387,10 +388,25 @@ std::vector<BallDetection> PlanDetector::detect(const cv::Mat& bgr) const {
         p.ball = plan_.ball_choice == BallChoice::automatic ? (median_value(bgr) > plan_.switch_v ? plan_.outdoor : plan_.indoor)
                                                              : plan_.ball;
     }
-    p.field = field_for(bgr);
     p.analysis_scale = plan_.analysis_scale == 0 ? analysis_scale_for(bgr.rows, bgr.cols)
                                                  : std::min({plan_.analysis_scale, bgr.rows, bgr.cols});
-    return detect_balls(bgr, cascade_.get(), p);
+    const int P = plan_.border;
+    if (P == 0) {
+        p.field = field_for(bgr);
+        return detect_balls(bgr, cascade_.get(), p);
+    }
+    // Detector.detect with a border: the pipeline on the frame inside P black pixels, then boxes
+    // clipped to the frame (one wholly outside it dropped) and circles shifted (detector._unpad)
+    cv::Mat padded;
+    cv::copyMakeBorder(bgr, padded, P, P, P, P, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    p.field = field_for(padded);
+    std::vector<BallDetection> out;
+    for (const BallDetection& d : detect_balls(padded, cascade_.get(), p)) {
+        const int x0 = std::max(d.x - P, 0), y0 = std::max(d.y - P, 0);
+        const int x1 = std::min(d.x + d.w - P, bgr.cols), y1 = std::min(d.y + d.h - P, bgr.rows);
+        if (x1 > x0 && y1 > y0) out.push_back({x0, y0, x1 - x0, y1 - y0, d.cx - P, d.cy - P, d.r, d.score});
+    }
+    return out;
 }
 
 }  // namespace ahcc

@@ -35,12 +35,24 @@ def cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _border_arg(text: str) -> "int | str":
+    if text == "auto":
+        return text
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected auto or a number of pixels, got {text!r}") from None
+    if not 0 <= v <= 512:
+        raise argparse.ArgumentTypeError(f"expected auto or 0..512 pixels, got {v}")
+    return v
+
+
 def cmd_fit(args: argparse.Namespace) -> int:
     from ..train.fit import fit
 
     r = fit(args.datasets, args.out, preset=args.preset, part=args.part, name=args.name, on_error=args.on_error,
             progress=None if args.quiet else sys.stderr, init=args.init, val_fraction=args.val_fraction,
-            threads=args.threads, seed=args.seed)
+            threads=args.threads, seed=args.seed, border=args.border)
     v = r.validation
     print(json.dumps({"bundle": str(r.bundle), "seconds": r.seconds, "validation": {k: v.get(k) for k in
                       ("precision", "recall", "f1", "tp", "fp", "fn")}}))
@@ -104,5 +116,8 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
                         "cascade, learn colours, sizes, candidates, score and operating point (minutes, no training)")
     f.add_argument("--on-error", choices=("raise", "skip"), default="raise",
                    help="an unreadable image: stop (raise, default) or report it and leave it out (skip)")
+    f.add_argument("--border", type=_border_arg, default=None, metavar="auto|N",
+                   help="black pixels scanned around the frame, so that balls cut by its edge are found: N, or auto "
+                        "(twice the window when more than 2 %% of the labelled balls are cut; default 0)")
     f.add_argument("--quiet", action="store_true", help="no progress output")
     f.set_defaults(func=cmd_fit)

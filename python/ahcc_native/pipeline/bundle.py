@@ -24,7 +24,9 @@ that takes a model (``Detector(model=...)``, ``detect(frame, model=...)``, ``ahc
                    scale_factor, min_neighbors, min_radius, max_radius, margin, min_blob_area,
                    hough_param1, hough_param2, tolerance, and ``field_hue_floor`` (0: the field
                    profile as it is; else each frame's field profile starts at the frame's turf
-                   hue - 4 when that is lower, but not below this floor: ``Detector.field_profile``)
+                   hue - 4 when that is lower, but not below this floor: ``Detector.field_profile``),
+                   and ``border`` (0: none; else the frame is scanned with this many black pixels
+                   around it, so that a ball cut by the frame's edge is found: ``Detector.detect``)
 ``score``          null (the plain score) or ``{"weights": [10 numbers], "bias": b}``: the learned
                    score ``sigmoid(bias + weights . features)`` over ``SCORE_FEATURES``
 ``max_balls``      at most this many balls per frame (0: no limit); ``min_score``: the threshold
@@ -66,7 +68,8 @@ SCORE_FEATURES = ("log_neighbours", "ball_disc", "ball_ring", "field_disc", "fie
 #: The Detector's numeric parameters a bundle may set, with their defaults.
 PARAM_DEFAULTS: Dict[str, Any] = {"scale_factor": 1.1, "min_neighbors": 3, "min_radius": 6, "max_radius": 160,
                                   "margin": 16, "min_blob_area": 12, "hough_param1": 100.0, "hough_param2": 15.0,
-                                  "tolerance": 0.0, "grouping": "opencv", "field_hue_floor": 0}
+                                  "tolerance": 0.0, "grouping": "opencv", "field_hue_floor": 0,
+                                  "border": 0}
 PathLike = Union[str, "os.PathLike[str]"]
 
 
@@ -182,7 +185,7 @@ def _number(where: str, v: Any, lo: float, hi: float, integer: bool = False) -> 
 _PARAM_RANGES = {"scale_factor": (1.0001, 10.0, False), "min_neighbors": (0, 1000, True), "min_radius": (1, 100000, True),
                  "max_radius": (1, 1000000, True), "margin": (0, 1024, True), "min_blob_area": (1, 10**9, True),
                  "hough_param1": (1.0, 1e6, False), "hough_param2": (1.0, 1e6, False), "tolerance": (0.0, 1.0, False),
-                 "field_hue_floor": (0, 179, True)}
+                 "field_hue_floor": (0, 179, True), "border": (0, 512, True)}
 
 
 def load_bundle(path: PathLike) -> ModelBundle:

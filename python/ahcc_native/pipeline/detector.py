@@ -43,6 +43,11 @@ in frame pixels: the bands of the analysis image are mapped back to frame sizes,
 (``cpp/include/ahcc/pipeline/pipeline.hpp``, ``detect_balls``). So the cost of stages 1-2 stays near
 that of a 640x480 frame while the cascade still sees every pixel of the ball.
 
+Border: with ``border`` P > 0 (a bundle's ``pipeline.border``) the data flow above runs on the frame
+inside P black pixels, so that windows may reach past the frame's edge and a ball cut by it can be
+matched; boxes come back clipped to the frame, circles shifted (their centre may lie outside it).
+The ball colour (``"auto"``) and the analysis scale are chosen on the frame itself.
+
 Score: with a learned scorer (the model's ``score``), ``sigmoid(bias + weights . features)`` over the
 ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features``); otherwise
 ``neighbours * (1 + support)``, where ``support`` in [0, 1] is the fraction of 64 points on the
@@ -212,6 +217,10 @@ class Detector:
         analysis_scale: colour, field and candidates on every ``f``-th pixel (module docstring, "Large
             frames"); None: :func:`analysis_scale_for` each frame's size; 1: always full resolution.
             A frame smaller than ``f`` on a side is analysed at ``min(H, W)``.
+        border: black pixels added around the frame before the pipeline runs (0: none), so that the
+            cascade can scan windows that reach past the frame's edge: a ball cut by the edge (at a
+            robot's feet, say) is found. Boxes are then clipped to the frame (the part of the ball
+            in view), while ``cx, cy, r`` keep the whole ball, whose centre may lie outside the frame.
     """
 
     def __init__(
@@ -236,6 +245,7 @@ class Detector:
         min_score: Optional[float] = None,
         grouping: Optional[str] = None,
         analysis_scale: Optional[int] = None,
+        border: Optional[int] = None,
     ) -> None:
         from .bundle import CandidateRule, ModelBundle, resolve_model
 
@@ -303,6 +313,9 @@ class Detector:
         self.analysis_scale = None if analysis_scale is None else check_int("analysis_scale", analysis_scale, minimum=1)
         if self.analysis_scale is not None and self.analysis_scale > 64:
             raise ValueError(f"analysis_scale must be <= 64, got {self.analysis_scale}")
+        self.border = check_int("border", pick(border, "border"), minimum=0)
+        if self.border > 512:
+            raise ValueError(f"border must be <= 512, got {self.border}")
         self._clf = self._cascade(self.cascade_path, bundle.cascade_stages) if "cascade" in self.stages else None
 
     def _cascade(self, path: Union[str, Path], stages: Optional[int]) -> Any:
@@ -350,7 +363,12 @@ class Detector:
         prof = self.ball_profile(img)
         H, W = img.shape[:2]
         f = analysis_scale_for(H, W) if self.analysis_scale is None else min(self.analysis_scale, H, W)
-        return self._run(img, prof, bool(debug), f)
+        P = self.border
+        if not P:
+            return self._run(img, prof, bool(debug), f)
+        padded = np.zeros((H + 2 * P, W + 2 * P, 3), np.uint8)
+        padded[P:P + H, P:P + W] = img
+        return _unpad(self._run(padded, prof, bool(debug), f), P, H, W, bool(debug))
 
     def _run(self, img: np.ndarray, prof: HsvProfile, debug: bool, f: int) -> Any:
         """The whole data flow in one C++ call (``cpp/src/pipeline/pipeline.cpp``, ``detect_balls``); the NumPy
@@ -378,6 +396,35 @@ class Detector:
         return dets, DebugInfo(prof, mask(info["ball_mask"], 0), mask(info["field_mask"], 0), mask(info["roi"], 255),
                                mask(info["candidates"], 255), info["blobs"], info["raw_windows"], info["windows"],
                                [tuple(b) for b in info["bands"]], info["features"])
+
+def _unpad(out: Any, P: int, H: int, W: int, debug: bool) -> Any:
+    """The results of a run on a frame padded by ``P`` pixels, in the frame's coordinates: boxes
+    clipped to the frame (a box wholly outside it is dropped), circles shifted, masks cropped."""
+    dets, info = out if debug else (out, None)
+    keep, res = [], []
+    for k, d in enumerate(dets):
+        x0, y0 = max(d.x - P, 0), max(d.y - P, 0)
+        x1, y1 = min(d.x + d.w - P, W), min(d.y + d.h - P, H)
+        if x1 > x0 and y1 > y0:
+            keep.append(k)
+            res.append(Detection(x0, y0, x1 - x0, y1 - y0, d.cx - P, d.cy - P, d.r, d.score))
+    if not debug:
+        return res
+    assert info is not None
+
+    def crop(m: np.ndarray) -> np.ndarray:
+        return np.ascontiguousarray(m[P:P + H, P:P + W])
+
+    def shift(r: np.ndarray) -> np.ndarray:
+        r = np.asarray(r, np.int32).reshape(-1, 4).copy()
+        r[:, :2] -= P
+        return r
+
+    feats = np.asarray(info.features)
+    return res, DebugInfo(info.profile, crop(info.ball_mask), crop(info.field_mask), crop(info.roi),
+                          crop(info.candidates), shift(info.blobs), shift(info.raw_windows), shift(info.windows),
+                          [(lo, hi, st, crop(m)) for lo, hi, st, m in info.bands], feats[keep] if len(dets) else feats)
+
 
 _CACHE: Dict[Tuple[Any, ...], Detector] = {}
 _CACHE_LOCK = threading.Lock()

@@ -17,7 +17,8 @@ the model's stage count), ``ball`` (``fixed`` and six bounds, or ``auto SWITCH_V
 outdoor bounds, widened by the tolerance), ``colour_lut`` (``none`` or ``hex`` and 32768 cells),
 ``field`` (six bounds), ``field_hue_floor``, the pipeline's numbers (``margin`` ... ``hough_param2``),
 ``candidates`` (colour not_field density enlarge max_windows compact), ``scorer`` (count, weights,
-bias), ``min_score``, ``max_balls``, ``grouping`` and ``analysis_scale`` (0: chosen per frame size).
+bias), ``min_score``, ``max_balls``, ``grouping``, ``analysis_scale`` (0: chosen per frame size) and
+``border`` (black pixels around the frame, ``Detector(border=...)``).
 """
 
 from __future__ import annotations
@@ -93,7 +94,7 @@ def plan_text(detector: Any) -> str:
               f"{float(c.max_windows)!r} {int(c.rank == 'compact')}",
               "scorer 0 0.0" if sc is None else f"scorer {len(sc.weights)} {_nums(float(w) for w in sc.weights)} {float(sc.bias)!r}",
               f"min_score {float(d.min_score)!r}", f"max_balls {d.max_balls}", f"grouping {d.grouping}",
-              f"analysis_scale {0 if d.analysis_scale is None else d.analysis_scale}"]
+              f"analysis_scale {0 if d.analysis_scale is None else d.analysis_scale}", f"border {d.border}"]
     return "\n".join(lines) + "\n"
 
 

@@ -12,7 +12,11 @@
 3. **Sizes.** The window sizes span the labelled balls (``0.8 x`` the smallest to ``1.25 x`` the
    largest); when balls smaller than the cascade's window are common (more than 2 %), windows below
    it are scanned on enlarged crops (``enlarge`` up to ``max_enlarge``, 2: down to 12 pixels for the
-   24-pixel window; smaller balls are left out, they cost the most to scan).
+   24-pixel window; smaller balls are left out, they cost the most to scan). With ``border="auto"``
+   (off by default: docs/models.md says what it bought and cost on robocup_msl), when more than
+   ``CUT_SHARE`` (2 %) of the balls are cut by the frame's edge, the frame gets a black border of
+   twice the window (``Detector(border=...)``, ``_border``); with a border (auto or given), steps 5-6
+   cut their samples and negatives from the frames with it (``samples.whole_ball``).
 4. **Candidates.** For each rule (ball colour, not field colour, both; inside the field hull or
    not) and each learned ball profile (the most selective boxes at several recall targets), the
    candidate recall (balls whose centre lies on the band of their size), the searched share of the
@@ -93,6 +97,7 @@ class FitOptions:
     cascade_seconds: float = 1200.0   # no cascade stage is started after this (the last stages mine longest)
     bootstrap_stages: int = 10        # the bootstrapping round's short cascade (0: no round)
     max_hard_negatives: int = 4000
+    border: Union[int, str] = 0       # black pixels scanned around the frame; "auto": from the labels (_border)
     threads: Optional[int] = None
     seed: int = 0
 
@@ -103,6 +108,9 @@ class FitOptions:
             raise ValueError(f"threads must be >= 1, got {self.threads}")
         if not 1 <= self.stages <= 50:
             raise ValueError(f"stages must be in 1..50, got {self.stages}")
+        if self.border != "auto" and (isinstance(self.border, bool) or not isinstance(self.border, int)
+                                      or not 0 <= self.border <= 512):
+            raise ValueError(f"border must be 'auto' or an int in 0..512, got {self.border!r}")
 
 
 PRESETS: Dict[str, Dict[str, Any]] = {
@@ -275,6 +283,37 @@ def _sizes(items: Sequence[Any], window: int, max_enlarge: float) -> Tuple[int, 
                           "max": int(s.max())}, "share_below_window": round(small, 4)}
 
 
+#: Balls cut by the frame's edge, as a share of the labelled balls, above which the frame gets a border.
+CUT_SHARE = 0.02
+
+
+def _border(items: Sequence[Any], window: int) -> Tuple[int, Dict[str, Any]]:
+    """The frame's black border (``Detector(border=...)``) from the labels: twice the cascade's window
+    when more than ``CUT_SHARE`` of the labelled balls are cut by the frame's edge (``samples.is_cut``:
+    a ball at a robot's feet, at the fisheye's rim), else 0; a square window can match such a ball
+    only if it may reach past the edge."""
+    from ..data.datasets import image_size
+    from .samples import is_cut
+
+    n = cut = 0
+    for it in items:
+        if not len(it.boxes):
+            continue
+        W, H = image_size(it.path)
+        for b in it.boxes.tolist():
+            n += 1
+            cut += is_cut(b, W, H)
+    share = cut / n if n else 0.0
+    return (2 * window if share > CUT_SHARE else 0), {"cut_balls": cut, "balls": n, "cut_share": round(share, 4)}
+
+
+def _padded(img: np.ndarray, P: int) -> np.ndarray:
+    """The frame with ``P`` black pixels around it (as ``Detector.detect`` pads it)."""
+    if not P:
+        return img
+    return np.pad(img, ((P, P), (P, P)) + ((0, 0),) * (img.ndim - 2))
+
+
 def _ball_covered(bands: Sequence[Tuple[int, int, int, np.ndarray]], box: Sequence[int], scale_factor: float) -> bool:
     """Whether a band of the ball's size (one scale step of slack) has a window centre at the ball's centre."""
     x, y, w, h = (int(v) for v in box)
@@ -424,20 +463,27 @@ def _negatives(items: Sequence[Any], base: Any, use_hull: bool, window: int, log
     from ..pipeline.candidates import candidate_bands
     from ..data.datasets import read_image
     from ..engine.kernels import bgr_to_gray
+    from .samples import whole_ball
 
     rule = base.candidates
     lo_s, hi_s = 2 * base.params["min_radius"], 2 * base.params["max_radius"]
+    P = int(base.params.get("border", 0))
     bgs: List[np.ndarray] = []
     pixels = 0
     for k, it in enumerate(log.bar(items, "negatives")):
         img = read_image(it.path)
+        boxes = it.boxes
+        if P:  # the frame as the detector scans it: the border around it, the cut balls whole
+            H0, W0 = img.shape[:2]
+            boxes = np.asarray([whole_ball(b, W0, H0) for b in it.boxes.tolist()], np.int64).reshape(-1, 4) + [P, P, 0, 0]
+            img = _padded(img, P)
         bm, gm, roi = _masks(img, base)
         union = _union(candidate_bands(_cand_mask(bm, gm, roi, rule.colour, rule.not_field, use_hull), lo_s, hi_s,
                                        rule.density), bm.shape)
         grey = bgr_to_gray(img)
         H, W = union.shape
         generic = k % 4 == 0  # every fourth frame gives all of its ball-free area, so that the cascade
-        for x0, y0, x1, y1 in ball_free_rects(W, H, it.boxes, 0.5, window):  # also knows the rest of a scene
+        for x0, y0, x1, y1 in ball_free_rects(W, H, boxes, 0.5, window):  # also knows the rest of a scene
             if generic:
                 bgs.append(np.ascontiguousarray(grey[y0:y1, x0:x1]))
                 pixels += (x1 - x0) * (y1 - y0)
@@ -473,7 +519,8 @@ def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log
         dets = det.detect(img)
         if not dets:
             continue
-        grey = bgr_to_gray(img)
+        P = int(probe.params.get("border", 0))
+        grey = _padded(bgr_to_gray(img), P)  # crops reach into the border as the detector's windows do
         H, W = grey.shape
         boxes = np.asarray([(d.x, d.y, d.w, d.h) for d in dets], np.float64)
         iou = iou_matrix(boxes, it.boxes) if len(it.boxes) else np.zeros((len(dets), 0))
@@ -482,8 +529,9 @@ def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log
             inside = any(x <= cx < x + w and y <= cy < y + h for x, y, w, h in it.boxes.tolist())
             if inside or (iou.shape[1] and iou[k].max() >= 0.2):
                 continue
-            m = max(1, d.w // 4)
-            x0, y0, x1, y1 = max(d.x - m, 0), max(d.y - m, 0), min(d.x + d.w + m, W), min(d.y + d.h + m, H)
+            m = max(1, max(d.w, d.h) // 4)
+            x0, y0 = max(d.x + P - m, 0), max(d.y + P - m, 0)
+            x1, y1 = min(d.x + d.w + P + m, W), min(d.y + d.h + P + m, H)
             if x1 - x0 >= opt.window and y1 - y0 >= opt.window:
                 out.append(np.ascontiguousarray(grey[y0:y1, x0:x1]))
         if len(out) >= opt.max_hard_negatives:
@@ -602,7 +650,7 @@ def _cascade(fit_items: Sequence[Any], base: Any, use_hull: bool, rule: Any, lp:
     win = (opt.window, opt.window)
     n_boxes = sum(int((np.maximum(it.boxes[:, 2], it.boxes[:, 3]) >= 4).sum()) for it in fit_items if len(it.boxes))
     count = int(min(opt.max_positives, max(opt.min_positives, 3 * n_boxes)))
-    pos = make_samples(fit_items, win, count=count, seed=opt.seed, min_size=4)
+    pos = make_samples(fit_items, win, count=count, seed=opt.seed, min_size=4, border=int(base.params.get("border", 0)))
     # the work folder resumes an interrupted run of the same recipe on the same data, else starts anew
     key = json.dumps({"options": asdict(opt), "preset": preset, "rule": rule.as_dict(), "hull": use_hull,
                       "colour": cand_fig["chosen"]["colour_source"], "field": [lp.field.lower, lp.field.upper],
@@ -743,8 +791,16 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     from ..pipeline.bundle import PARAM_DEFAULTS, CandidateRule
     from ..pipeline.candidates import RANKS
 
+    if opt.border == "auto":
+        border, border_fig = _border(fit_items, opt.window)
+    else:
+        border, border_fig = int(opt.border), {"given": int(opt.border)}
+    size_fig["border"] = {"pixels": border, **border_fig}
+    if border:
+        log(f"border: {border} black pixels around the frame ({border_fig.get('cut_balls', '?')} balls cut by the "
+            "frame's edge)")
     params = dict(PARAM_DEFAULTS, min_radius=r_lo, max_radius=r_hi, scale_factor=opt.scale_factor, min_neighbors=1,
-                  grouping="greedy")
+                  grouping="greedy", border=border)
     base = ModelBundle(name or outdir.name, Path("."), None, lp.ball, lp.field, CandidateRule(enlarge=enlarge),
                        ("hull", "hsv", "cascade"), params)
     # the ball colour: a table learned on half of the labelled fitting frames, its thresholds (and the

@@ -17,7 +17,10 @@ sample order, so the same seed gives the same samples:
 * contrast factor uniform in [0.85, 1.15] about the crop's mean, then brightness factor in [0.85, 1.15];
 * Gaussian noise of sigma 5 grey levels; rounded and clipped to 0..255.
 
-Pixels outside the image are mirrored (``BORDER_REFLECT_101``).
+Pixels outside the image are mirrored (``BORDER_REFLECT_101``). With ``border`` > 0 the samples are
+made as ``Detector(border=...)`` scans: each image gets ``border`` black pixels around it first, and a
+box cut by the image's edge becomes the square window that best covers the ball there
+(:func:`whole_ball`), reaching up to ``border`` pixels past the edge.
 """
 
 from __future__ import annotations
@@ -32,7 +35,13 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-__all__ = ["read_vec", "write_vec", "vec_count", "make_samples", "crop_sample", "Augment", "write_atomic"]
+__all__ = ["read_vec", "write_vec", "vec_count", "make_samples", "crop_sample", "Augment", "write_atomic", "whole_ball",
+           "is_cut"]
+
+#: A box is cut by the frame's edge when it touches the edge (within this many pixels) and its longer
+#: side is more than ``CUT_RATIO`` times its shorter one.
+CUT_SLACK = 1
+CUT_RATIO = 1.15
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -175,6 +184,36 @@ def crop_sample(grey: np.ndarray, box: Union[Sequence[int], np.ndarray], window:
     return res
 
 
+def is_cut(box: Union[Sequence[int], np.ndarray], width: int, height: int) -> bool:
+    """Whether a box (x, y, w, h) is a ball cut by the edge of a ``width`` x ``height`` frame: it touches
+    the edge across its shorter side, and that side is clearly the shorter."""
+    x, y, w, h = (int(v) for v in box)
+    if max(w, h) <= CUT_RATIO * max(min(w, h), 1):
+        return False
+    if w < h:
+        return (x <= CUT_SLACK) != (x + w >= width - CUT_SLACK)
+    return (y <= CUT_SLACK) != (y + h >= height - CUT_SLACK)
+
+
+def whole_ball(box: Union[Sequence[int], np.ndarray], width: int, height: int,
+               reach: Optional[int] = None) -> Tuple[int, int, int, int]:
+    """For a box cut by the frame's edge (:func:`is_cut`), the square of the ball's diameter (its longer
+    side) on the far side of the cut, reaching at most ``reach`` pixels past the edge (None: no limit;
+    the square then shrinks to ``visible + reach``, centred on the box along the edge). Other boxes
+    are returned as they are."""
+    x, y, w, h = (int(v) for v in box)
+    if not is_cut((x, y, w, h), width, height):
+        return x, y, w, h
+    d = max(w, h)
+    if w < h:  # cut at the left or the right edge
+        s = d if reach is None else min(d, w + int(reach))
+        y0 = y + (h - s) // 2
+        return (x + w - s if x <= CUT_SLACK else x), y0, s, s
+    s = d if reach is None else min(d, h + int(reach))
+    x0 = x + (w - s) // 2
+    return x0, (y + h - s if y <= CUT_SLACK else y), s, s
+
+
 def _photometric(c: np.ndarray, rng: np.random.Generator, a: Augment) -> np.ndarray:
     v = c.astype(np.float64)
     ct = 1.0 + rng.uniform(-a.contrast, a.contrast)
@@ -189,7 +228,7 @@ def _photometric(c: np.ndarray, rng: np.random.Generator, a: Augment) -> np.ndar
 
 def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optional[int] = None, seed: int = 0,
                  augment: Optional[Augment] = None, keep_original: bool = True, part: str = "all",
-                 min_size: int = 8, on_error: str = "raise", log: Optional[Any] = None) -> np.ndarray:
+                 min_size: int = 8, on_error: str = "raise", log: Optional[Any] = None, border: int = 0) -> np.ndarray:
     """Positives (uint8 (N, H, W)) from a dataset path (``datasets.load``) or a list of ``datasets.Item``.
 
     Args:
@@ -201,6 +240,7 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
         on_error: ``"raise"`` (default): an image that is missing, truncated or undecodable is fatal;
             ``"skip"``: its boxes are left out and it is reported (``skipped <file>: <reason>`` on
             ``log``, default stderr). Skipping reads each image once more up front.
+        border: black pixels around each image, as ``Detector(border=...)`` scans (module docstring).
 
     Raises:
         FileNotFoundError / ValueError: as ``datasets.load``; an image that cannot be read names the
@@ -209,6 +249,9 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
     W, H = window
     if W < 3 or H < 3:
         raise ValueError(f"window must be at least 3x3, got {window}")
+    if isinstance(border, bool) or not isinstance(border, (int, np.integer)) or border < 0:
+        raise ValueError(f"border must be an int >= 0, got {border!r}")
+    P = int(border)
     items, lines = _items(source, part)
     a = Augment() if augment is None else augment
     boxes: List[Tuple[int, np.ndarray]] = []
@@ -240,8 +283,14 @@ def make_samples(source: Any, window: Tuple[int, int] = (24, 24), count: Optiona
         k, b = boxes[j % len(boxes)]
         if k not in greys:
             greys.clear()  # items come in order: keep one image in memory
-            greys[k] = _read_grey(items[k].path, lines[k] if lines else None)
+            g0 = _read_grey(items[k].path, lines[k] if lines else None)
+            if P:
+                g0 = np.pad(g0, P)
+            greys[k] = g0
         g = greys[k]
+        if P:
+            bx, by, bw, bh = whole_ball(b, g.shape[1] - 2 * P, g.shape[0] - 2 * P, reach=P)
+            b = np.asarray([bx + P, by + P, bw, bh])
         if keep_original and j < len(boxes):
             out[j] = crop_sample(g, b, window)
             continue

@@ -27,7 +27,8 @@ enum class BallChoice { fixed, automatic };
 /// A parsed plan. `params` holds everything detect_balls takes except what is chosen per frame:
 /// the ball range (`ball`, or `indoor` / `outdoor` by the frame's median V against `switch_v`), the
 /// field range (`field`, its lowest hue following the turf down to `field_hue_floor`), the colour
-/// table pointer and the analysis scale (`analysis_scale`, 0: analysis_scale_for the frame's size).
+/// table pointer and the analysis scale (`analysis_scale`, 0: analysis_scale_for the frame's size);
+/// `border` black pixels around the frame let windows reach past its edge (boxes clipped back).
 struct Plan {
     std::string name;
     bool has_cascade = false;
@@ -40,6 +41,7 @@ struct Plan {
     HsvRange field{};
     int field_hue_floor = 0;
     int analysis_scale = 0;
+    int border = 0;  ///< black pixels around the frame (Detector's border; 0: none)
 };
 
 /// @brief Parse a plan's text; `source` names it in errors.
