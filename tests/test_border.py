@@ -16,6 +16,7 @@ import pytest
 import ahcc_native as an
 from ahcc_native.data.datasets import Item
 from ahcc_native.pipeline.bundle import BundleError, load_bundle
+from ahcc_native.pipeline.detector import DebugInfo, Detection, _unpad
 from ahcc_native.pipeline.registry import model_info
 from ahcc_native.reference.pipeline import Detector as ReferenceDetector
 from ahcc_native.cli.main import main
@@ -79,6 +80,33 @@ def test_a_ball_cut_by_the_edge_is_scanned_past_the_edge() -> None:
     assert (raw0[:, 1] + raw0[:, 3] <= h).all() and (raw0[:, 1] >= 0).all()
     past = (raw1[:, 1] + raw1[:, 3] > h) | (raw1[:, 0] < 0) | (raw1[:, 1] < 0) | (raw1[:, 0] + raw1[:, 2] > W)
     assert past.any(), "no window reached past the frame's edge"
+
+
+def test_unpad_clips_at_every_edge_and_drops_boxes_outside() -> None:
+    """``_unpad``, the step back from the padded frame: windows (padded coordinates) past each edge are
+    clipped to the 100x80 frame, one wholly in the border is dropped with its features, circles shift."""
+    P, W, H = 10, 100, 80
+    dets = [Detection(2, 30, 20, 20, 12.0, 40.0, 10.0, 0.9),     # past the left edge
+            Detection(95, 30, 20, 20, 105.0, 40.0, 10.0, 0.8),   # past the right edge
+            Detection(40, 3, 20, 20, 50.0, 13.0, 10.0, 0.7),     # past the top edge
+            Detection(40, 80, 20, 20, 50.0, 90.0, 10.0, 0.6),    # past the bottom edge
+            Detection(0, 0, 8, 8, 4.0, 4.0, 4.0, 0.5),           # wholly in the border
+            Detection(40, 40, 20, 20, 50.0, 50.0, 10.0, 0.4)]    # inside
+    got = _unpad(dets, P, H, W, False)
+    assert [(d.x, d.y, d.w, d.h) for d in got] == [(0, 20, 12, 20), (85, 20, 15, 20), (30, 0, 20, 13),
+                                                    (30, 70, 20, 10), (30, 30, 20, 20)]
+    assert [(d.cx, d.cy, d.r, d.score) for d in got] == [(2.0, 30.0, 10.0, 0.9), (95.0, 30.0, 10.0, 0.8),
+                                                          (40.0, 3.0, 10.0, 0.7), (40.0, 80.0, 10.0, 0.6),
+                                                          (40.0, 40.0, 10.0, 0.4)]
+    full = np.zeros((H + 2 * P, W + 2 * P), np.uint8)
+    full[P:P + H, P:P + W] = 255
+    feats = np.arange(60, dtype=np.float64).reshape(6, 10)
+    raw = np.array([[2, 30, 20, 20]], np.int32)
+    info = DebugInfo(an.PROFILES["indoor"], full, full, full, full, raw, raw, raw, [(24, 48, 2, full)], feats)
+    got2, out = _unpad((dets, info), P, H, W, True)
+    assert got2 == got and out.roi.shape == (H, W) and (out.roi == 255).all()
+    assert out.bands[0][3].shape == (H, W) and out.raw_windows.tolist() == [[-8, 20, 20, 20]]
+    assert np.array_equal(out.features, feats[[0, 1, 2, 3, 5]])
 
 
 def test_border_is_checked() -> None:

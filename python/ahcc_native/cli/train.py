@@ -36,14 +36,16 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def _border_arg(text: str) -> "int | str":
+    from ..pipeline.bundle import MAX_BORDER
+
     if text == "auto":
         return text
     try:
         v = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected auto or a number of pixels, got {text!r}") from None
-    if not 0 <= v <= 512:
-        raise argparse.ArgumentTypeError(f"expected auto or 0..512 pixels, got {v}")
+    if not 0 <= v <= MAX_BORDER:
+        raise argparse.ArgumentTypeError(f"expected auto or 0..{MAX_BORDER} pixels, got {v}")
     return v
 
 

@@ -55,7 +55,7 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 from .candidates import RANKS
 from .color import PROFILES, HsvProfile
 
-__all__ = ["FORMAT", "BUNDLE_FILE", "SCORE_FEATURES", "BundleError", "CandidateRule", "Scorer", "ModelBundle",
+__all__ = ["FORMAT", "BUNDLE_FILE", "SCORE_FEATURES", "MAX_BORDER", "BundleError", "CandidateRule", "Scorer", "ModelBundle",
            "load_bundle", "write_bundle", "resolve_model", "file_digest", "read_trained_on"]
 
 FORMAT = "ahcc-model/1"
@@ -65,6 +65,8 @@ GROUPINGS = ("opencv", "greedy")
 #: The features of the learned score, in order (``cpp/include/ahcc/pipeline/pipeline.hpp``, score_features).
 SCORE_FEATURES = ("log_neighbours", "ball_disc", "ball_ring", "field_disc", "field_ring", "grey_contrast",
                   "grey_std", "log_width", "centre_y", "hough_support")
+#: The widest black border a Detector scans around the frame (``pipeline.border``; plan.cpp's limit too).
+MAX_BORDER = 512
 #: The Detector's numeric parameters a bundle may set, with their defaults.
 PARAM_DEFAULTS: Dict[str, Any] = {"scale_factor": 1.1, "min_neighbors": 3, "min_radius": 6, "max_radius": 160,
                                   "margin": 16, "min_blob_area": 12, "hough_param1": 100.0, "hough_param2": 15.0,
@@ -185,7 +187,7 @@ def _number(where: str, v: Any, lo: float, hi: float, integer: bool = False) -> 
 _PARAM_RANGES = {"scale_factor": (1.0001, 10.0, False), "min_neighbors": (0, 1000, True), "min_radius": (1, 100000, True),
                  "max_radius": (1, 1000000, True), "margin": (0, 1024, True), "min_blob_area": (1, 10**9, True),
                  "hough_param1": (1.0, 1e6, False), "hough_param2": (1.0, 1e6, False), "tolerance": (0.0, 1.0, False),
-                 "field_hue_floor": (0, 179, True), "border": (0, 512, True)}
+                 "field_hue_floor": (0, 179, True), "border": (0, MAX_BORDER, True)}
 
 
 def load_bundle(path: PathLike) -> ModelBundle:

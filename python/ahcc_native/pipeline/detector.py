@@ -247,7 +247,7 @@ class Detector:
         analysis_scale: Optional[int] = None,
         border: Optional[int] = None,
     ) -> None:
-        from .bundle import CandidateRule, ModelBundle, resolve_model
+        from .bundle import MAX_BORDER, CandidateRule, ModelBundle, resolve_model
 
         if cascade is not None and not isinstance(cascade, (str, Path)):
             raise TypeError(f"cascade must be None or a path, got {type(cascade).__name__}")
@@ -314,8 +314,8 @@ class Detector:
         if self.analysis_scale is not None and self.analysis_scale > 64:
             raise ValueError(f"analysis_scale must be <= 64, got {self.analysis_scale}")
         self.border = check_int("border", pick(border, "border"), minimum=0)
-        if self.border > 512:
-            raise ValueError(f"border must be <= 512, got {self.border}")
+        if self.border > MAX_BORDER:
+            raise ValueError(f"border must be <= {MAX_BORDER}, got {self.border}")
         self._clf = self._cascade(self.cascade_path, bundle.cascade_stages) if "cascade" in self.stages else None
 
     def _cascade(self, path: Union[str, Path], stages: Optional[int]) -> Any:

@@ -108,9 +108,11 @@ class FitOptions:
             raise ValueError(f"threads must be >= 1, got {self.threads}")
         if not 1 <= self.stages <= 50:
             raise ValueError(f"stages must be in 1..50, got {self.stages}")
+        from ..pipeline.bundle import MAX_BORDER
+
         if self.border != "auto" and (isinstance(self.border, bool) or not isinstance(self.border, int)
-                                      or not 0 <= self.border <= 512):
-            raise ValueError(f"border must be 'auto' or an int in 0..512, got {self.border!r}")
+                                      or not 0 <= self.border <= MAX_BORDER):
+            raise ValueError(f"border must be 'auto' or an int in 0..{MAX_BORDER}, got {self.border!r}")
 
 
 PRESETS: Dict[str, Dict[str, Any]] = {
@@ -529,7 +531,7 @@ def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log
             inside = any(x <= cx < x + w and y <= cy < y + h for x, y, w, h in it.boxes.tolist())
             if inside or (iou.shape[1] and iou[k].max() >= 0.2):
                 continue
-            m = max(1, max(d.w, d.h) // 4)
+            m = max(1, d.w // 4)
             x0, y0 = max(d.x + P - m, 0), max(d.y + P - m, 0)
             x1, y1 = min(d.x + d.w + P + m, W), min(d.y + d.h + P + m, H)
             if x1 - x0 >= opt.window and y1 - y0 >= opt.window:
