@@ -201,3 +201,49 @@ def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> N
     clean = runs([0.9] * 10, [0.1] * 10)
     op = _operating(clean, items, None, 0.0, [2], 0.95, max_f1_cost=0.05)
     assert op["meets_precision"] and op["precision"] == 1.0 and op["recall"] == 1.0
+
+
+def test_candidate_rule_is_judged_as_the_detector_applies_it() -> None:
+    """The candidate rule's recall and windows are those of the capped bands the detector keeps: a
+    frame full of ball colour keeps its most compact cells, so its ball still counts, and the choice
+    never exceeds the window budget on average."""
+    from ahcc_native.data.datasets import Item
+    from ahcc_native.pipeline.candidates import candidate_bands
+    from ahcc_native.pipeline.color import HsvProfile
+    from ahcc_native.train.fit import FRAME_CAP, _Log, _ball_covered, _cand_mask, _choose_candidates, _masks
+    from ahcc_native.train.fit import windows_estimate
+
+    rng = np.random.default_rng(3)
+    frames, items = [], []
+    for k in range(6):
+        img = np.zeros((160, 200, 3), np.uint8)
+        img[:] = (40, 140, 40)  # field green
+        if k % 2:  # a frame crowded with ball colour: a large white wall and white stripes
+            img[:60, :] = 235
+            img[70:74, :] = 235
+        x, y = int(rng.integers(30, 170)), int(rng.integers(95, 140))
+        cv2.circle(img, (x, y), 9, (235, 235, 235), -1)
+        frames.append(img)
+        items.append(Item(Path(f"f{k}.png"), np.array([[x - 9, y - 9, 19, 19]], np.int32), True))
+    ball = HsvProfile("white", (0, 0, 200), (179, 40, 255))
+    field = HsvProfile("green", (45, 80, 40), (85, 255, 255))
+    params = dict(B.PARAM_DEFAULTS, min_radius=6, max_radius=20, scale_factor=1.2, min_neighbors=1)
+    base = B.ModelBundle("t", Path("."), None, ball, field, B.CandidateRule(enlarge=2.0), ("hull", "hsv", "cascade"), params)
+    budget = 1500.0
+    rule, prof, use_hull, fig = _choose_candidates(frames, items, base, [ball], 24, budget, _Log(None))
+    pick = fig["chosen"]
+    assert pick["windows"] <= budget and rule.max_windows in (budget, FRAME_CAP * budget) and rule.rank == "compact"
+    best = max(t["recall"] for t in fig["rules"] if t["windows"] <= budget)
+    assert pick["recall"] >= best - 0.005
+    # the figures are those of the bands the detector keeps, recomputed here frame by frame
+    cov, win = 0, 0.0
+    for img, it in zip(frames, items):
+        bm, gm, roi = _masks(img, base, prof)
+        cm = _cand_mask(bm, gm, roi, rule.colour, rule.not_field, use_hull)
+        bands = candidate_bands(cm, 12, 40, rule.density, 24, 1.2, rule.max_windows, "compact")
+        cov += sum(_ball_covered(bands, b, 1.2) for b in it.boxes.tolist())
+        win += windows_estimate(bands, 24, 1.2)
+    assert pick["recall"] == pytest.approx(cov / 6) and pick["windows"] == pytest.approx(win / 6, rel=1e-9)
+    # the crowded frames cost more than the budget uncapped at every density, yet the capped rule keeps their balls
+    assert all(t["uncapped_windows"] > budget for t in fig["rules"] if t["colour"] and not t["not_field"] and not t["hull"])
+    assert pick["recall"] == 1.0

@@ -21,9 +21,10 @@
    not) and each learned ball profile (the most selective boxes at several recall targets), the
    candidate recall (balls whose centre lies on the band of their size), the searched share of the
    frame and the estimated number of windows per frame are measured on the fitting frames at several
-   densities; the best recall within ``window_budget`` windows is kept (then the fewest windows). In
-   the bundle, no frame may ask for more than ``FRAME_CAP`` (2) times the budget: a frame full of
-   candidate colour keeps its best-ranked cells (the densest or the most compact: step 7 chooses).
+   densities, each as the detector applies it: no frame may ask for more than ``max_windows`` (the
+   budget or ``FRAME_CAP``, 2, times it), and a frame over it keeps its most compact cells. The best
+   recall within a mean of ``window_budget`` windows a frame is kept (then the fewest windows); step 7
+   then chooses which cells a capped frame keeps (the densest or the most compact).
 5. **Cascade.** Positives: every labelled ball of the fitting frames, cropped to the window, more
    copies with the paper's augmentation (rotation +-20 deg, flip, brightness and contrast +-15 %,
    noise, scale 0.8-1.2). Negatives: the ball-free fitting frames and the ball-free parts of every
@@ -406,19 +407,28 @@ def windows_estimate(bands: Sequence[Tuple[int, int, int, np.ndarray]], window: 
 def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base: Any, colours: Sequence[Any],
                        window: int, budget: float, log: _Log) -> Tuple[Any, Any, bool, Dict[str, Any]]:
     """The candidate rule, the ball colour (one of ``colours``: ColourModels or HsvProfiles), whether
-    the hull stage runs, and the figures of every choice tried: the best candidate recall among the
-    choices whose estimated window count per frame is within ``budget`` (recall within 0.005 of it
-    counts as equal; then the fewest windows), or the fewest windows when none is."""
+    the hull stage runs, and the figures of every choice tried.
+
+    Each choice is judged as the detector will apply it: its bands capped at ``max_windows`` (the
+    budget or ``FRAME_CAP`` times it; a capped frame keeps its most compact cells), its recall and
+    windows measured on the capped bands. Kept: the best recall among the choices whose mean windows
+    per frame are within ``budget`` (recall within 0.005 of it counts as equal; then the fewest
+    windows), or the fewest windows when none is. A rule that asks for too many windows on a few
+    frames thus keeps its ball on the others, where judging it uncapped would have ruled it out (on
+    rendered white-ball scenes: 0.96 of the balls within the budget against 0.87)."""
     from ..pipeline.bundle import CandidateRule
     from ..pipeline.candidates import candidate_bands
 
     lo_s, hi_s = 2 * base.params["min_radius"], 2 * base.params["max_radius"]
     sf = base.params["scale_factor"]
     rules = [(True, False), (False, True), (True, True)]
+    caps = (budget, FRAME_CAP * budget)
+    # per choice: uncapped recall, share and windows, then per cap its recall and windows
     stats: Dict[Tuple[int, bool, bool, bool, float], List[float]] = {}
     n_balls = 0
     for img, it in zip(frames, log.bar(items, "candidate rules")):
         n_balls += len(it.boxes)
+        balls = it.boxes.tolist()
         for pi, colour in enumerate(colours):
             bm, gm, roi = _masks(img, base, colour)
             for col, not_field in rules:
@@ -430,28 +440,43 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
                     cm = _cand_mask(bm, gm, roi, col, not_field, use_hull)
                     for d in DENSITIES:
                         bands = candidate_bands(cm, lo_s, hi_s, d)
-                        cov = sum(_ball_covered(bands, b, sf) for b in it.boxes.tolist())
-                        acc = stats.setdefault((pi, col, not_field, use_hull, d), [0.0, 0.0, 0.0])
+                        cov = sum(_ball_covered(bands, b, sf) for b in balls)
+                        win = windows_estimate(bands, window, sf)
+                        acc = stats.setdefault((pi, col, not_field, use_hull, d), [0.0] * (3 + 2 * len(caps)))
                         acc[0] += cov
                         acc[1] += float(_union(bands, cm.shape).mean())
-                        acc[2] += windows_estimate(bands, window, sf)
+                        acc[2] += win
+                        for ci, cap in enumerate(caps):
+                            if win > cap:  # the cap bites on this frame: judge the bands the detector keeps
+                                kept = candidate_bands(cm, lo_s, hi_s, d, window, sf, cap, "compact")
+                                c_cov, c_win = sum(_ball_covered(kept, b, sf) for b in balls), windows_estimate(kept, window, sf)
+                            else:
+                                c_cov, c_win = cov, win
+                            acc[3 + 2 * ci] += c_cov
+                            acc[4 + 2 * ci] += c_win
     nf = max(len(frames), 1)
-    table = [{"profile": pi, "colour": colour, "not_field": not_field, "hull": use_hull, "density": d,
-              "recall": cov / max(n_balls, 1), "searched_share": share / nf, "windows": win / nf}
-             for (pi, colour, not_field, use_hull, d), (cov, share, win) in stats.items()]
+    nb = max(n_balls, 1)
+    table = []
+    for (pi, colour, not_field, use_hull, d), acc in stats.items():
+        for ci, cap in enumerate(caps):
+            table.append({"profile": pi, "colour": colour, "not_field": not_field, "hull": use_hull, "density": d,
+                          "max_windows": cap, "recall": acc[3 + 2 * ci] / nb, "windows": acc[4 + 2 * ci] / nf,
+                          "uncapped_recall": acc[0] / nb, "searched_share": acc[1] / nf, "uncapped_windows": acc[2] / nf})
     within = [t for t in table if t["windows"] <= budget]
     if within:
         top = max(t["recall"] for t in within)
-        pick = min((t for t in within if t["recall"] >= top - 0.005), key=lambda t: (t["windows"], -t["density"]))
+        pick = min((t for t in within if t["recall"] >= top - 0.005),
+                   key=lambda t: (t["windows"], -t["density"], t["max_windows"]))
     else:
         pick = min(table, key=lambda t: t["windows"])
     prof = colours[int(pick["profile"])]
     what = f"box {prof.lower}..{prof.upper}" if hasattr(prof, "lower") else f"colour table >= {prof.threshold}"
     rule = CandidateRule(bool(pick["colour"]), bool(pick["not_field"]), float(pick["density"]), base.candidates.enlarge,
-                         FRAME_CAP * budget)
+                         float(pick["max_windows"]), "compact")
     log(f"candidates: {'colour' if rule.colour else ''}{'+' if rule.colour and rule.not_field else ''}"
         f"{'not-field' if rule.not_field else ''}{' in the hull' if pick['hull'] else ''}, ball {what}, "
-        f"density {rule.density}: recall {pick['recall']:.3f} (best of all {max(t['recall'] for t in table):.3f}), "
+        f"density {rule.density}, at most {rule.max_windows:.0f} windows a frame: recall {pick['recall']:.3f} "
+        f"(uncapped {pick['uncapped_recall']:.3f}; best of all uncapped {max(t['uncapped_recall'] for t in table):.3f}), "
         f"searched share {pick['searched_share']:.3f}, about {pick['windows']:.0f} windows per frame (budget {budget:.0f})")
     fig = {"chosen": {**pick, "colour_source": what},
            "rules": sorted(({**t, "profile": int(t["profile"])} for t in table), key=lambda t: (-t["recall"], t["windows"]))}
