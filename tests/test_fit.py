@@ -236,14 +236,16 @@ def test_candidate_rule_is_judged_as_the_detector_applies_it() -> None:
     best = max(t["recall"] for t in fig["rules"] if t["windows"] <= budget)
     assert pick["recall"] >= best - 0.005
     # the figures are those of the bands the detector keeps, recomputed here frame by frame
-    cov, win = 0, 0.0
+    cov, win, share = 0, 0.0, 0.0
     for img, it in zip(frames, items):
         bm, gm, roi = _masks(img, base, prof)
         cm = _cand_mask(bm, gm, roi, rule.colour, rule.not_field, use_hull)
         bands = candidate_bands(cm, 12, 40, rule.density, 24, 1.2, rule.max_windows, "compact")
         cov += sum(_ball_covered(bands, b, 1.2) for b in it.boxes.tolist())
         win += windows_estimate(bands, 24, 1.2)
+        share += float(np.mean(np.any([m > 0 for *_, m in bands], axis=0)))
     assert pick["recall"] == pytest.approx(cov / 6) and pick["windows"] == pytest.approx(win / 6, rel=1e-9)
+    assert pick["searched_share"] == pytest.approx(share / 6, rel=1e-9)
     # the crowded frames cost more than the budget uncapped at every density, yet the capped rule keeps their balls
     assert all(t["uncapped_windows"] > budget for t in fig["rules"] if t["colour"] and not t["not_field"] and not t["hull"])
     assert pick["recall"] == 1.0

@@ -423,7 +423,7 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
     sf = base.params["scale_factor"]
     rules = [(True, False), (False, True), (True, True)]
     caps = (budget, FRAME_CAP * budget)
-    # per choice: uncapped recall, share and windows, then per cap its recall and windows
+    # per choice: uncapped recall, share and windows, then per cap its recall, share and windows
     stats: Dict[Tuple[int, bool, bool, bool, float], List[float]] = {}
     n_balls = 0
     for img, it in zip(frames, log.bar(items, "candidate rules")):
@@ -442,26 +442,30 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
                         bands = candidate_bands(cm, lo_s, hi_s, d)
                         cov = sum(_ball_covered(bands, b, sf) for b in balls)
                         win = windows_estimate(bands, window, sf)
-                        acc = stats.setdefault((pi, col, not_field, use_hull, d), [0.0] * (3 + 2 * len(caps)))
+                        acc = stats.setdefault((pi, col, not_field, use_hull, d), [0.0] * (3 + 3 * len(caps)))
+                        share = float(_union(bands, cm.shape).mean())
                         acc[0] += cov
-                        acc[1] += float(_union(bands, cm.shape).mean())
+                        acc[1] += share
                         acc[2] += win
                         for ci, cap in enumerate(caps):
                             if win > cap:  # the cap bites on this frame: judge the bands the detector keeps
                                 kept = candidate_bands(cm, lo_s, hi_s, d, window, sf, cap, "compact")
-                                c_cov, c_win = sum(_ball_covered(kept, b, sf) for b in balls), windows_estimate(kept, window, sf)
+                                c_cov = sum(_ball_covered(kept, b, sf) for b in balls)
+                                c_share, c_win = float(_union(kept, cm.shape).mean()), windows_estimate(kept, window, sf)
                             else:
-                                c_cov, c_win = cov, win
-                            acc[3 + 2 * ci] += c_cov
-                            acc[4 + 2 * ci] += c_win
+                                c_cov, c_share, c_win = cov, share, win
+                            acc[3 + 3 * ci] += c_cov
+                            acc[4 + 3 * ci] += c_share
+                            acc[5 + 3 * ci] += c_win
     nf = max(len(frames), 1)
     nb = max(n_balls, 1)
     table = []
     for (pi, colour, not_field, use_hull, d), acc in stats.items():
         for ci, cap in enumerate(caps):
             table.append({"profile": pi, "colour": colour, "not_field": not_field, "hull": use_hull, "density": d,
-                          "max_windows": cap, "recall": acc[3 + 2 * ci] / nb, "windows": acc[4 + 2 * ci] / nf,
-                          "uncapped_recall": acc[0] / nb, "searched_share": acc[1] / nf, "uncapped_windows": acc[2] / nf})
+                          "max_windows": cap, "recall": acc[3 + 3 * ci] / nb, "searched_share": acc[4 + 3 * ci] / nf,
+                          "windows": acc[5 + 3 * ci] / nf, "uncapped_recall": acc[0] / nb,
+                          "uncapped_searched_share": acc[1] / nf, "uncapped_windows": acc[2] / nf})
     within = [t for t in table if t["windows"] <= budget]
     if within:
         top = max(t["recall"] for t in within)
