@@ -68,6 +68,40 @@ def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     assert data["sets"][0]["frames"] == 40 and data["sets"][0]["part"] == "all"
 
 
+def test_the_cascade_goes_on_from_the_bootstrapping_stages(scenes: Path, tmp_path: Path,
+                                                          monkeypatch: pytest.MonkeyPatch) -> None:
+    """The bootstrapping round's stages are the cascade's first stages (trained once, with the cascade's
+    own settings), and the stages after them are trained with the hard negatives among the backgrounds."""
+    from ahcc_native.train import cascade as T
+
+    calls = []
+    real = T.train_cascade
+
+    def spy(pos, neg, out, **kw):  # type: ignore[no-untyped-def]
+        r = real(pos, neg, out, **kw)
+        stages = [T._read_stage_file(Path(out) / f"stage{k}.xml", k, False)[0] for k in range(len(r.stages))]
+        calls.append((Path(out), kw, len(neg), stages))
+        return r
+
+    monkeypatch.setattr(T, "train_cascade", spy)
+    kw = dict(preset="fast", progress=None, stages=3, stage_choices=1, score_frames=20, bootstrap_stages=2, window=16,
+              num_neg=300, min_positives=200, max_positives=300)
+    one = fit([scenes], tmp_path / "m1", threads=1, **kw)
+    (probe_out, probe_kw, probe_neg, probe_stages), (_, main_kw, main_neg, main_stages) = calls
+    assert probe_kw["stages"] == 2 and main_kw["start"] == probe_out and main_kw["stages"] == 3
+    assert {k: v for k, v in probe_kw.items() if k not in ("stages", "time_budget_s")} == \
+        {k: v for k, v in main_kw.items() if k not in ("stages", "start", "time_budget_s")}
+    assert main_stages[:2] == probe_stages and len(main_stages) == 3 and main_neg > probe_neg
+    # two threads (the frames of every step run two at a time): the same bundle
+    two = fit([scenes], tmp_path / "m2", threads=2, **kw)
+    assert (one.bundle / "cascade.xml").read_bytes() == (two.bundle / "cascade.xml").read_bytes()
+    a, b = (json.loads((r.bundle / "model.json").read_text()) for r in (one, two))
+    for key in ("candidates", "pipeline", "score", "max_balls", "min_score", "cascade_stages"):
+        assert a[key] == b[key], key
+    assert a["validation"]["choices"] == b["validation"]["choices"]
+    assert a["validation"]["candidates"] == b["validation"]["candidates"]
+
+
 def test_eval_refuses_frames_the_model_was_fitted_on(fitted: Path, scenes: Path, capsys: pytest.CaptureFixture) -> None:
     assert main(["eval", str(scenes), "--model", str(fitted), "--part", "all", "--no-progress"]) == 2
     assert "were used to fit model model" in capsys.readouterr().err
@@ -249,3 +283,35 @@ def test_candidate_rule_is_judged_as_the_detector_applies_it() -> None:
     # the crowded frames cost more than the budget uncapped at every density, yet the capped rule keeps their balls
     assert all(t["uncapped_windows"] > budget for t in fig["rules"] if t["colour"] and not t["not_field"] and not t["hull"])
     assert pick["recall"] == 1.0
+
+
+def test_candidate_recall_counts_every_set_alike() -> None:
+    """With the items' sets named, a rule's recall is the mean of the sets' recalls (each in
+    ``recall_by_set``), not the share of all balls: a set with few balls that a rule loses costs it
+    as much as a large one."""
+    from ahcc_native.data.datasets import Item
+    from ahcc_native.pipeline.color import HsvProfile
+    from ahcc_native.train.fit import _Log, _choose_candidates
+
+    frames, items, sets = [], [], []
+    for k in range(6):
+        img = np.zeros((160, 200, 3), np.uint8)
+        img[:] = (40, 140, 40)  # field green
+        x, y = 40 + 20 * k, 100
+        # set "a" (4 frames): a white ball; set "b" (2 frames): a ball of the field's own colour, which no rule keeps
+        cv2.circle(img, (x, y), 9, (235, 235, 235) if k < 4 else (40, 140, 40), -1)
+        frames.append(img)
+        items.append(Item(Path(f"f{k}.png"), np.array([[x - 9, y - 9, 19, 19]], np.int32), True))
+        sets.append("a" if k < 4 else "b")
+    ball = HsvProfile("white", (0, 0, 200), (179, 40, 255))
+    field = HsvProfile("green", (45, 80, 40), (85, 255, 255))
+    params = dict(B.PARAM_DEFAULTS, min_radius=6, max_radius=20, scale_factor=1.2, min_neighbors=1)
+    base = B.ModelBundle("t", Path("."), None, ball, field, B.CandidateRule(enlarge=2.0), ("hull", "hsv", "cascade"), params)
+    _, _, _, by_set = _choose_candidates(frames, items, base, [ball], 24, 1e9, _Log(None), sets)
+    assert _choose_candidates(frames, items, base, [ball], 24, 1e9, _Log(None), sets, threads=2)[3] == by_set
+    _, _, _, pooled = _choose_candidates(frames, items, base, [ball], 24, 1e9, _Log(None))
+    pick = by_set["chosen"]
+    assert pick["recall_by_set"] == {"a": 1.0, "b": 0.0}
+    assert pick["recall"] == pytest.approx(0.5) and pick["uncapped_recall"] == pytest.approx(0.5)
+    assert all(t["recall"] == pytest.approx(np.mean(list(t["recall_by_set"].values()))) for t in by_set["rules"])
+    assert pooled["chosen"]["recall"] == pytest.approx(4 / 6) and "recall_by_set" not in pooled["chosen"]

@@ -333,6 +333,39 @@ def test_time_budget_stops_between_stages(tmp_path: Path) -> None:
     assert an.CascadeClassifier(tmp_path / "cascade.xml").num_stages == 1
 
 
+def test_a_run_may_start_from_another_runs_stages(tmp_path: Path) -> None:
+    """``start``: the other run's finished stages begin the cascade as they are, the later stages mine
+    this run's negatives from their start, a stopped run resumes to the same cascade, and a start with
+    other stage parameters is refused, naming it."""
+    win = 12
+    pos = synthetic_balls(120, win, 3)
+    bgs = backgrounds()
+    kw = dict(threads=1, progress=None, width=win, height=win, num_pos=100, num_neg=200, max_weak=1)
+    a = train.train_cascade(pos, bgs[:6], tmp_path / "a", stages=2, **kw)  # type: ignore[arg-type]
+    other = bgs[6:] + bgs[:6]
+    b = train.train_cascade(pos, other, tmp_path / "b", stages=3, start=tmp_path / "a", **kw)  # type: ignore[arg-type]
+    assert len(a.stages) == 2 and len(b.stages) == 3 and b.resumed_from == 2
+    for k in range(2):
+        assert (train._read_stage_file(tmp_path / "b" / f"stage{k}.xml", k, False)[0]
+                == train._read_stage_file(tmp_path / "a" / f"stage{k}.xml", k, False)[0])
+    fresh = train.train_cascade(pos, other, tmp_path / "fresh", stages=3, **kw)  # type: ignore[arg-type]
+    assert (tmp_path / "fresh" / "cascade.xml").read_bytes() != (tmp_path / "b" / "cascade.xml").read_bytes()
+    # stopped after the copied stages (a spent time budget), then resumed: the same cascade
+    c = train.train_cascade(pos, other, tmp_path / "c", stages=3, start=tmp_path / "a", time_budget_s=0.0,
+                            **kw)  # type: ignore[arg-type]
+    assert len(c.stages) == 2 and c.stop.startswith("time budget")
+    c = train.train_cascade(pos, other, tmp_path / "c", stages=3, start=tmp_path / "a", **kw)  # type: ignore[arg-type]
+    assert (tmp_path / "c" / "cascade.xml").read_bytes() == (tmp_path / "b" / "cascade.xml").read_bytes()
+    # the stage-2 negatives come from the start of this run's images, not from where run a's reader stopped
+    assert (train._read_stage_file(tmp_path / "b" / "stage1.xml", 1, False)[1]
+            != train._read_stage_file(tmp_path / "a" / "stage1.xml", 1, False)[1])
+    with pytest.raises(ValueError, match="start: .*other features or stage parameters"):
+        train.train_cascade(pos, other, tmp_path / "d", stages=3, start=tmp_path / "a",
+                            **dict(kw, max_weak=2))  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="start: .*no params.xml"):
+        train.train_cascade(pos, other, tmp_path / "e", stages=3, start=tmp_path / "missing", **kw)  # type: ignore[arg-type]
+
+
 @needs_cv2_cascade
 @pytest.mark.parametrize("opts", [
     dict(feature="LBP"),

@@ -15,6 +15,10 @@ What each stage does (traincascade's semantics, see ``shared/reference/opencv-ca
    mined from the background images (half-window steps, scales up by sqrt(2), offsets rotating per
    pass; the reader continues where the previous stage stopped). Training stops early when the
    acceptance ratio falls to ``max_false_alarm ** stages / max_depth`` or below.
+
+A run may begin with the finished stages of another (``start``: bootstrapping, where the first stages
+find the hard negatives that the later ones learn): they are taken as trained, and the reader starts
+at this run's first background image.
 3. Boosting (GAB, DAB or RAB) of regression trees of depth ``max_depth`` (nodes need >= 10 samples)
    over every feature of the family; after each tree the stage threshold is the positive stage sum at
    index ``int((1 - min_hit_rate) * pos_count)``; trees are added until the false-alarm rate is at most
@@ -302,12 +306,32 @@ def cascade_xml(p: TrainParams, stages: Sequence[Stage], rects: np.ndarray, weig
     return "\n".join(lines)
 
 
-def _params_xml(p: TrainParams, num_pos: int, pos_digest: str, neg_digest: str) -> str:
+def _params_xml(p: TrainParams, num_pos: int, pos_digest: str, neg_digest: str, start_digest: str = "") -> str:
     lines = ['<?xml version="1.0"?>', "<opencv_storage>", "<params>"] + _header_xml(p, -1)
     lines += ["  <ahcc>", f"    <stages>{p.stages}</stages>", f"    <numPos>{num_pos}</numPos>",
               f"    <numNeg>{p.num_neg}</numNeg>", f"    <positives>{pos_digest}</positives>",
-              f"    <negatives>{neg_digest}</negatives></ahcc>", "</params>", "</opencv_storage>", ""]
+              f"    <negatives>{neg_digest}</negatives>" + (f"<start>{start_digest}</start>" if start_digest else "")
+              + "</ahcc>", "</params>", "</opencv_storage>", ""]
     return "\n".join(lines)
+
+
+def _start_stages(start: Path, p: TrainParams, lbp: bool) -> List[Tuple[Stage, StageReport]]:
+    """The finished stages of the run in ``start`` (at most ``p.stages``), which must share ``p``'s
+    features and stage parameters."""
+    pf = start / "params.xml"
+    if not pf.is_file():
+        raise ValueError(f"start: {start} holds no cascade run (no params.xml)")
+    text = pf.read_text()
+    header = "\n".join(_header_xml(p, -1))
+    if header not in text:
+        raise ValueError(f"start: {pf} was trained with other features or stage parameters than this run")
+    out: List[Tuple[Stage, StageReport]] = []
+    while (start / f"stage{len(out)}.xml").exists() and len(out) < p.stages:
+        st, _, rep = _read_stage_file(start / f"stage{len(out)}.xml", len(out), lbp)
+        out.append((st, rep))
+    if not out:
+        raise ValueError(f"start: {start} has no finished stage")
+    return out
 
 
 def _stage_file_xml(k: int, stage: Stage, lbp: bool, state: Tuple[Any, ...], rep: StageReport) -> str:
@@ -426,7 +450,7 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
                   num_neg: Optional[int] = None, boost: Optional[str] = None, threads: Optional[int] = None,
                   seed: int = 0, progress: Optional[TextIO] = sys.stderr,
                   on_stage: Optional[Callable[[StageReport], None]] = None, on_error: str = "raise",
-                  time_budget_s: Optional[float] = None) -> TrainResult:
+                  time_budget_s: Optional[float] = None, start: Optional[PathLike] = None) -> TrainResult:
     """Train a cascade into the folder ``out`` (resuming a run found there); see the module docstring.
 
     Args:
@@ -442,6 +466,11 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
             stops with its name; ``"skip"`` leaves it out and reports it (on ``progress``, or stderr).
         time_budget_s: no new stage is started after this many seconds of this call (None: no limit);
             the stages done so far are the cascade (``stop`` says so).
+        start: the folder of an earlier run with the same features and stage parameters (its
+            ``params.xml`` header) whose finished stages (at most ``stages``) begin this cascade, as if
+            this run had trained them; its negatives' reader position is not kept, mining starts at the
+            first of ``neg``. The stages are copied into ``out`` (with the reader's starting position),
+            so a stopped run resumes as usual.
 
     Returns:
         TrainResult with the cascade path, per-stage figures and why training stopped.
@@ -484,12 +513,17 @@ def train_cascade(pos: Any, neg: Any, out: PathLike, *, preset: Optional[str] = 
     trainer.set_backgrounds(backgrounds)
     outdir = Path(out)
     outdir.mkdir(parents=True, exist_ok=True)
-    params_text = _params_xml(p, npos, _digest(positives), _digest(*backgrounds) + f"/{len(backgrounds)}")
+    first = _start_stages(Path(start), p, lbp) if start is not None else []
+    start_digest = hashlib.sha1(repr(first).encode()).hexdigest() if first else ""
+    params_text = _params_xml(p, npos, _digest(positives), _digest(*backgrounds) + f"/{len(backgrounds)}", start_digest)
     pf = outdir / "params.xml"
     if pf.exists() and pf.read_text() != params_text:
         raise ValueError(f"{outdir} holds a run with other parameters or data ({pf}): pass another --out, or the same "
                          "arguments to resume it")
     write_atomic(pf, params_text.encode())
+    if first and not (outdir / "stage0.xml").exists():  # the reader's position at the start of this run's images
+        for k, (st, rep) in enumerate(first):
+            write_atomic(outdir / f"stage{k}.xml", _stage_file_xml(k, st, lbp, trainer.neg_state(), rep).encode())
     result = TrainResult(cascade=outdir / "cascade.xml")
     done: List[Stage] = []
     while (outdir / f"stage{len(done)}.xml").exists() and len(done) < p.stages:

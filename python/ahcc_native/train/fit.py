@@ -23,7 +23,8 @@
    frame and the estimated number of windows per frame are measured on the fitting frames at several
    densities, each as the detector applies it: no frame may ask for more than ``max_windows`` (the
    budget or ``FRAME_CAP``, 2, times it), and a frame over it keeps its most compact cells. The best
-   recall within a mean of ``window_budget`` windows a frame is kept (then the fewest windows); step 7
+   recall within a mean of ``window_budget`` windows a frame is kept (then the fewest windows); with
+   several sets the recall is the mean of the sets' recalls, so that every set counts alike. Step 7
    then chooses which cells a capped frame keeps (the densest or the most compact).
 5. **Cascade.** Positives: every labelled ball of the fitting frames, cropped to the window, more
    copies with the paper's augmentation (rotation +-20 deg, flip, brightness and contrast +-15 %,
@@ -31,17 +32,18 @@
    labelled fitting frame, cut to where the candidate rule sends the cascade (the distractors it
    will meet: lines, robot feet, goal posts, shoes). ``ahcc_native.train.cascade`` trains it (resumable: the
    work folder ``<out>.work`` keeps finished stages until the bundle is written).
-6. **Bootstrapping and score.** Before the cascade proper, a short cascade (``bootstrap_stages``, 10)
-   is trained the same way and the pipeline runs with it on fitting frames: its windows that match no
-   ball (IoU < 0.2, centre outside every box) join the background images, spread through them, as
-   hard negatives. After the cascade, the pipeline runs on fitting frames again; its windows that
-   match no ball are the negatives of a learned score (a logistic regression over
-   ``bundle.SCORE_FEATURES`` against the windows that do match a ball).
-7. **Operating point.** On the validation frames: the cascade's stage count, ``min_neighbors``, the
-   Hough check on or off, ``max_balls`` and ``min_score`` that give the best F1 among the points with
-   precision >= ``min_precision`` (0.95) when that floor costs at most ``max_f1_cost`` (0.05) of the
-   best F1, else the best F1 (a floor met only by a few detections, recall near zero, is no point a
-   robot can use). Then, by the same rule at that point, which cells a frame over its window budget
+6. **Bootstrapping and score.** The cascade's first ``bootstrap_stages`` (10) stages are trained,
+   and the pipeline runs with them on fitting frames: its windows that match no ball (IoU < 0.2,
+   centre outside every box) join the background images, spread through them, as hard negatives of
+   the stages after them, which go on from those first stages (``train_cascade(start=...)``). After
+   the cascade, the pipeline runs on fitting frames again; its windows that match no ball are the
+   negatives of a learned score (a logistic regression over ``bundle.SCORE_FEATURES`` against the
+   windows that do match a ball).
+7. **Operating point.** On the validation frames: the cascade's stage count (the last ``stage_choices``,
+   not below half the stages trained), ``min_neighbors``, the Hough check on or off, ``max_balls`` and
+   ``min_score`` that give the best F1 among the points with precision >= ``min_precision`` (0.95)
+   when that floor costs at most ``max_f1_cost`` (0.05) of the best F1, else the best F1 (a floor met
+   only by a few detections, recall near zero, is no point a robot can use). Then, by the same rule at that point, which cells a frame over its window budget
    keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
@@ -90,13 +92,13 @@ class FitOptions:
     min_precision: float = 0.95
     max_f1_cost: float = 0.05         # the precision floor is kept where it costs at most this much F1
     scale_factor: float = 1.2         # the pyramid step (1.1 scans twice the windows for little more recall)
-    stage_choices: int = 8            # stage counts tried: the last this many
+    stage_choices: int = 8            # stage counts tried: the last this many (half the stages at least)
     neighbour_choices: Tuple[int, ...] = (1, 2, 3, 4)
     score_frames: int = 400           # fitting frames the score is learned on
     candidate_frames: int = 300       # fitting frames the candidate rule is chosen on
     window_budget: float = 60000.0    # windows per frame the candidate rule may cost (about 6 ms here)
     cascade_seconds: float = 1200.0   # no cascade stage is started after this (the last stages mine longest)
-    bootstrap_stages: int = 10        # the bootstrapping round's short cascade (0: no round)
+    bootstrap_stages: int = 10        # stages trained before the bootstrapping round (0: no round)
     max_hard_negatives: int = 4000
     border: Union[int, str] = 0       # black pixels scanned around the frame; "auto": from the labels (_border)
     threads: Optional[int] = None
@@ -270,6 +272,22 @@ def _subset(items: Sequence[Any], n: int) -> List[Any]:
     return [items[i] for i in idx]
 
 
+def _map(fn: Any, items: Sequence[Any], threads: int) -> Iterable[Any]:
+    """``fn`` of each item in order, on up to ``threads`` threads (the pipeline's C++ call and the
+    kernels release the GIL; a Detector may be shared by threads): the same results as a plain loop."""
+    if threads <= 1 or len(items) <= 1:
+        return map(fn, items)
+    from concurrent.futures import ThreadPoolExecutor
+
+    pool = ThreadPoolExecutor(min(threads, len(items)))
+
+    def results() -> Iterable[Any]:
+        with pool:
+            yield from pool.map(fn, items)
+
+    return results()
+
+
 def _sizes(items: Sequence[Any], window: int, max_enlarge: float) -> Tuple[int, int, float, Dict[str, Any]]:
     """``(min_radius, max_radius, enlarge, figures)`` from the labelled ball sizes (longer side)."""
     s = np.concatenate([np.maximum(it.boxes[:, 2], it.boxes[:, 3]) for it in items if len(it.boxes)]).astype(np.float64)
@@ -405,7 +423,8 @@ def windows_estimate(bands: Sequence[Tuple[int, int, int, np.ndarray]], window: 
 
 
 def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base: Any, colours: Sequence[Any],
-                       window: int, budget: float, log: _Log) -> Tuple[Any, Any, bool, Dict[str, Any]]:
+                       window: int, budget: float, log: _Log, sets: Optional[Sequence[str]] = None,
+                       threads: int = 1) -> Tuple[Any, Any, bool, Dict[str, Any]]:
     """The candidate rule, the ball colour (one of ``colours``: ColourModels or HsvProfiles), whether
     the hull stage runs, and the figures of every choice tried.
 
@@ -415,7 +434,13 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
     per frame are within ``budget`` (recall within 0.005 of it counts as equal; then the fewest
     windows), or the fewest windows when none is. A rule that asks for too many windows on a few
     frames thus keeps its ball on the others, where judging it uncapped would have ruled it out (on
-    rendered white-ball scenes: 0.96 of the balls within the budget against 0.87)."""
+    rendered white-ball scenes: 0.96 of the balls within the budget against 0.87).
+
+    ``sets`` names each item's set: the recall is then the mean of the sets' recalls, so that every
+    kind of field counts alike however many balls it brings, and a rule that loses one set's balls (a
+    colour table that learned one set's bright balls, against another's shaded ones) pays for it in
+    full; ``recall_by_set`` records each. One set (or none given): the plain share of the balls.
+    Frames are judged ``threads`` at a time (the same figures)."""
     from ..pipeline.bundle import CandidateRule
     from ..pipeline.candidates import candidate_bands
 
@@ -423,12 +448,18 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
     sf = base.params["scale_factor"]
     rules = [(True, False), (False, True), (True, True)]
     caps = (budget, FRAME_CAP * budget)
-    # per choice: uncapped recall, share and windows, then per cap its recall, share and windows
-    stats: Dict[Tuple[int, bool, bool, bool, float], List[float]] = {}
-    n_balls = 0
-    for img, it in zip(frames, log.bar(items, "candidate rules")):
-        n_balls += len(it.boxes)
-        balls = it.boxes.tolist()
+    names = sorted(set(sets)) if sets is not None else ["all"]
+    group = [names.index(g) for g in sets] if sets is not None else [0] * len(items)
+    n_balls = np.zeros(len(names))
+    # per choice: the summed searched share and windows (row 0 uncapped, then one row per cap) and the
+    # balls covered per set (likewise)
+    stats: Dict[Tuple[int, bool, bool, bool, float], np.ndarray] = {}
+    covered: Dict[Tuple[int, bool, bool, bool, float], np.ndarray] = {}
+
+    def one(k: int) -> List[Tuple[Tuple[int, bool, bool, bool, float], List[Tuple[float, float, float]]]]:
+        """Frame k's (covered balls, searched share, windows) per choice: uncapped, then per cap."""
+        img, balls = frames[k], items[k].boxes.tolist()
+        out = []
         for pi, colour in enumerate(colours):
             bm, gm, roi = _masks(img, base, colour)
             for col, not_field in rules:
@@ -440,32 +471,45 @@ def _choose_candidates(frames: Sequence[np.ndarray], items: Sequence[Any], base:
                     cm = _cand_mask(bm, gm, roi, col, not_field, use_hull)
                     for d in DENSITIES:
                         bands = candidate_bands(cm, lo_s, hi_s, d)
-                        cov = sum(_ball_covered(bands, b, sf) for b in balls)
-                        win = windows_estimate(bands, window, sf)
-                        acc = stats.setdefault((pi, col, not_field, use_hull, d), [0.0] * (3 + 3 * len(caps)))
-                        share = float(_union(bands, cm.shape).mean())
-                        acc[0] += cov
-                        acc[1] += share
-                        acc[2] += win
-                        for ci, cap in enumerate(caps):
-                            if win > cap:  # the cap bites on this frame: judge the bands the detector keeps
+                        row = [(float(sum(_ball_covered(bands, b, sf) for b in balls)),
+                                float(_union(bands, cm.shape).mean()), windows_estimate(bands, window, sf))]
+                        for cap in caps:
+                            if row[0][2] > cap:  # the cap bites on this frame: judge the bands the detector keeps
                                 kept = candidate_bands(cm, lo_s, hi_s, d, window, sf, cap, "compact")
-                                c_cov = sum(_ball_covered(kept, b, sf) for b in balls)
-                                c_share, c_win = float(_union(kept, cm.shape).mean()), windows_estimate(kept, window, sf)
+                                row.append((float(sum(_ball_covered(kept, b, sf) for b in balls)),
+                                            float(_union(kept, cm.shape).mean()), windows_estimate(kept, window, sf)))
                             else:
-                                c_cov, c_share, c_win = cov, share, win
-                            acc[3 + 3 * ci] += c_cov
-                            acc[4 + 3 * ci] += c_share
-                            acc[5 + 3 * ci] += c_win
+                                row.append(row[0])
+                        out.append(((pi, col, not_field, use_hull, d), row))
+        return out
+
+    for k, res in zip(log.bar(range(len(items)), "candidate rules"), _map(one, range(len(items)), threads)):
+        g = group[k]
+        n_balls[g] += len(items[k].boxes)
+        for key, row in res:
+            acc = stats.setdefault(key, np.zeros((1 + len(caps), 2)))
+            hits = covered.setdefault(key, np.zeros((1 + len(caps), len(names))))
+            for ci, (cov, share, win) in enumerate(row):
+                hits[ci, g] += cov
+                acc[ci] += (share, win)
     nf = max(len(frames), 1)
-    nb = max(n_balls, 1)
+    seen = n_balls > 0
+
+    def recall(hits: np.ndarray) -> float:
+        return float((hits[seen] / n_balls[seen]).mean()) if seen.any() else 0.0
+
     table = []
-    for (pi, colour, not_field, use_hull, d), acc in stats.items():
+    for key, acc in stats.items():
+        pi, colour, not_field, use_hull, d = key
+        hits = covered[key]
         for ci, cap in enumerate(caps):
-            table.append({"profile": pi, "colour": colour, "not_field": not_field, "hull": use_hull, "density": d,
-                          "max_windows": cap, "recall": acc[3 + 3 * ci] / nb, "searched_share": acc[4 + 3 * ci] / nf,
-                          "windows": acc[5 + 3 * ci] / nf, "uncapped_recall": acc[0] / nb,
-                          "uncapped_searched_share": acc[1] / nf, "uncapped_windows": acc[2] / nf})
+            row = {"profile": pi, "colour": colour, "not_field": not_field, "hull": use_hull, "density": d,
+                   "max_windows": cap, "recall": recall(hits[1 + ci]), "searched_share": float(acc[1 + ci, 0]) / nf,
+                   "windows": float(acc[1 + ci, 1]) / nf, "uncapped_recall": recall(hits[0]),
+                   "uncapped_searched_share": float(acc[0, 0]) / nf, "uncapped_windows": float(acc[0, 1]) / nf}
+            if sets is not None:
+                row["recall_by_set"] = {n: float(hits[1 + ci, j] / n_balls[j]) for j, n in enumerate(names) if seen[j]}
+            table.append(row)
     within = [t for t in table if t["windows"] <= budget]
     if within:
         top = max(t["recall"] for t in within)
@@ -533,9 +577,10 @@ def _negatives(items: Sequence[Any], base: Any, use_hull: bool, window: int, log
     return bgs, {"background_images": len(bgs), "background_pixels": pixels}
 
 
-def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log) -> List[np.ndarray]:
+def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log, threads: int = 1) -> List[np.ndarray]:
     """Grey crops (the window grown by a quarter on each side) of the probe pipeline's windows that
-    match no ball on fitting frames: IoU below 0.2 with every ball and the centre outside every box."""
+    match no ball on fitting frames: IoU below 0.2 with every ball and the centre outside every box.
+    Frames are run ``threads`` at a time, in chunks, and taken in order until there are enough."""
     from ..data.datasets import read_image
     from ..evaluate.metrics import iou_matrix
     from ..engine.kernels import bgr_to_gray
@@ -545,9 +590,14 @@ def _hard_negatives(items: Sequence[Any], probe: Any, opt: FitOptions, log: _Log
                                      min_score=-1e12, params=dict(probe.params, min_neighbors=1)))
     out: List[np.ndarray] = []
     sel = _subset(items, max(1, opt.max_hard_negatives // 4))
-    for it in log.bar(sel, "bootstrapping"):
+
+    def one(it: Any) -> Tuple[np.ndarray, List[Any]]:
         img = read_image(it.path)
-        dets = det.detect(img)
+        return img, det.detect(img)
+
+    chunk = 8 * max(1, threads)
+    runs = (r for k in range(0, len(sel), chunk) for r in _map(one, sel[k:k + chunk], threads))
+    for it, (img, dets) in zip(log.bar(sel, "bootstrapping"), runs):
         if not dets:
             continue
         P = int(probe.params.get("border", 0))
@@ -606,14 +656,14 @@ def _logistic(X: np.ndarray, y: np.ndarray, l2: float = 1.0, iters: int = 60) ->
     return weights, bias
 
 
-def _run(detector: Any, frames: Sequence[np.ndarray]) -> List[Tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def _run(detector: Any, frames: Sequence[np.ndarray], threads: int = 1) -> List[Tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Per frame: boxes (N, 4), plain scores (N,) and score features (N, 10) of every window."""
-    out = []
-    for img in frames:
+    def one(img: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
         dets, info = detector.detect(img, debug=True)
-        out.append((np.asarray([(d.x, d.y, d.w, d.h) for d in dets], np.int32).reshape(-1, 4),
-                    np.asarray([d.score for d in dets], np.float64), info.features))
-    return out
+        return (np.asarray([(d.x, d.y, d.w, d.h) for d in dets], np.int32).reshape(-1, 4),
+                np.asarray([d.score for d in dets], np.float64), info.features)
+
+    return list(_map(one, frames, threads))
 
 
 def _keep_neighbours(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
@@ -683,8 +733,8 @@ def _cascade(fit_items: Sequence[Any], base: Any, use_hull: bool, rule: Any, lp:
     count = int(min(opt.max_positives, max(opt.min_positives, 3 * n_boxes)))
     pos = make_samples(fit_items, win, count=count, seed=opt.seed, min_size=4, border=int(base.params.get("border", 0)))
     # the work folder resumes an interrupted run of the same recipe on the same data, else starts anew
-    key = json.dumps({"options": asdict(opt), "preset": preset, "rule": rule.as_dict(), "hull": use_hull,
-                      "colour": cand_fig["chosen"]["colour_source"], "field": [lp.field.lower, lp.field.upper],
+    key = json.dumps({"recipe": "bootstrap-continues", "options": asdict(opt), "preset": preset, "rule": rule.as_dict(),
+                      "hull": use_hull, "colour": cand_fig["chosen"]["colour_source"], "field": [lp.field.lower, lp.field.upper],
                       "frames": sorted(str(it.path) for it in fit_items)}, sort_keys=True, default=str)
     if (work / "fit.key").is_file() and (work / "fit.key").read_text() != key:
         import shutil
@@ -697,22 +747,25 @@ def _cascade(fit_items: Sequence[Any], base: Any, use_hull: bool, rule: Any, lp:
         f"({neg_fig['background_pixels'] / 1e6:.1f} M pixels)")
     t_cascade = time.perf_counter()
     boot_fig: Dict[str, Any] = {}
+    train: Dict[str, Any] = dict(feature=opt.feature, mode=opt.mode, width=opt.window, height=opt.window,
+                                 max_depth=opt.max_depth, num_neg=opt.num_neg, min_hit_rate=opt.min_hit_rate,
+                                 max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed,
+                                 progress=progress)
+    start: Optional[Path] = None
     if opt.bootstrap_stages:
-        # the bootstrapping round: a short cascade, the pipeline with it on fitting frames, and its
-        # windows that match no ball become background images of the cascade proper
-        probe = train_cascade(pos, bgs, work / "probe", stages=opt.bootstrap_stages, feature=opt.feature, mode=opt.mode,
-                              width=opt.window, height=opt.window, max_depth=opt.max_depth,
-                              num_neg=max(500, opt.num_neg // 3), min_hit_rate=opt.min_hit_rate,
-                              max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress)
-        hard = _hard_negatives(fit_items, base.with_(cascade=probe.cascade, cascade_stages=None), opt, log)
+        # the bootstrapping round: the cascade's first stages, the pipeline with them on fitting frames,
+        # and its windows that match no ball join the background images; the cascade then goes on from
+        # those stages, so that its later stages learn the hard negatives (the round costs no stage twice)
+        probe = train_cascade(pos, bgs, work / "probe", stages=min(opt.bootstrap_stages, opt.stages),
+                              time_budget_s=opt.cascade_seconds, **train)
+        hard = _hard_negatives(fit_items, base.with_(cascade=probe.cascade, cascade_stages=None), opt, log, threads)
         bgs = _interleave(bgs, hard)
+        start = work / "probe"
         boot_fig = {"probe_stages": len(probe.stages), "hard_negatives": len(hard)}
-        log(f"bootstrapping: a {len(probe.stages)}-stage cascade's {len(hard)} false windows on fitting frames join the "
-            "negatives")
-    tr = train_cascade(pos, bgs, work / "cascade", stages=opt.stages, feature=opt.feature, mode=opt.mode, width=opt.window,
-                       height=opt.window, max_depth=opt.max_depth, num_neg=opt.num_neg, min_hit_rate=opt.min_hit_rate,
-                       max_false_alarm=opt.max_false_alarm, threads=threads, seed=opt.seed, progress=progress,
-                       time_budget_s=max(60.0, opt.cascade_seconds - (time.perf_counter() - t_cascade)))
+        log(f"bootstrapping: the cascade's first {len(probe.stages)} stages give {len(hard)} false windows on fitting "
+            "frames, which join the negatives of the stages after them")
+    tr = train_cascade(pos, bgs, work / "cascade", stages=opt.stages, start=start,
+                       time_budget_s=max(60.0, opt.cascade_seconds - (time.perf_counter() - t_cascade)), **train)
     n_stages = len(tr.stages)
     log(f"cascade: {n_stages} stages in {tr.seconds:.0f} s ({tr.stop})")
     fig = {"stages_trained": n_stages, "stop": tr.stop, "seconds": tr.seconds, "positives": int(len(pos))}
@@ -841,7 +894,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     colours: List[Any] = [table.with_threshold(t) for t in COLOUR_THRESHOLDS] + [lp.ball]
     judge = _subset(half_b, opt.candidate_frames)
     rule, chosen, use_hull, cand_fig = _choose_candidates([read_image(it.path) for it in judge], judge, base, colours,
-                                                          opt.window, opt.window_budget, log)
+                                                          opt.window, opt.window_budget, log,
+                                                          [origin[str(it.path)] for it in judge], threads)
     stages = ("hull", "hsv", "cascade") if use_hull else ("hsv", "cascade")
     colour_model = None
     if not hasattr(chosen, "lower"):
@@ -869,7 +923,10 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     many = int(np.searchsorted(np.cumsum(per) / max(len(counts), 1), 0.99) )
     max_balls_choices = sorted({1, max(1, many)})
     choices = []
-    ks = list(range(max(1, n_stages - opt.stage_choices + 1), n_stages + 1))
+    # the last stage_choices stage counts, but not below half the stages trained: a cascade cut that short
+    # passes so many windows that it is no operating point, and runs for minutes a frame set (with 7 of
+    # 20 stages trained, the first stage alone took 20 minutes on 720 frames here)
+    ks = list(range(max(1, n_stages - opt.stage_choices + 1, (n_stages + 1) // 2), n_stages + 1))
     from ..evaluate.metrics import match
 
     for k in log.bar(ks, "operating point"):
@@ -877,7 +934,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
             st = stages + (("hough",) if hough else ())
             b = base.with_(cascade=casc, cascade_stages=k, stages=st, params=dict(params, min_neighbors=1))
             det = Detector(model=b)
-            fr, vr = _run(det, score_frames), _run(det, val_frames)
+            fr, vr = _run(det, score_frames, threads), _run(det, val_frames, threads)
             for mn in opt.neighbour_choices:
                 # min_neighbors mn keeps the groups of more than mn windows: approximated here by the
                 # neighbour count (feature 0); the chosen point is run again exactly below
@@ -901,7 +958,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     scorer = None if best["weights"] is None else Scorer(tuple(float(v) for v in best["weights"]), best["bias"])
     chosen = base.with_(cascade=casc, cascade_stages=best["stages"], stages=st,
                         params=dict(params, min_neighbors=best["min_neighbors"]), scorer=scorer)
-    exact = _operating(_run(Detector(model=chosen), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
+    exact = _operating(_run(Detector(model=chosen), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
                        opt.max_f1_cost)
     # the exact run's own threshold (its scores are the scorer's, so no weights are applied again)
     exact_keys = ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image", "meets_precision")
@@ -914,7 +971,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         # on the validation frames at that point, by the operating point's rule (dense on a tie)
         other = next(r for r in RANKS if r != chosen.candidates.rank)
         alt = chosen.with_(candidates=replace(chosen.candidates, rank=other))
-        ex = _operating(_run(Detector(model=alt), val_frames), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
+        ex = _operating(_run(Detector(model=alt), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
                         opt.max_f1_cost)
         rank_fig[other] = {k: ex[k] for k in ("precision", "recall", "f1", "meets_precision")}
         top = max(f["f1"] for f in rank_fig.values())
@@ -952,7 +1009,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                       "seconds": seconds, "version": __version__},
               "trained_on": "trained_on.txt"}
     final = final.with_(record=record)
-    files = validation_report(final, val_items, work / "report", _report(final, validation, log.lines))
+    files = validation_report(final, val_items, work / "report", _report(final, validation, log.lines), jobs=threads)
     log(f"report: validation PR curve, confusion matrix and ablation ({len(val_items)} frames)")
     path = write_bundle(outdir, final, {"trained_on.txt": trained.encode(), **files})
     import shutil
@@ -979,12 +1036,13 @@ def _report(b: Any, validation: Dict[str, Any], lines: Sequence[str]) -> str:
     return "\n".join(out)
 
 
-def validation_report(bundle: Any, val_items: Sequence[Any], scratch: Path, fit_text: str = "") -> Dict[str, bytes]:
+def validation_report(bundle: Any, val_items: Sequence[Any], scratch: Path, fit_text: str = "",
+                      jobs: int = 1) -> Dict[str, bytes]:
     """The bundle's ``report.md`` (and ``confusion.png``, ``pr_curve.png`` when matplotlib is
     installed) on its validation frames: the figures at the operating point, the image-level confusion
     matrix, the PR curve over the score (the same model with ``min_score`` lifted, so the whole curve
     shows), the ablation (the paper's Table 4 rows, each with the bundle's other settings), then
-    ``fit_text`` (the operating points tried and the log). Returns file name -> bytes."""
+    ``fit_text`` (the operating points tried and the log); ``jobs`` frames at a time. Returns file name -> bytes."""
     import shutil
 
     from ..pipeline.detector import ABLATION
@@ -993,7 +1051,7 @@ def validation_report(bundle: Any, val_items: Sequence[Any], scratch: Path, fit_
     from ..evaluate.report import ablation_table, write_report
 
     def summary_of(b: Any) -> Tuple[Dict[str, Any], List[Any]]:
-        recs = run(val_items, Detector(model=b).detect, show_progress=False)
+        recs = run(val_items, Detector(model=b).detect, show_progress=False, jobs=jobs)
         return summarise(recs), recs
 
     at_point, records = summary_of(bundle)
