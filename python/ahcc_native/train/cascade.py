@@ -15,15 +15,15 @@ What each stage does (traincascade's semantics, see ``shared/reference/opencv-ca
    mined from the background images (half-window steps, scales up by sqrt(2), offsets rotating per
    pass; the reader continues where the previous stage stopped). Training stops early when the
    acceptance ratio falls to ``max_false_alarm ** stages / max_depth`` or below.
-
-A run may begin with the finished stages of another (``start``: bootstrapping, where the first stages
-find the hard negatives that the later ones learn): they are taken as trained, and the reader starts
-at this run's first background image.
 3. Boosting (GAB, DAB or RAB) of regression trees of depth ``max_depth`` (nodes need >= 10 samples)
    over every feature of the family; after each tree the stage threshold is the positive stage sum at
    index ``int((1 - min_hit_rate) * pos_count)``; trees are added until the false-alarm rate is at most
    ``max_false_alarm`` or ``max_weak`` trees. Weight trimming keeps the samples holding
    ``weight_trim_rate`` of the weight for the next tree.
+
+A run may begin with the finished stages of another (``start``: bootstrapping, where the first stages
+find the hard negatives that the later ones learn): they are taken as trained, and the reader starts
+at this run's first background image.
 
 Training feature values are normalised by ``sqrt(area*sqsum - sum^2)`` of the window shrunk by one
 pixel; training trees go left when ``value <= threshold`` (the detector: ``value < threshold``).
