@@ -90,7 +90,7 @@ test-cv5-ci:
 
 # Remake the bundled models with `ahcc fit` (msl: robocup_msl training split; orange: orange_ball and
 # robocup_msl training splits) and measure every bundled model on the held-out frames (index % 5 == 4)
-# into models/models.json (scripts/make_models.py). About 45 minutes here.
+# into models/models.json (scripts/make_models.py). About 75 minutes here, estimated (2026-12-21: robocup_msl's fit took 23.7).
 models: setup
 	$(PY) scripts/make_models.py
 
