@@ -43,8 +43,9 @@
    not below half the stages trained), ``min_neighbors``, the Hough check on or off, ``max_balls`` and
    ``min_score`` that give the best F1 among the points with precision >= ``min_precision`` (0.95)
    when that floor costs at most ``max_f1_cost`` (0.05) of the best F1, else the best F1 (a floor met
-   only by a few detections, recall near zero, is no point a robot can use). Then, by the same rule at that point, which cells a frame over its window budget
-   keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie).
+   only by a few detections, recall near zero, is no point a robot can use). Then, by the same rule
+   at that point, which cells a frame over its window budget keeps (``candidates.RANKS``: the densest
+   or the most compact; "dense" on a tie).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
 """
@@ -279,10 +280,8 @@ def _map(fn: Any, items: Sequence[Any], threads: int) -> Iterable[Any]:
         return map(fn, items)
     from concurrent.futures import ThreadPoolExecutor
 
-    pool = ThreadPoolExecutor(min(threads, len(items)))
-
-    def results() -> Iterable[Any]:
-        with pool:
+    def results() -> Iterable[Any]:  # the pool lives while the results are read
+        with ThreadPoolExecutor(min(threads, len(items))) as pool:
             yield from pool.map(fn, items)
 
     return results()
@@ -924,8 +923,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     max_balls_choices = sorted({1, max(1, many)})
     choices = []
     # the last stage_choices stage counts, but not below half the stages trained: a cascade cut that short
-    # passes so many windows that it is no operating point, and runs for minutes a frame set (with 7 of
-    # 20 stages trained, the first stage alone took 20 minutes on 720 frames here)
+    # passes so many windows that it is no operating point, and scoring it takes minutes (with 7 of 20
+    # stages trained, the 1-stage cut alone ran over 20 minutes on 720 frames here)
     ks = list(range(max(1, n_stages - opt.stage_choices + 1, (n_stages + 1) // 2), n_stages + 1))
     from ..evaluate.metrics import match
 
