@@ -5,6 +5,8 @@
   from scratch. Throughput = features x samples / second / thread (``extra_info``).
 * ``test_thread_scaling`` (ratio): the same at 1 and 2 threads, alternated, the median of five
   pairs' ratios; target >= 1.7x.
+* ``test_rounds_inside_a_stage`` (ratio): the median boosting round of a stage on 8,000 windows,
+  2 threads, the sort cache already built (what a late stage's 50-90 rounds cost); no target.
 * ``test_wall_time_20_stages`` (ratio, slow): the issue's figure: 20 stages, 24x24 BASIC, maxDepth 1,
   1,000 positives (robocup_msl + orange_ball TRAINING boxes, augmented) and 3,000 negatives per stage
   (soccer_posneg/negative training images and ball-free strips of the training frames), 2 threads;
@@ -91,6 +93,26 @@ def test_thread_scaling() -> None:
                                "speedup": speedup, "feature_samples_per_s_per_thread": len(rects) * len(s) / t1,
                                "cpu_s_1": c1, "cpu_s_2": c2, "feature_samples_per_cpu_s": len(rects) * len(s) / c1})
     assert speedup >= 1.7, f"1 -> 2 threads: {speedup:.2f}x (target >= 1.7x; the machine's load counts)"
+
+
+@pytest.mark.ratio
+def test_rounds_inside_a_stage() -> None:
+    """The cost that grows with the stage count: late stages hold 50-90 boosting rounds over one sort
+    cache. Eight rounds on 8,000 windows (a fit's 5,000 positives and 3,000 negatives), 2 threads;
+    the median round after the first (the first also builds the cache). No target: the figure goes
+    to train.json and docs/training.md."""
+    rects, weights, tilted = features(TrainParams())
+    s, y, _ = _data(8000)
+    pos, neg = s[y > 0], s[y < 0]
+    # max_false_alarm 0: the stage never reaches its rate, so it runs its eight rounds
+    trainer = _core.train.CascadeTrainer(rects, weights, tilted, False, 24, 24, 0, 0.995, 0.0, 0.95, 1, 8, 2)
+    t0, marks = time.perf_counter(), []
+    trainer.train_stage(pos, neg, lambda k, hr, fa: marks.append(time.perf_counter() - t0))
+    assert len(marks) == 8
+    per_round = float(np.median(np.diff(marks)))
+    _record("rounds_inside_a_stage", {"features": len(rects), "samples": len(s), "threads": 2,
+                                      "first_round_s": marks[0], "median_round_s": per_round,
+                                      "feature_samples_per_s_per_thread": len(rects) * len(s) / per_round / 2})
 
 
 @pytest.mark.ratio

@@ -10,6 +10,7 @@
 //   vector root search reads one feature per lane.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -188,7 +189,13 @@ void search_root(const SortCache<uint16_t>& c, size_t nfeat, const std::vector<i
                  const std::vector<double>& wy, const NodeTotals& tot, int threads, std::vector<Best>& best) {
     std::vector<double> wsel(w.size());
     for (size_t i = 0; i < w.size(); ++i) wsel[i] = node_of[i] >= 0 ? w[i] : -1.0;
-    const train_detail::RootSearch a{c.order.get(), c.n, static_cast<int>(nfeat), wsel.data(), wy.data(), tot.w, tot.wy};
+    std::unique_ptr<double[]> pair_buf(new double[2 * w.size() + 2]);  // +2: room to align to 16 bytes
+    double* pairs = pair_buf.get() + ((reinterpret_cast<uintptr_t>(pair_buf.get()) & 15u) ? 1 : 0);
+    for (size_t i = 0; i < w.size(); ++i) {
+        pairs[2 * i] = wsel[i];
+        pairs[2 * i + 1] = wy[i];
+    }
+    const train_detail::RootSearch a{c.order.get(), c.n, static_cast<int>(nfeat), wsel.data(), wy.data(), pairs, tot.w, tot.wy};
     const int groups = static_cast<int>((nfeat + kCacheGroup - 1) / kCacheGroup);
     const int nt = std::max(1, std::min(threads, groups));
 #if defined(AHCC_HAVE_AVX512)

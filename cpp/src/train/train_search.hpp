@@ -25,6 +25,7 @@ struct RootSearch {
     int nfeat;              // features (the last group may be padded)
     const double* wsel;     // w[i] for active samples, -1 for the others
     const double* wy;       // w[i] * y[i]
+    const double* pairs;    // wsel[i] and wy[i] side by side (16-byte aligned): one load per sample
     double totw, totwy;     // totals over the active samples
 };
 

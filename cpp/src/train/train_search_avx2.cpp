@@ -1,6 +1,8 @@
 // search_root with AVX2: eight features side by side, two 4-double halves per lane set.
 // Per step j every lane takes its feature's j-th sample, tests the split before it exactly as the
-// scalar search does, and adds the sample's weights when it is active.
+// scalar search does, and adds the sample's weights when it is active. The weights come as one
+// 16-byte (w, wy) load per sample: on the 2-core AMD EPYC of 2026-12-21 four vgatherdpd per step made
+// a boosting round 1.65x slower (bench/test_bench_train.py::test_rounds_inside_a_stage).
 #include <immintrin.h>
 
 #include "train_search.hpp"
@@ -21,12 +23,17 @@ void search_root_avx2(const RootSearch& a, int gb, int ge, RootBest lanes[kCache
         __m256i prev = minus1, lastd = _mm256_setzero_si256(), dcount = _mm256_setzero_si256();
         const uint16_t* o = a.order + static_cast<size_t>(g) * static_cast<size_t>(a.n) * kCacheGroup;
         for (int j = 0; j < a.n; ++j) {
-            const __m256i e = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(o + static_cast<size_t>(j) * kCacheGroup)));
+            const uint16_t* oj = o + static_cast<size_t>(j) * kCacheGroup;
+            const __m256i e = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(oj)));
             dcount = _mm256_add_epi32(dcount, _mm256_srli_epi32(e, 15));
             const __m256i idx = _mm256_and_si256(e, low15);
-            const __m128i i0 = _mm256_castsi256_si128(idx), i1 = _mm256_extracti128_si256(idx, 1);
-            const __m256d w0 = _mm256_i32gather_pd(a.wsel, i0, 8), w1 = _mm256_i32gather_pd(a.wsel, i1, 8);
-            const __m256d y0 = _mm256_i32gather_pd(a.wy, i0, 8), y1 = _mm256_i32gather_pd(a.wy, i1, 8);
+            // sample (w, wy) pairs of lanes l and l + 2 share a register; unpacking two such registers
+            // gives four lanes' w and four lanes' wy in lane order
+            const auto pair = [&](int l) { return _mm_load_pd(a.pairs + 2 * (oj[l] & 0x7fffu)); };
+            const auto two = [&](int l) { return _mm256_insertf128_pd(_mm256_castpd128_pd256(pair(l)), pair(l + 2), 1); };
+            const __m256d p0 = two(0), p1 = two(1), p4 = two(4), p5 = two(5);
+            const __m256d w0 = _mm256_unpacklo_pd(p0, p1), y0 = _mm256_unpackhi_pd(p0, p1);
+            const __m256d w1 = _mm256_unpacklo_pd(p4, p5), y1 = _mm256_unpackhi_pd(p4, p5);
             const __m256d act0 = _mm256_cmp_pd(w0, zero, _CMP_GE_OQ), act1 = _mm256_cmp_pd(w1, zero, _CMP_GE_OQ);
             // the split before this sample: a previous active sample with a smaller value
             const __m256i cand = _mm256_andnot_si256(_mm256_cmpeq_epi32(lastd, dcount), _mm256_cmpgt_epi32(prev, minus1));
