@@ -237,6 +237,28 @@ def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> N
     assert op["meets_precision"] and op["precision"] == 1.0 and op["recall"] == 1.0
 
 
+def test_the_precision_floor_is_weighed_against_the_best_f1_of_every_run() -> None:
+    """Stage count A's floor point (F1 0.733) is within 0.04 of the other runs' best (B: 0.755) but
+    not of A's own best-F1 point (0.783): the rule takes that point, not the floor. (Until 2026-12-21
+    the best F1 was taken over the runs' floored points, so A's floor won at 5 points of F1.)"""
+    from ahcc_native.train.fit import _by_rule
+
+    def pt(f1: float, precision: float, stages: int) -> dict:
+        return {"f1": f1, "precision": precision, "meets_precision": precision >= 0.95, "stages": stages, "min_score": f1}
+
+    a_best, b_best = pt(0.783, 0.86, 18), pt(0.755, 0.84, 14)
+    a = dict(pt(0.733, 0.951, 18), best_f1=0.783, unfloored=a_best)
+    b = dict(b_best, best_f1=0.755, unfloored=b_best)
+    got = _by_rule([a, b], 0.04, lambda c: -c["stages"])
+    assert not got["meets_precision"] and got["f1"] == 0.783 and got["stages"] == 18 and got["min_score"] == 0.783
+    # within the cost of the best of all, the floor holds
+    got = _by_rule([a, b], 0.06, lambda c: -c["stages"])
+    assert got["meets_precision"] and got["f1"] == 0.733 and got["precision"] == 0.951
+    # ties go to the tie key: fewer stages
+    c = dict(pt(0.783, 0.86, 16), best_f1=0.783, unfloored=pt(0.783, 0.86, 16))
+    assert _by_rule([a, c], 0.04, lambda c: -c["stages"])["stages"] == 16
+
+
 def test_candidate_rule_is_judged_as_the_detector_applies_it() -> None:
     """The candidate rule's recall and windows are those of the capped bands the detector keeps: a
     frame full of ball colour keeps its most compact cells, so its ball still counts, and the choice

@@ -42,10 +42,10 @@
 7. **Operating point.** On the validation frames: the cascade's stage count (the last ``stage_choices``,
    not below half the stages trained), ``min_neighbors``, the Hough check on or off, ``max_balls`` and
    ``min_score`` that give the best F1 among the points with precision >= ``min_precision`` (0.95)
-   when that floor costs at most ``max_f1_cost`` (0.05) of the best F1, else the best F1 (a floor met
-   only by a few detections, recall near zero, is no point a robot can use). Then, by the same rule
-   at that point, which cells a frame over its window budget keeps (``candidates.RANKS``: the densest
-   or the most compact; "dense" on a tie).
+   when that floor costs at most ``max_f1_cost`` (0.05) of the best F1 of every point tried (floor or
+   not), else the best F1 (a floor met only by a few detections, recall near zero, is no point a
+   robot can use). Then, by the same rule at that point, which cells a frame over its window budget
+   keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
 """
@@ -683,10 +683,11 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
                min_precision: float, max_f1_cost: float = 1.0) -> Dict[str, Any]:
     """The best (max_balls, min_score) on the validation runs: the best F1 among points with precision
     >= min_precision whose F1 is within max_f1_cost of the best F1, else the best F1; ties to the
-    higher threshold."""
+    higher threshold. The point carries ``best_f1`` (the best F1 of every point) and ``unfloored``
+    (the best-F1 point itself), so that ``_by_rule`` can weigh it against other runs' points."""
     from ..evaluate.metrics import object_metrics
 
-    best: Optional[Dict[str, Any]] = None
+    points: List[Dict[str, Any]] = []  # per max_balls: its best-F1 point and its best point at the floor
     for mb in max_balls_choices:
         gts, ds, ss = [], [], []
         for (boxes, plain, feats), it in zip(val_runs, items):
@@ -702,19 +703,38 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
         if len(thr) == 0:
             continue
         f = np.where(p + r > 0, 2 * p * r / np.where(p + r > 0, p + r, 1), 0.0)
-        # the precision floor holds where it costs at most max_f1_cost of F1: a floor met only by a
-        # handful of detections (recall near zero) is no operating point a robot can use
-        ok = (p >= min_precision) & (f >= f.max() - max_f1_cost)
-        pool = np.flatnonzero(ok) if ok.any() else np.arange(len(f))
-        k = int(pool[np.argmax(f[pool])])
-        cand = {"max_balls": int(mb), "min_score": float(thr[k]), "precision": float(p[k]), "recall": float(r[k]),
-                "f1": float(f[k]), "meets_precision": bool(ok.any()), **{k2: v for k2, v in om.at(float(thr[k])).items()
-                                                                        if k2 in ("tp", "fp", "fn", "fp_per_image")}}
-        key = (cand["meets_precision"], cand["f1"])
-        if best is None or key > (best["meets_precision"], best["f1"]):
-            best = cand
-    return best or {"max_balls": 1, "min_score": math.inf, "precision": 0.0, "recall": 0.0, "f1": 0.0,
-                    "meets_precision": False}
+
+        def point(k: int, mb: int = int(mb), om: Any = om, thr: np.ndarray = thr, p: np.ndarray = p,
+                  r: np.ndarray = r, f: np.ndarray = f) -> Dict[str, Any]:
+            return {"max_balls": mb, "min_score": float(thr[k]), "precision": float(p[k]), "recall": float(r[k]),
+                    "f1": float(f[k]), **{k2: v for k2, v in om.at(float(thr[k])).items()
+                                          if k2 in ("tp", "fp", "fn", "fp_per_image")}}
+
+        points.append(point(int(np.argmax(f))))
+        floor = np.flatnonzero(p >= min_precision)
+        if floor.size:
+            points.append(point(int(floor[np.argmax(f[floor])])))
+    if not points:
+        return {"max_balls": 1, "min_score": math.inf, "precision": 0.0, "recall": 0.0, "f1": 0.0,
+                "meets_precision": False, "best_f1": 0.0, "unfloored": {}}
+    for pt in points:
+        pt["meets_precision"] = pt["precision"] >= min_precision
+    top = max(pt["f1"] for pt in points)
+    unfloored = dict(max(points, key=lambda pt: pt["f1"]))
+    return _by_rule([dict(pt, best_f1=top, unfloored=unfloored) for pt in points], max_f1_cost, lambda pt: 0)
+
+
+def _by_rule(points: Sequence[Dict[str, Any]], max_f1_cost: float, tie: Any) -> Dict[str, Any]:
+    """The operating point's rule over points of several runs (each from ``_operating``): the best F1
+    among the points at the precision floor whose F1 is within ``max_f1_cost`` of the best F1 of any
+    point (``best_f1``, floor or not), else the best-F1 point (``unfloored``); ties by ``tie(point)``
+    (higher wins), then the first. ``meets_precision`` of the result says which of the two it is."""
+    top = max(pt["best_f1"] for pt in points)
+    ok = [pt for pt in points if pt["meets_precision"] and pt["f1"] >= top - max_f1_cost]
+    pool = ok or [{**pt, **pt["unfloored"]} if pt["unfloored"] else pt for pt in points]
+    out = dict(max(pool, key=lambda pt: (pt["f1"], tie(pt))))
+    out["meets_precision"] = bool(ok)
+    return out
 
 
 def _cascade(fit_items: Sequence[Any], base: Any, use_hull: bool, rule: Any, lp: Any, cand_fig: Dict[str, Any],
@@ -947,8 +967,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                         weights, bias = _logistic(Xc, Yc)
                 op = _operating(vrm, val_items, weights, bias, max_balls_choices, opt.min_precision, opt.max_f1_cost)
                 choices.append({"stages": k, "hough": hough, "min_neighbors": mn, "weights": weights, "bias": bias, **op})
-    top = max(c["f1"] for c in choices)
-    best = max(choices, key=lambda c: (c["meets_precision"] and c["f1"] >= top - opt.max_f1_cost, c["f1"], -c["stages"]))
+    best = _by_rule(choices, opt.max_f1_cost, lambda c: -c["stages"])
     log(f"operating point: {best['stages']} stages, min_neighbors {best['min_neighbors']}, Hough "
         f"{'on' if best['hough'] else 'off'}, max_balls {best['max_balls']}, min_score {best['min_score']:.4f}: "
         f"validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, F1 {best['f1']:.3f}")
@@ -957,28 +976,32 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     scorer = None if best["weights"] is None else Scorer(tuple(float(v) for v in best["weights"]), best["bias"])
     chosen = base.with_(cascade=casc, cascade_stages=best["stages"], stages=st,
                         params=dict(params, min_neighbors=best["min_neighbors"]), scorer=scorer)
+    # the exact run keeps the rule's verdict: at the floor where the floor was chosen, else the best F1
+    exact_cost = opt.max_f1_cost if best["meets_precision"] else 0.0
     exact = _operating(_run(Detector(model=chosen), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
-                       opt.max_f1_cost)
+                       exact_cost)
     # the exact run's own threshold (its scores are the scorer's, so no weights are applied again)
     exact_keys = ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image", "meets_precision")
     best.update({k: exact[k] for k in exact_keys if k in exact})
     log(f"exact run of that point: validation precision {best['precision']:.3f}, recall {best['recall']:.3f}, "
         f"F1 {best['f1']:.3f} at min_score {best['min_score']:.4f}")
-    rank_fig = {chosen.candidates.rank: {k: exact[k] for k in ("precision", "recall", "f1", "meets_precision")}}
+    rank_keys = ("precision", "recall", "f1", "meets_precision")
+    rank_fig = {chosen.candidates.rank: {k: exact[k] for k in rank_keys}}
     if chosen.candidates.max_windows > 0:
         # which cells a frame over its window budget keeps (candidates.RANKS): the rank that does better
         # on the validation frames at that point, by the operating point's rule (dense on a tie)
         other = next(r for r in RANKS if r != chosen.candidates.rank)
         alt = chosen.with_(candidates=replace(chosen.candidates, rank=other))
         ex = _operating(_run(Detector(model=alt), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
-                        opt.max_f1_cost)
-        rank_fig[other] = {k: ex[k] for k in ("precision", "recall", "f1", "meets_precision")}
-        top = max(f["f1"] for f in rank_fig.values())
-        pick = max(RANKS, key=lambda r: (rank_fig[r]["meets_precision"] and rank_fig[r]["f1"] >= top - opt.max_f1_cost,
-                                         rank_fig[r]["f1"], r == "dense"))
+                        exact_cost)
+        runs = {chosen.candidates.rank: exact, other: ex}
+        won = _by_rule([dict(op, rank=r) for r, op in runs.items()], exact_cost, lambda op: op["rank"] == "dense")
+        pick = won["rank"]
+        rank_fig[other] = {k: ex[k] for k in rank_keys}
         if pick == other:
             chosen = alt
-            best.update({k: ex[k] for k in exact_keys if k in ex})
+        best.update({k: won[k] for k in exact_keys if k in won})
+        rank_fig[pick] = {k: won[k] for k in rank_keys}
         log(f"cells kept over the window budget: {pick} (validation F1 {rank_fig['dense']['f1']:.3f} dense, "
             f"{rank_fig['compact']['f1']:.3f} compact)")
     validation: Dict[str, Any] = {"split": f"validation part of the fitted frames ({len(val_items)} frames, "
@@ -989,7 +1012,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                   "candidates": {**cand_fig["chosen"], "rank": chosen.candidates.rank, "ranks": rank_fig},
                   "meets_min_precision": best["meets_precision"],
                   "min_precision": opt.min_precision,
-                  "choices": [{k: v for k, v in c.items() if k not in ("weights", "bias")} for c in choices]}
+                  "choices": [{k: v for k, v in c.items() if k not in ("weights", "bias", "unfloored")} for c in choices]}
     final = chosen.with_(max_balls=best["max_balls"],
                          min_score=float(best["min_score"]) if math.isfinite(best["min_score"]) else 1e9)
     used = fit_items + val_items
