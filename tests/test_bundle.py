@@ -17,7 +17,7 @@ from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
 def _bundle(tmp_path: Path, **changes: object) -> B.ModelBundle:
     base = B.resolve_model("proto")
     table = ColourModel(np.tile(np.arange(256, dtype=np.uint8), LUT_CELLS // 256), 200, "test")
-    b = base.with_(name="t", candidates=B.CandidateRule(True, True, 0.2, 2.0), stages=("hsv", "cascade", "hough"),
+    b = base.with_(name="t", candidates=B.CandidateRule(True, True, 0.2, 2.0, tiles=True), stages=("hsv", "cascade", "hough"),
                    params=dict(B.PARAM_DEFAULTS, min_neighbors=2, max_radius=40, grouping="greedy"),
                    scorer=B.Scorer(tuple(float(i) for i in range(10)), -3.0), colour=table, max_balls=1, min_score=0.25,
                    record={"description": "a test", "data": {"sets": []}, "validation": {"f1": 0.5},
@@ -31,6 +31,8 @@ def test_round_trip(tmp_path: Path) -> None:
     c = B.load_bundle(out)
     assert (c.name, c.stages, c.max_balls, c.min_score) == ("t", ("hsv", "cascade", "hough"), 1, 0.25)
     assert c.candidates == b.candidates and c.params == b.params and c.scorer == b.scorer
+    (tmp_path / "old").mkdir()  # a bundle written before candidates.tiles existed: no tiles
+    assert c.candidates.tiles and not B.load_bundle(_write(tmp_path / "old", lambda d: d["candidates"].pop("tiles"))).candidates.tiles
     assert c.colour is not None and c.colour.threshold == 200
     np.testing.assert_array_equal(c.colour.probabilities, b.colour.probabilities)  # type: ignore[union-attr]
     assert c.record["validation"] == {"f1": 0.5} and B.read_trained_on(c) == {"0" * 40: "a.jpg"}
@@ -89,6 +91,7 @@ def _write(tmp_path: Path, edit: object) -> Path:
     (lambda d: d["profiles"].update(field={"lower": [1, 2]}), "profiles.field"),
     (lambda d: d["candidates"].update(density=2), "candidates.density"),
     (lambda d: d["candidates"].update(colour=False, not_field=False), "candidates"),
+    (lambda d: d["candidates"].update(tiles="yes"), "candidates.tiles must be a bool"),
     (lambda d: d["pipeline"].update(stages=["hull"]), "pipeline.stages"),
     (lambda d: d["pipeline"].update(speed=3), "pipeline.speed: unknown parameter"),
     (lambda d: d["pipeline"].update(min_neighbors=1.5), "pipeline.min_neighbors"),

@@ -119,6 +119,35 @@ def test_band_boxes_merge_and_grow() -> None:
     np.testing.assert_array_equal(boxes, ref.band_boxes(mask, 2, 3))
 
 
+def test_box_tiles_by_hand() -> None:
+    """A long group cut into tiles: each tile is the box of its own cells, grown and clipped; a tile
+    without a cell is left out; tiles come row by row."""
+    mask = np.zeros((40, 100), np.uint8)
+    mask[10:14, 0:90] = 255   # a line of cells 90 pixels long ...
+    mask[18:20, 40:42] = 255  # ... and one cell below its middle, in the same grown box
+    (box,) = native.band_boxes(mask, 2, 3)
+    assert box.tolist() == [0, 7, 93, 16]
+    tiles = native.box_tiles(mask, 2, box, 40, 3)
+    # tile columns [0, 40), [40, 80), [80, 93); rows [7, 47): all cells lie in the first tile row
+    assert tiles.tolist() == [[0, 7, 43, 10], [37, 7, 46, 16], [77, 7, 16, 10]]
+    np.testing.assert_array_equal(tiles, ref.box_tiles(mask, 2, box, 40, 3))
+    # a tile larger than the box: one tile, the box itself
+    np.testing.assert_array_equal(native.box_tiles(mask, 2, box, 200, 3), box[None])
+
+
+@pytest.mark.parametrize("tile, grow", [(1, 0), (7, 2), (30, 9), (64, 0)])
+def test_box_tiles_equal_reference_on_a_real_frame(tile: int, grow: int) -> None:
+    img = cv2.imread(str(SAMPLES / "orange_ball" / "68.jpg"))
+    m = cv2.inRange(cv2.cvtColor(img, cv2.COLOR_BGR2HSV), (0, 0, 120), (179, 80, 255))  # the carpet's light parts
+    n = 0
+    for _, _, step, bmask in native.candidate_bands(m, 8, 64, 0.2):
+        for box in native.band_boxes(bmask, step, grow):
+            a = native.box_tiles(bmask, step, box, tile, grow)
+            np.testing.assert_array_equal(a, ref.box_tiles(bmask, step, box, tile, grow))
+            n += len(a)
+    assert n > 10
+
+
 def test_bad_arguments() -> None:
     m = np.zeros((10, 10), np.uint8)
     with pytest.raises(TypeError, match="cand must have dtype uint8"):
@@ -133,3 +162,9 @@ def test_bad_arguments() -> None:
         native.candidate_bands(m, 4, 8, "0.1")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="step must be >= 1"):
         native.band_boxes(m, 0, 2)
+    with pytest.raises(ValueError, match="tile must be >= 1"):
+        native.box_tiles(m, 2, [0, 0, 4, 4], 0, 2)
+    with pytest.raises(ValueError, match="box must be a non-empty rectangle inside the mask"):
+        native.box_tiles(m, 2, [5, 5, 8, 8], 4, 2)
+    with pytest.raises(TypeError, match="box must be 4 integers"):
+        native.box_tiles(m, 2, [0, 0, 4], 4, 2)

@@ -43,6 +43,11 @@ def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     ranks = v["candidates"]["ranks"]
     assert set(ranks) == {"dense", "compact"} and b.candidates.rank == v["candidates"]["rank"]
     assert ranks[b.candidates.rank]["f1"] >= max(r["f1"] for r in ranks.values()) - 0.05
+    # balls below the 16-pixel window: enlarged crops, and tiles for long groups run both ways
+    tiles = v["candidates"]["tiles_choice"]
+    assert b.candidates.enlarge > 1.0 and set(tiles) == {"off", "on"}
+    assert b.candidates.tiles == v["candidates"]["tiles"]
+    assert tiles["on" if b.candidates.tiles else "off"]["f1"] >= max(t["f1"] for t in tiles.values()) - 0.05
     names = B.read_trained_on(b)
     assert sorted(names.values()) == sorted(p.name for p in (scenes / "images").iterdir())
     report = (fitted / "report.md").read_text()

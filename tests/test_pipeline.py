@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import xml.etree.ElementTree as ET
 
@@ -178,6 +179,31 @@ def test_native_equals_reference_with_model_extras(rule: object, grouping: str, 
         assert len(ia.raw_windows) > 0, "the case must exercise the cascade"
         if scored:
             assert all(0.0 < d.score < 1.0 for d in a) and len(a) <= 2
+
+
+def test_a_small_ball_on_a_long_line_is_scanned_enlarged_with_tiles() -> None:
+    """A far ball on a field line joins it into one group of candidate cells far longer than 12 times
+    the largest size its enlarged crops serve: without ``tiles`` the group is not enlarged at all; with
+    them it is cut into tiles and scanned enlarged (windows below the cascade's 24 pixels come back
+    along it), natively as in the reference."""
+    img = np.zeros((120, 480, 3), np.uint8)
+    img[:] = (40, 140, 50)
+    img[56:66, 20:460] = (0, 120, 250)  # an orange strip 440 pixels long: one group, tiles of 4 x 15 pixels
+    rule = an.pipeline.bundle.CandidateRule(True, False, 0.1, 2.0)
+    b = _model_bundle(rule, "greedy", False, True)
+    b = b.with_(params=dict(b.params, min_radius=4, max_radius=7))  # sizes 8..14: only enlarged crops
+    for impl in (an, ref):
+        _, info = impl.Detector(model=b, stages=("hsv", "cascade")).detect(img, debug=True)
+        assert len(info.raw_windows) == 0, impl.__name__
+    b = b.with_(candidates=dataclasses.replace(rule, tiles=True))
+    a, ia = an.Detector(model=b, stages=("hsv", "cascade")).detect(img, debug=True)
+    c, ic = ref.Detector(model=b, stages=("hsv", "cascade")).detect(img, debug=True)
+    assert [x[:3] for x in ia.bands] == [(8, 14, 2)]
+    assert len(ia.raw_windows) > 0 and (ia.raw_windows[:, 2] < 24).all()
+    xs = ia.raw_windows[:, 0] + ia.raw_windows[:, 2] // 2
+    assert xs.min() < 120 and xs.max() > 360, "windows along the whole strip"
+    np.testing.assert_array_equal(ia.raw_windows, ic.raw_windows)
+    assert [(d.x, d.y, d.w, d.h) for d in a] == [(d.x, d.y, d.w, d.h) for d in c]
 
 
 @pytest.mark.slow
@@ -367,7 +393,9 @@ def test_native_pipeline_equals_python_orchestration_on_a_full_hd_frame() -> Non
     native kernels, bands and score features included."""
     img = cv2.resize(cv2.imread(str(SAMPLES / "soccer_posneg/file0DruCB.jpg"))[60:420], (1920, 1080),
                      interpolation=cv2.INTER_LINEAR)
-    for m in ("white", "msl", "orange"):
+    msl = an.pipeline.bundle.resolve_model("msl")
+    tiled = msl.with_(candidates=dataclasses.replace(msl.candidates, tiles=True))
+    for m in ("white", "msl", "orange", tiled):
         a, ia = an.Detector(model=m).detect(img, debug=True)
         b, ib = ref.Detector(model=m, kernels=native_kernels()).detect(img, debug=True)
         assert len(ia.raw_windows) > 0, m

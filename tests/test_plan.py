@@ -16,6 +16,7 @@ import pytest
 
 import ahcc_native as an
 from ahcc_native import _core
+from ahcc_native.pipeline.bundle import CandidateRule
 from ahcc_native.pipeline.detector import analysis_scale_for, turf_hue
 from ahcc_native.pipeline.plan import PLAN_HEADER, plan_text, write_plan
 from ahcc_native.stream.tracker import Tracker
@@ -43,6 +44,9 @@ DETECTORS: Dict[str, Dict[str, Any]] = {
     "white-full-resolution": dict(model="white", analysis_scale=1),
     # a border around the frame (boxes clipped back to it), every window kept
     "msl-border": dict(model="msl", border=48, min_score=-1.0, max_balls=0),
+    # long groups of cells cut into tiles for the enlarged crops, every window kept
+    "msl-tiles": dict(model="msl", candidates=CandidateRule(True, False, 0.02, 2.0, 60000.0, "dense", True),
+                      min_score=-1.0, max_balls=0),
 }
 
 
@@ -147,7 +151,9 @@ def _edit(key: str, value: str) -> str:
     (_edit("stages", "hull hsv cascade rainbow"), "unknown stage 'rainbow'"),
     (_edit("stages", "hull hsv"), "a cascade without the cascade stage"),
     (_edit("leaf_values", "3 1.0 2.0"), "leaf_values: the count says 3 values"),
-    (_edit("candidates", "0 0 0.1 2.0 0.0 0"), "colour or not-field"),
+    (_edit("candidates", "0 0 0.1 2.0 0.0 0 0"), "colour or not-field"),
+    (_edit("candidates", "1 0 0.1 2.0 0.0 0 2"), "candidates tiles must be 0 or 1"),
+    (_edit("candidates", "1 0 0.1 2.0 0.0"), "candidates: expected 6 or 7 value(s), got 5"),
     (_edit("scorer", "2 1.0 2.0 0.0"), "0 or 10 weights"),
     (_edit("colour_lut", "hex 00ff"), "colour_lut"),
     (_edit("grouping", "average"), "grouping must be"),
@@ -158,6 +164,44 @@ def test_a_bad_plan_is_a_clear_error_naming_its_line(tmp_path: Path, text: str, 
     with pytest.raises(ValueError) as e:
         _core.stream.PlanDetector(path)
     assert says in str(e.value) and path in str(e.value), str(e.value)
+
+
+def test_a_plan_of_six_candidate_values_reads_as_no_tiles(tmp_path: Path) -> None:
+    """Plans written before ``tiles`` existed (six candidate values) load, without tiles."""
+    det = an.Detector(model="msl", candidates=CandidateRule(True, False, 0.02, 2.0, 60000.0, "dense", False),
+                      min_score=-1.0, max_balls=0)
+    text = plan_text(det)
+    line = next(ln for ln in text.splitlines() if ln.startswith("candidates "))
+    assert line.endswith(" 0") and len(line.split()) == 8
+    native = _core.stream.PlanDetector(_plan(tmp_path, text.replace(line, line[:-2])))
+    for img in SMALL:
+        assert np.array_equal(native.detect(img), _array(det.detect(img)))
+
+
+def test_tiles_reach_the_plan(tmp_path: Path) -> None:
+    """A far ball's sizes on a long strip of ball colour: detections only with ``tiles``, and the plan's
+    detector gives the Python detector's with and without them."""
+    from ahcc_native.pipeline.bundle import PARAM_DEFAULTS, resolve_model
+    from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
+
+    probs = np.zeros(LUT_CELLS, np.uint8)
+    b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
+    probs[((r > g + 2) & (r > b + 4)).ravel()] = 250  # orange-ish
+    img = np.zeros((120, 480, 3), np.uint8)
+    img[:] = (40, 140, 50)
+    img[56:66, 20:460] = (0, 120, 250)  # one group of cells 440 pixels long
+    found = []
+    for tiles in (False, True):
+        model = resolve_model("proto").with_(
+            name="strip", candidates=CandidateRule(True, False, 0.1, 2.0, tiles=tiles), stages=("hsv", "cascade"),
+            params=dict(PARAM_DEFAULTS, min_neighbors=1, min_radius=4, max_radius=7), colour=ColourModel(probs, 200),
+            max_balls=0, min_score=-1.0)
+        det = an.Detector(model=model)
+        native = _core.stream.PlanDetector(str(write_plan(det, tmp_path / f"tiles{int(tiles)}.plan")))
+        want = _array(det.detect(img))
+        assert np.array_equal(native.detect(img), want), f"tiles {tiles}"
+        found.append(len(want))
+    assert found[0] == 0 and found[1] > 0
 
 
 def test_a_plan_with_an_invalid_cascade_is_refused(tmp_path: Path) -> None:

@@ -47,7 +47,7 @@ void bind_pipeline(py::module_& m) {
            const Bound& ball_lo, const Bound& ball_hi, const Bound& field_lo, const Bound& field_hi, int margin, int min_radius,
            int max_radius, int min_blob_area, double scale_factor, int min_neighbors, int num_threads, double hough_param1,
            double hough_param2, bool cand_colour, bool cand_not_field, double density, double enlarge, double max_windows,
-           bool cand_compact,
+           bool cand_compact, bool cand_tiles,
            const std::vector<double>& score_weights, double score_bias, double min_score, int max_balls, const py::object& colour_lut,
            bool greedy_groups, int analysis_scale, bool debug) -> py::tuple {
             const cv::Mat img = mat_u8(frame, "frame", 3);
@@ -61,7 +61,7 @@ void bind_pipeline(py::module_& m) {
             p.hough_param1 = hough_param1, p.hough_param2 = hough_param2;
             p.candidates.colour = cand_colour, p.candidates.not_field = cand_not_field;
             p.candidates.density = density, p.candidates.enlarge = enlarge, p.candidates.max_windows = max_windows;
-            p.candidates.compact = cand_compact;
+            p.candidates.compact = cand_compact, p.candidates.tiles = cand_tiles;
             p.scorer.weights = score_weights, p.scorer.bias = score_bias;
             p.min_score = min_score, p.max_balls = max_balls, p.greedy_groups = greedy_groups;
             p.analysis_scale = analysis_scale;
@@ -102,7 +102,7 @@ void bind_pipeline(py::module_& m) {
         py::arg("margin"), py::arg("min_radius"), py::arg("max_radius"), py::arg("min_blob_area"), py::arg("scale_factor"),
         py::arg("min_neighbors"), py::arg("num_threads"), py::arg("hough_param1"), py::arg("hough_param2"),
         py::arg("cand_colour"), py::arg("cand_not_field"), py::arg("density"), py::arg("enlarge"), py::arg("max_windows"),
-        py::arg("cand_compact"), py::arg("score_weights"),
+        py::arg("cand_compact"), py::arg("cand_tiles"), py::arg("score_weights"),
         py::arg("score_bias"), py::arg("min_score"), py::arg("max_balls"), py::arg("colour_lut").none(true),
         py::arg("greedy_groups"), py::arg("analysis_scale"), py::arg("debug"));
     m.def(
@@ -141,4 +141,20 @@ void bind_pipeline(py::module_& m) {
             return rects_to_array(ahcc::band_boxes(b, grow));
         },
         py::arg("mask"), py::arg("step"), py::arg("grow"));
+    m.def(
+        "box_tiles",
+        [](const py::array& mask, int step, const py::array& box, int tile, int grow) {
+            ahcc::CandidateBand b;
+            b.mask = mat_u8(mask, "mask", 1);
+            if (step < 1) throw py::value_error("step must be >= 1");
+            if (tile < 1) throw py::value_error("tile must be >= 1");
+            const std::vector<int32_t> r = ahcc_py::to_vector<int32_t>(box, "box");
+            if (r.size() != 4) throw py::value_error("box must hold 4 values: x, y, w, h");
+            const cv::Rect inside = cv::Rect(r[0], r[1], r[2], r[3]) & cv::Rect(0, 0, b.mask.cols, b.mask.rows);
+            if (inside != cv::Rect(r[0], r[1], r[2], r[3]) || inside.empty())
+                throw py::value_error("box must be a non-empty rectangle inside the mask");
+            b.step = step;
+            return rects_to_array(ahcc::box_tiles(b, inside, tile, grow));
+        },
+        py::arg("mask"), py::arg("step"), py::arg("box"), py::arg("tile"), py::arg("grow"));
 }

@@ -4,6 +4,7 @@
 #include "ahcc/pipeline/candidates.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -174,6 +175,34 @@ std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
     }
     std::sort(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
     return boxes;
+}
+
+std::vector<cv::Rect> box_tiles(const CandidateBand& band, const cv::Rect& box, int tile, int grow) {
+    if (tile < 1) throw std::invalid_argument("box_tiles: tile must be >= 1");
+    const int H = band.mask.rows, W = band.mask.cols, g = band.step;
+    const int nx = (box.width + tile - 1) / tile, ny = (box.height + tile - 1) / tile;
+    struct Extent {
+        int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1;
+    };
+    std::vector<Extent> ext(static_cast<size_t>(nx) * static_cast<size_t>(ny));
+    const int i0 = (std::max(box.y, 0) + g - 1) / g, j0 = (std::max(box.x, 0) + g - 1) / g;
+    for (int i = i0; i * g < std::min(box.y + box.height, H); ++i) {
+        const uint8_t* row = band.mask.ptr<uint8_t>(i * g);
+        for (int j = j0; j * g < std::min(box.x + box.width, W); ++j) {
+            if (!row[j * g]) continue;
+            Extent& e = ext[static_cast<size_t>(((i * g - box.y) / tile) * nx + (j * g - box.x) / tile)];
+            e.x0 = std::min(e.x0, j * g), e.y0 = std::min(e.y0, i * g);
+            e.x1 = std::max(e.x1, std::min((j + 1) * g, W)), e.y1 = std::max(e.y1, std::min((i + 1) * g, H));
+        }
+    }
+    std::vector<cv::Rect> out;
+    for (const Extent& e : ext) {
+        if (e.x1 < 0) continue;
+        const int x0 = std::max(e.x0 - grow, 0), y0 = std::max(e.y0 - grow, 0);
+        const int x1 = std::min(e.x1 + grow, W), y1 = std::min(e.y1 + grow, H);
+        out.emplace_back(x0, y0, x1 - x0, y1 - y0);
+    }
+    return out;
 }
 
 }  // namespace ahcc

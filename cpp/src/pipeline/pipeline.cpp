@@ -126,12 +126,21 @@ void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand&
     const double k = std::min(p.candidates.enlarge, static_cast<double>(win.width) / band.min_size);
     const int top = std::min(band.max_size, win.width - 1);  // largest size the crops serve
     if (!(k > 1.0) || top < band.min_size) return;
-    // Enlarged crops are for small, separate groups of candidates (far balls): a group's box longer
-    // than 12 times the largest size served is left out, and the boxes taken smallest first add up to
-    // at most a quarter of the frame (enlarging a big area costs more than the rest of the frame).
+    // Enlarged crops are for small groups of candidates (far balls): a group's box longer than 12
+    // times the largest size served (a field line, a robot, with a far ball on it) is left out, or
+    // with the rule's `tiles` cut into tiles of 4 times that size, each shrunk to its own cells; the
+    // boxes taken smallest first add up to at most a quarter of the frame (enlarging a big area costs
+    // more than the rest of the frame).
+    const int grow = top / 2 + 2;
     std::vector<cv::Rect> boxes;
-    for (const cv::Rect& b : band_boxes(band, top / 2 + 2))
-        if (std::max(b.width, b.height) <= 12 * top) boxes.push_back(b);
+    for (const cv::Rect& b : band_boxes(band, grow)) {
+        if (std::max(b.width, b.height) <= 12 * top) {
+            boxes.push_back(b);
+        } else if (p.candidates.tiles) {
+            const std::vector<cv::Rect> tiles = box_tiles(band, b, 4 * top, grow);
+            boxes.insert(boxes.end(), tiles.begin(), tiles.end());
+        }
+    }
     std::stable_sort(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
     const long budget = static_cast<long>(gray.rows) * gray.cols / 4;
     long used = 0;

@@ -276,7 +276,9 @@ Plan parse_plan(const std::string& text, const std::string& source) {
     p.hough_param1 = rd.real_key("hough_param1", 1.0, 1e6);
     p.hough_param2 = rd.real_key("hough_param2", 1.0, 1e6);
     {
-        const Line& l = rd.take("candidates", 6);
+        const Line& l = rd.take("candidates");  // a seventh value (tiles) came later: without it, 0
+        if (l.tokens.size() != 6 && l.tokens.size() != 7)
+            rd.fail(l, "candidates: expected 6 or 7 value(s), got " + std::to_string(l.tokens.size()));
         CandidateRule& c = p.candidates;
         c.colour = rd.flag(l, l.tokens[0], "candidates colour");
         c.not_field = rd.flag(l, l.tokens[1], "candidates not_field");
@@ -284,6 +286,7 @@ Plan parse_plan(const std::string& text, const std::string& source) {
         c.enlarge = rd.real(l, l.tokens[3], "candidates enlarge", 1.0, 8.0);
         c.max_windows = rd.real(l, l.tokens[4], "candidates max_windows", 0.0, 1e15);
         c.compact = rd.flag(l, l.tokens[5], "candidates compact");
+        c.tiles = l.tokens.size() == 7 && rd.flag(l, l.tokens[6], "candidates tiles");
         if (p.use_hsv && !c.colour && !c.not_field) rd.fail(l, "the candidate rule must take colour or not-field pixels");
     }
     {

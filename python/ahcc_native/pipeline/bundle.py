@@ -17,7 +17,8 @@ that takes a model (``Detector(model=...)``, ``detect(frame, model=...)``, ``ahc
                    (``colour_model.ColourModel``) that takes the ball profile's place in the pipeline
 ``candidates``     the candidate rule: ``colour`` and ``not_field`` (which pixels are candidates),
                    ``density`` (the share of a window that must be candidates), ``enlarge`` (the
-                   largest enlargement of crops for balls smaller than the cascade's window)
+                   largest enlargement of crops for balls smaller than the cascade's window),
+                   ``max_windows``, ``rank`` and ``tiles`` (``CandidateRule``)
 ``pipeline``       ``stages`` (a subset of hull, hsv, cascade, hough), ``grouping`` (``"opencv"``:
                    cv2.groupRectangles; ``"greedy"``: groups without chains, and of two balls that
                    overlap by IoU >= 0.5 only the better one) and the Detector's numbers:
@@ -91,6 +92,10 @@ class CandidateRule:
     cap), so that a frame full of candidate colour stays fast; ``rank`` says which cells a capped band
     keeps: ``"dense"`` (the default, and what a bundle without the key means) the densest, ``"compact"``
     those dense inside and clear around (a ball rather than a field line, a crowd or a shirt).
+    ``tiles``: a group of candidate cells whose box is longer than 12 times the largest size an
+    enlarged crop serves (a far ball on a field line or a robot joins them into one group) is cut into
+    tiles of 4 times that size, each enlarged on its own (``candidates.box_tiles``); without it
+    (the default, and what a bundle without the key means) such a group is not enlarged.
     """
 
     colour: bool = True
@@ -99,9 +104,10 @@ class CandidateRule:
     enlarge: float = 1.0
     max_windows: float = 0.0
     rank: str = "dense"
+    tiles: bool = False
 
     def __post_init__(self) -> None:
-        for k in ("colour", "not_field"):
+        for k in ("colour", "not_field", "tiles"):
             if not isinstance(getattr(self, k), bool):
                 raise TypeError(f"candidates.{k} must be a bool, got {type(getattr(self, k)).__name__}")
         if not (self.colour or self.not_field):
@@ -116,7 +122,7 @@ class CandidateRule:
 
     def as_dict(self) -> Dict[str, Any]:
         return {"colour": self.colour, "not_field": self.not_field, "density": self.density, "enlarge": self.enlarge,
-                "max_windows": self.max_windows, "rank": self.rank}
+                "max_windows": self.max_windows, "rank": self.rank, "tiles": self.tiles}
 
 
 @dataclass(frozen=True)
@@ -230,7 +236,7 @@ def load_bundle(path: PathLike) -> ModelBundle:
     assert isinstance(fld, HsvProfile)
     cand = need("candidates", dict)
     try:
-        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge", "max_windows", "rank")
+        rule = CandidateRule(**{k: cand[k] for k in ("colour", "not_field", "density", "enlarge", "max_windows", "rank", "tiles")
                                 if k in cand})
     except (TypeError, ValueError) as e:
         raise BundleError(f"{w}: candidates: {e}") from None

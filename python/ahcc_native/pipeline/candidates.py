@@ -4,7 +4,7 @@ states the rules; ``cpp/include/ahcc/pipeline/candidates.hpp`` implements them).
 from __future__ import annotations
 
 import numbers
-from typing import List, Tuple
+from typing import List, Sequence, Tuple
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from .. import _core
 from .._internal.layout import rows_contiguous
 from .._internal.validate import check_image, check_int
 
-__all__ = ["RANKS", "candidate_bands", "band_boxes"]
+__all__ = ["RANKS", "candidate_bands", "band_boxes", "box_tiles"]
 
 Band = Tuple[int, int, int, np.ndarray]
 #: How a capped band chooses its cells: "dense" keeps the densest, "compact" those dense inside and
@@ -64,4 +64,18 @@ def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:
     g = check_int("step", step, minimum=1)
     gr = check_int("grow", grow, minimum=0)
     out: np.ndarray = _core.pipeline.band_boxes(rows_contiguous(m), g, gr)
+    return out
+
+
+def box_tiles(mask: np.ndarray, step: int, box: Sequence[int], tile: int, grow: int) -> np.ndarray:
+    """int32 (N, 4) tiles of side ``tile`` of a band box (one of :func:`band_boxes`, inside the mask),
+    each the box of its own dense cells grown by ``grow`` (``reference/candidates.box_tiles``)."""
+    m = check_image("mask", mask, allow_color=False)
+    g = check_int("step", step, minimum=1)
+    t = check_int("tile", tile, minimum=1)
+    gr = check_int("grow", grow, minimum=0)
+    b = np.asarray(box)
+    if b.shape != (4,) or not np.issubdtype(b.dtype, np.integer):
+        raise TypeError(f"box must be 4 integers x, y, w, h, got {box!r}")
+    out: np.ndarray = _core.pipeline.box_tiles(rows_contiguous(m), g, b.astype(np.int32), t, gr)
     return out

@@ -16,8 +16,10 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
    octave, a grid cell is dense when at least ``density`` of the window around it is candidate; the
    cascade scans the band's sizes only at window centres on dense cells. Sizes below the cascade's
    window are scanned on crops of the groups of dense cells enlarged by up to ``enlarge``
-   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame: only groups whose box is at most
-   12 times the largest size served on its longer side, smallest first, up to a quarter of the frame.
+   (``INTER_LINEAR_EXACT``), the windows mapped back to the frame, smallest first, up to a quarter of
+   the frame; a group whose box is longer than 12 times the largest size served (a far ball on a
+   field line or a robot joins them into one group) is left out, or with the rule's ``tiles`` cut
+   into tiles of 4 times that size, each the box of its own cells (``reference/candidates.box_tiles``).
    Without ``"hsv"`` the cascade runs on the region of interest (or the whole frame), sizes
    ``[2 min_radius, 2 max_radius]``.
 3. ``"cascade"``: the cascade's raw windows (``min_neighbors=0``) of all bands, sorted by ``(w, h, y,
@@ -382,7 +384,7 @@ class Detector:
             "cascade" in st, "hough" in st, prof.lower, prof.upper, fp.lower, fp.upper, self.margin, self.min_radius,
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
             self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
-            c.rank == "compact", [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
+            c.rank == "compact", c.tiles, [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
             None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", f, debug)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:

@@ -16,7 +16,8 @@ of its exact value), which the C++ reader parses back exactly. Every key appears
 the model's stage count), ``ball`` (``fixed`` and six bounds, or ``auto SWITCH_V`` and the indoor and
 outdoor bounds, widened by the tolerance), ``colour_lut`` (``none`` or ``hex`` and 32768 cells),
 ``field`` (six bounds), ``field_hue_floor``, the pipeline's numbers (``margin`` ... ``hough_param2``),
-``candidates`` (colour not_field density enlarge max_windows compact), ``scorer`` (count, weights,
+``candidates`` (colour not_field density enlarge max_windows compact tiles; a plan without ``tiles``
+reads as 0), ``scorer`` (count, weights,
 bias), ``min_score``, ``max_balls``, ``grouping``, ``analysis_scale`` (0: chosen per frame size) and
 ``border`` (black pixels around the frame, ``Detector(border=...)``).
 """
@@ -91,7 +92,7 @@ def plan_text(detector: Any) -> str:
               f"scale_factor {float(d.scale_factor)!r}", f"min_neighbors {d.min_neighbors}", f"num_threads {d.num_threads}",
               f"hough_param1 {float(d.hough_param1)!r}", f"hough_param2 {float(d.hough_param2)!r}",
               f"candidates {int(c.colour)} {int(c.not_field)} {float(c.density)!r} {float(c.enlarge)!r} "
-              f"{float(c.max_windows)!r} {int(c.rank == 'compact')}",
+              f"{float(c.max_windows)!r} {int(c.rank == 'compact')} {int(c.tiles)}",
               "scorer 0 0.0" if sc is None else f"scorer {len(sc.weights)} {_nums(float(w) for w in sc.weights)} {float(sc.bias)!r}",
               f"min_score {float(d.min_score)!r}", f"max_balls {d.max_balls}", f"grouping {d.grouping}",
               f"analysis_scale {0 if d.analysis_scale is None else d.analysis_scale}", f"border {d.border}"]

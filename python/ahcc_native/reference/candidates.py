@@ -22,6 +22,10 @@ on every side, both clipped to the frame; nothing subtracted when the ring is em
 Band boxes: 8-connected groups of dense cells, each as the box of its cells (clipped to the frame)
 grown by ``grow`` pixels on every side and clipped; boxes that overlap are merged (the first pair
 found, scanning pairs in order, until none overlaps), then sorted by ``(y, x)``.
+
+Box tiles (a band box too long to enlarge whole): tile ``(ty, tx)`` of side ``tile`` from the box's
+top-left corner takes the dense cells whose top-left pixel ``(j g, i g)`` lies in the box and in the
+tile; its box is theirs, grown and clipped as above. Tiles without a cell are left out; row by row.
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ import numpy as np
 
 from .run_labels import run_labels
 
-__all__ = ["candidate_bands", "band_boxes", "score_features"]
+__all__ = ["candidate_bands", "band_boxes", "box_tiles", "score_features"]
 
 Band = Tuple[int, int, int, np.ndarray]
 
@@ -132,6 +136,28 @@ def band_boxes(mask: np.ndarray, step: int, grow: int) -> np.ndarray:
                 break
     boxes.sort(key=lambda r: (r[1], r[0]))
     return np.asarray([[x0, y0, x1 - x0, y1 - y0] for x0, y0, x1, y1 in boxes], np.int32).reshape(-1, 4)
+
+
+def box_tiles(mask: np.ndarray, step: int, box: "List[int] | Tuple[int, int, int, int]", tile: int, grow: int) -> np.ndarray:
+    """int32 (N, 4) tiles of a band box (module docstring)."""
+    H, W = mask.shape
+    g = step
+    bx, by, bw, bh = (int(v) for v in box)
+    ys = np.arange(-(-max(by, 0) // g) * g, min(by + bh, H), g)
+    xs = np.arange(-(-max(bx, 0) // g) * g, min(bx + bw, W), g)
+    on = mask[np.ix_(ys, xs)] != 0
+    ty, tx = (ys - by) // tile, (xs - bx) // tile
+    out = []
+    for a in range(-(-bh // tile)):
+        for b in range(-(-bw // tile)):
+            sub = on[np.ix_(ty == a, tx == b)]
+            if not sub.any():
+                continue
+            yy, xx = ys[ty == a][sub.any(1)], xs[tx == b][sub.any(0)]
+            x0, y0 = max(int(xx.min()) - grow, 0), max(int(yy.min()) - grow, 0)
+            x1, y1 = min(min(int(xx.max()) + g, W) + grow, W), min(min(int(yy.max()) + g, H) + grow, H)
+            out.append([x0, y0, x1 - x0, y1 - y0])
+    return np.asarray(out, np.int32).reshape(-1, 4)
 
 
 _ANGLES = [[(math.cos((k + 0.5 * o) * (2.0 * math.pi / 16.0)), math.sin((k + 0.5 * o) * (2.0 * math.pi / 16.0)))

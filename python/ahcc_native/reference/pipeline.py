@@ -20,7 +20,7 @@ import numpy as np
 
 from ..pipeline.color import HsvProfile
 from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector
-from .candidates import band_boxes, candidate_bands, score_features
+from .candidates import band_boxes, box_tiles, candidate_bands, score_features
 from .cascade import CascadeClassifier
 from .colour_lut import colour_lut_mask
 from .field_mask import field_hull
@@ -173,7 +173,13 @@ class Detector(_Detector):
         top = min(s1, win_w - 1)
         if not k > 1.0 or top < s0:
             return out
-        boxes = [b for b in self._k.band_boxes(bmask, step, top // 2 + 2).tolist() if max(b[2], b[3]) <= 12 * top]
+        grow = top // 2 + 2
+        boxes: List[List[int]] = []
+        for b in self._k.band_boxes(bmask, step, grow).tolist():
+            if max(b[2], b[3]) <= 12 * top:
+                boxes.append(b)
+            elif self.candidates.tiles:
+                boxes += box_tiles(bmask, step, b, 4 * top, grow).tolist()
         boxes.sort(key=lambda b: b[2] * b[3])
         budget, used = H * W // 4, 0
         for bx, by, bw, bh in boxes:

@@ -45,7 +45,9 @@
    when that floor costs at most ``max_f1_cost`` (0.05) of the best F1 of every point tried (floor or
    not), else the best F1 (a floor met only by a few detections, recall near zero, is no point a
    robot can use). Then, by the same rule at that point, which cells a frame over its window budget
-   keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie).
+   keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie), and whether a
+   group of candidate cells too long for one enlarged crop is cut into tiles (``candidates.tiles``;
+   not on a tie).
 8. **Bundle.** Written atomically, with the data record (sets, licences when a set has a LICENSE or
    SOURCE.md file, the split), the validation figures, the list of every image used, and a report.
 """
@@ -987,6 +989,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         f"F1 {best['f1']:.3f} at min_score {best['min_score']:.4f}")
     rank_keys = ("precision", "recall", "f1", "meets_precision")
     rank_fig = {chosen.candidates.rank: {k: exact[k] for k in rank_keys}}
+    current = exact  # the exact run of the point as chosen so far
     if chosen.candidates.max_windows > 0:
         # which cells a frame over its window budget keeps (candidates.RANKS): the rank that does better
         # on the validation frames at that point, by the operating point's rule (dense on a tie)
@@ -1002,14 +1005,31 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
             chosen = alt
         best.update({k: won[k] for k in exact_keys if k in won})
         rank_fig[pick] = {k: won[k] for k in rank_keys}
+        current = runs[pick]
         log(f"cells kept over the window budget: {pick} (validation F1 {rank_fig['dense']['f1']:.3f} dense, "
             f"{rank_fig['compact']['f1']:.3f} compact)")
+    tiles_fig: Dict[str, Any] = {}
+    if chosen.candidates.enlarge > 1.0:
+        # whether a group of cells too long for one enlarged crop is cut into tiles (candidates.tiles):
+        # the choice that does better on the validation frames at that point, by the same rule (no
+        # tiles on a tie: they cost time)
+        alt = chosen.with_(candidates=replace(chosen.candidates, tiles=True))
+        ex = _operating(_run(Detector(model=alt), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
+                        exact_cost)
+        won = _by_rule([dict(current, tiles=False), dict(ex, tiles=True)], exact_cost, lambda op: not op["tiles"])
+        if won["tiles"]:
+            chosen = alt
+            best.update({k: won[k] for k in exact_keys if k in won})
+        tiles_fig = {"off": {k: current[k] for k in rank_keys}, "on": {k: ex[k] for k in rank_keys}}
+        log(f"long groups of cells cut into tiles: {'yes' if won['tiles'] else 'no'} (validation F1 "
+            f"{tiles_fig['off']['f1']:.3f} without, {tiles_fig['on']['f1']:.3f} with)")
     validation: Dict[str, Any] = {"split": f"validation part of the fitted frames ({len(val_items)} frames, "
                                               f"{nb(val_items)} balls; "
                            f"seeded hash of file names, seed {opt.seed}, fraction {opt.val_fraction})",
                   "level": "object", "iou": 0.5, **{k: best[k] for k in ("precision", "recall", "f1", "tp", "fp", "fn",
                                                                           "fp_per_image") if k in best},
-                  "candidates": {**cand_fig["chosen"], "rank": chosen.candidates.rank, "ranks": rank_fig},
+                  "candidates": {**cand_fig["chosen"], "rank": chosen.candidates.rank, "ranks": rank_fig,
+                                 "tiles": chosen.candidates.tiles, "tiles_choice": tiles_fig},
                   "meets_min_precision": best["meets_precision"],
                   "min_precision": opt.min_precision,
                   "choices": [{k: v for k, v in c.items() if k not in ("weights", "bias", "unfloored")} for c in choices]}

@@ -62,4 +62,13 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
 /// overlap merged until none do; sorted by (y, x).
 std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow);
 
+/// @brief A box of band_boxes cut into tiles, for a box too long to enlarge whole.
+///
+/// Tile (ty, tx) takes the dense cells whose top-left pixel (j g, i g) lies in the box and in
+/// [box.x + tx tile, box.x + (tx + 1) tile) x [box.y + ty tile, box.y + (ty + 1) tile); its box is
+/// the box of those cells (clipped to the frame) grown by `grow` on every side and clipped, as in
+/// band_boxes. Tiles without a cell are left out; the rest come row by row (ty, then tx).
+/// @throws std::invalid_argument when tile < 1.
+std::vector<cv::Rect> box_tiles(const CandidateBand& band, const cv::Rect& box, int tile, int grow);
+
 }  // namespace ahcc

@@ -25,6 +25,7 @@ struct CandidateRule {
     double enlarge = 1.0;     ///< windows smaller than the cascade's are scanned on crops enlarged up to this factor (1: never)
     double max_windows = 0.0; ///< the bands' windows per frame are capped here (candidates.hpp, BandBudget; 0: no cap)
     bool compact = false;     ///< under the cap, keep the most compact cells, not the densest (BandBudget)
+    bool tiles = false;       ///< a group of cells too long for one enlarged crop is cut into tiles (box_tiles), else left out
 };
 
 /// The learned score of a ball: sigmoid(bias + sum_i weights[i] * feature_i) over score_features().
