@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 if TYPE_CHECKING:
+    from ahcc_native.pipeline.colour_model import ColourModel
     from ahcc_native.reference.pipeline import Kernels
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -252,3 +253,22 @@ def native_kernels() -> "Kernels":
     return Kernels(an.CascadeClassifier, an.hsv_mask, an.field_hull, an.hough_circles, an.bgr_to_gray,
                    an.group_rectangles, an.resize_linear_exact, candidate_bands, band_boxes, colour_lut_mask,
                    group_greedy, support, lambda m: _core.pipeline.run_labels(rows_contiguous(m)), an.median_value)
+
+
+def orange_table() -> "ColourModel":
+    """A colour table that takes orange-ish cells (red above green above blue) as ball colour."""
+    from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
+
+    probs = np.zeros(LUT_CELLS, np.uint8)
+    b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
+    probs[((r > g + 2) & (r > b + 4)).ravel()] = 250
+    return ColourModel(probs, 200)
+
+
+def orange_strip_frame() -> np.ndarray:
+    """A green 480x120 frame with an orange strip 440 pixels long and 10 wide: a far ball's sizes on a
+    field line, one group of candidate cells far too long for one enlarged crop."""
+    img = np.zeros((120, 480, 3), np.uint8)
+    img[:] = (40, 140, 50)
+    img[56:66, 20:460] = (0, 120, 250)
+    return img

@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 import ahcc_native as an
 from ahcc_native import reference as ref
 from ahcc_native.pipeline.detector import DEFAULT_MODEL, STAGES
-from support import SAMPLES, native_kernels, needs_cv2_cascade
+from support import SAMPLES, native_kernels, needs_cv2_cascade, orange_strip_frame, orange_table
 
 ABLATION = [("cascade",), ("hsv", "cascade"), ("hull", "hsv", "cascade"), STAGES]
 ALL_SUBSETS = [s for n in range(1, 5) for s in itertools.combinations(STAGES, n) if "cascade" in s or "hsv" in s]
@@ -145,15 +145,11 @@ def test_analysis_image_of_an_upscaled_frame_is_the_frame() -> None:
 def _model_bundle(rule: "an.pipeline.bundle.CandidateRule", grouping: str, scored: bool, table: bool) -> "an.pipeline.bundle.ModelBundle":
     """The proto cascade with a fitted model's extras: a candidate rule, greedy grouping, a score, a colour table."""
     from ahcc_native.pipeline.bundle import PARAM_DEFAULTS, Scorer, resolve_model
-    from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
 
-    probs = np.zeros(LUT_CELLS, np.uint8)
-    b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
-    probs[((r > g + 2) & (r > b + 4)).ravel()] = 250  # orange-ish: red above green above blue
     return resolve_model("proto").with_(
         candidates=rule, params=dict(PARAM_DEFAULTS, min_neighbors=1, min_radius=4, max_radius=30, grouping=grouping),
         scorer=Scorer((0.8, 2.0, -1.0, -0.5, 0.3, 1.5, 0.2, -0.1, 0.4, 1.0), -2.0) if scored else None,
-        colour=ColourModel(probs, 200) if table else None, max_balls=2 if scored else 0)
+        colour=orange_table() if table else None, max_balls=2 if scored else 0)
 
 
 @pytest.mark.parametrize("rule, grouping, scored, table", [
@@ -186,9 +182,7 @@ def test_a_small_ball_on_a_long_line_is_scanned_enlarged_with_tiles() -> None:
     the largest size its enlarged crops serve: without ``tiles`` the group is not enlarged at all; with
     them it is cut into tiles and scanned enlarged (windows below the cascade's 24 pixels come back
     along it), natively as in the reference."""
-    img = np.zeros((120, 480, 3), np.uint8)
-    img[:] = (40, 140, 50)
-    img[56:66, 20:460] = (0, 120, 250)  # an orange strip 440 pixels long: one group, tiles of 4 x 15 pixels
+    img = orange_strip_frame()  # one group of cells, tiles of 4 x 15 pixels
     rule = an.pipeline.bundle.CandidateRule(True, False, 0.1, 2.0)
     b = _model_bundle(rule, "greedy", False, True)
     b = b.with_(params=dict(b.params, min_radius=4, max_radius=7))  # sizes 8..14: only enlarged crops

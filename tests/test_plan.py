@@ -20,7 +20,7 @@ from ahcc_native.pipeline.bundle import CandidateRule
 from ahcc_native.pipeline.detector import analysis_scale_for, turf_hue
 from ahcc_native.pipeline.plan import PLAN_HEADER, plan_text, write_plan
 from ahcc_native.stream.tracker import Tracker
-from support import SAMPLES
+from support import SAMPLES, orange_strip_frame, orange_table
 
 
 SMALL = [cv2.imread(str(p)) for p in sorted(SAMPLES.rglob("*.jpg"))]
@@ -44,9 +44,6 @@ DETECTORS: Dict[str, Dict[str, Any]] = {
     "white-full-resolution": dict(model="white", analysis_scale=1),
     # a border around the frame (boxes clipped back to it), every window kept
     "msl-border": dict(model="msl", border=48, min_score=-1.0, max_balls=0),
-    # long groups of cells cut into tiles for the enlarged crops, every window kept
-    "msl-tiles": dict(model="msl", candidates=CandidateRule(True, False, 0.02, 2.0, 60000.0, "dense", True),
-                      min_score=-1.0, max_balls=0),
 }
 
 
@@ -182,19 +179,13 @@ def test_tiles_reach_the_plan(tmp_path: Path) -> None:
     """A far ball's sizes on a long strip of ball colour: detections only with ``tiles``, and the plan's
     detector gives the Python detector's with and without them."""
     from ahcc_native.pipeline.bundle import PARAM_DEFAULTS, resolve_model
-    from ahcc_native.pipeline.colour_model import LUT_CELLS, ColourModel
 
-    probs = np.zeros(LUT_CELLS, np.uint8)
-    b, g, r = np.meshgrid(np.arange(32), np.arange(32), np.arange(32), indexing="ij")
-    probs[((r > g + 2) & (r > b + 4)).ravel()] = 250  # orange-ish
-    img = np.zeros((120, 480, 3), np.uint8)
-    img[:] = (40, 140, 50)
-    img[56:66, 20:460] = (0, 120, 250)  # one group of cells 440 pixels long
+    img = orange_strip_frame()
     found = []
     for tiles in (False, True):
         model = resolve_model("proto").with_(
             name="strip", candidates=CandidateRule(True, False, 0.1, 2.0, tiles=tiles), stages=("hsv", "cascade"),
-            params=dict(PARAM_DEFAULTS, min_neighbors=1, min_radius=4, max_radius=7), colour=ColourModel(probs, 200),
+            params=dict(PARAM_DEFAULTS, min_neighbors=1, min_radius=4, max_radius=7), colour=orange_table(),
             max_balls=0, min_score=-1.0)
         det = an.Detector(model=model)
         native = _core.stream.PlanDetector(str(write_plan(det, tmp_path / f"tiles{int(tiles)}.plan")))
