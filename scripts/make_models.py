@@ -2,9 +2,11 @@
 """Make the bundled models with ``ahcc fit`` and record their held-out figures (``make models``).
 
 ``msl``     ``ahcc fit`` (default preset) on the robocup_msl training split;
-``orange``  ``ahcc fit`` on the orange_ball and robocup_msl training splits together (orange_ball has
-            19 training frames: too few balls for a cascade alone; both sets show orange or yellow
-            balls, and the learned colour table takes both);
+``orange``  ``ahcc fit`` on three sets built under ``out/models/orange-data`` (:func:`orange_sets`): the
+            orange_ball and robocup_msl training splits (orange_ball has 19 training frames: too few
+            balls for a cascade alone; robocup_msl's are mostly yellow) and 600 rendered orange-ball
+            scenes (``ahcc synth``, seed 23, 70 % rendered into training frames of those two sets),
+            ``--part all``; the candidate window budget is then lowered to ``ORANGE_MAX_WINDOWS``;
 ``white``   ``ahcc fit`` on three sets built under ``out/models/white-data`` (:func:`white_sets`): the 207
             soccer_posneg training images whose balls have boxes in ``scripts/data/soccer_posneg_train_balls.txt``
             plus that set's 130 negative training images, the robocup_msl training split, and 400 rendered
@@ -40,7 +42,7 @@ MODELS = ROOT / "python" / "ahcc_native" / "models"
 LICENCES = {"orange_ball": "MIT (github.com/UMD-cmsc426/orange_ball_detection)",
             "robocup_msl": "Apache-2.0, Copyright 2019-2024 Andre Pool (github.com/andrepool/robocup_ml)",
             "soccer_posneg": "MIT (github.com/ArefMq/SoccerBallDataSet)"}
-FITS = {"msl": ["robocup_msl"], "orange": ["orange_ball", "robocup_msl"]}
+FITS = {"msl": ["robocup_msl"]}
 # `white`: the fit chose max_windows 120,000 (2x its window budget); with it the median per bundled 640x480
 # frame was 9.5 ms, over issue 16's 6 ms. Of 20,000 / 30,000 / 40,000 only 20,000 kept the median under
 # 6 ms (3.8-4.6 ms); it cost 0.3 points of validation F1 (49.5 % against 49.8 %, the fit's validation part).
@@ -72,8 +74,6 @@ def white_sets(work: Path) -> List[Path]:
     """The three YOLO folders ``white`` is fitted on (see the module docstring), made under ``work``."""
     import os
 
-    import cv2
-
     from ahcc_native.data import datasets
     from ahcc_native.cli.main import main as ahcc
 
@@ -86,7 +86,7 @@ def white_sets(work: Path) -> List[Path]:
         for path, dst, boxes in frames:
             os.symlink(Path(path).resolve(), d / "images" / dst)
             if boxes:
-                H, W = cv2.imread(str(path)).shape[:2]
+                H, W = datasets.read_image(path).shape[:2]
                 (d / "labels" / (Path(dst).stem + ".txt")).write_text("".join(
                     f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in boxes))
         return d
@@ -111,6 +111,73 @@ def white_sets(work: Path) -> List[Path]:
     (c / "SOURCE.md").write_text("rendered by ahcc synth " + " ".join(RENDERED) + " into training-split frames of "
                                  "soccer_posneg, robocup_msl, orange_ball; licence: as those sets (MIT, Apache-2.0)\n")
     return [a, b, c]
+
+
+# `orange` with the real sets alone learned their balls' colours: robocup_msl's yellow balls dominate its
+# 656 training frames, and on orange balls rendered into soccer_posneg frames (a field it never saw) it
+# found 4-5 % of those with a hue of 5-15 (docs/models.md, "orange on fields it never saw").
+ORANGE_RENDERED = ["--n", "600", "--ball", "orange", "--seed", "23", "--clear-of-balls", "--no-progress"]
+ORANGE_BACKDROPS = ("robocup_msl", "orange_ball")  # soccer_posneg stays unseen: its frames test the field it never saw
+# The fit kept max_windows 120,000 (2x its budget), "compact" cells: validation F1 72.1 %, but the median per
+# bundled 640x480 frame doubled against the `orange` fitted on the real sets alone (14.7 against 7.1 ms: the
+# soccer_posneg photos light up the wider colour table). `python scripts/tune_budget.py orange` (2026-12-22,
+# the fit's validation part, 251 frames, 322 balls): 60,000 / 30,000 / 20,000 / 10,000 / 8,000 / 5,000 compact
+# cells scored F1 72.1 / 71.7 / 72.2 / 72.4 / 72.0 / 70.7 %, "dense" cells 70.7 / 68.2 / 64.9 / 61.0 / 58.2 /
+# 55.9 %. 10,000 compact is the best F1 there, at 6.0-8.2 ms a bundled frame.
+ORANGE_MAX_WINDOWS = 10000.0
+ORANGE_RANK = "compact"
+
+
+def orange_sets(work: Path) -> List[Path]:
+    """The three YOLO folders ``orange`` is fitted on, made under ``work``: the orange_ball and robocup_msl
+    training splits and 600 rendered orange-ball scenes (70 % into training frames of those two sets)."""
+    from ahcc_native.cli.main import main as ahcc
+
+    if work.exists():
+        shutil.rmtree(work)
+    out = [_yolo_split(work, s) for s in ORANGE_BACKDROPS]
+    c = work / "rendered"
+    if ahcc(["synth", "--out", str(c), *ORANGE_RENDERED, "--backgrounds", *(str(DATA / s) for s in ORANGE_BACKDROPS)]) != 0:
+        raise RuntimeError("ahcc synth failed")
+    (c / "SOURCE.md").write_text("rendered by ahcc synth " + " ".join(ORANGE_RENDERED) + " into training-split frames of "
+                                 + ", ".join(ORANGE_BACKDROPS) + "; licence: as those sets\n")
+    return out + [c]
+
+
+def _yolo_split(work: Path, set_name: str) -> Path:
+    """A YOLO folder of links to ``set_name``'s training split (its labels as YOLO boxes)."""
+    import os
+
+    from ahcc_native.data import datasets
+
+    d = work / (set_name + "_train")
+    (d / "images").mkdir(parents=True)
+    (d / "labels").mkdir()
+    (d / "classes.txt").write_text("ball\n")
+    (d / "SOURCE.md").write_text(f"{set_name} training split; licence: {LICENCES[set_name]}\n")
+    for it in datasets.load(DATA / set_name).part("train"):
+        dst = d / "images" / (it.path.parent.name + "_" + it.path.name)
+        os.symlink(Path(it.path).resolve(), dst)
+        if len(it.boxes):
+            H, W = datasets.read_image(it.path).shape[:2]
+            (d / "labels" / (dst.stem + ".txt")).write_text("".join(
+                f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in it.boxes.tolist()))
+    return d
+
+
+def fitted_items(model: str) -> List[Any]:
+    """The frames ``make models`` fitted ``model`` on (the fit splits them 80 / 20 with ``fit.fit_split``):
+    the sets' training splits, or the folders ``white_sets`` / ``orange_sets`` made (already built)."""
+    from ahcc_native.data import datasets
+
+    if model in FITS:
+        return [it for s in FITS[model] for it in datasets.load(DATA / s).part("train")]
+    work = ROOT / "out" / "models" / f"{model}-data"
+    if not work.is_dir():
+        raise FileNotFoundError(f"{work} is absent: run make models (or make_models.py --only {model}) first")
+    return [it for d in sorted(p for p in work.iterdir() if p.is_dir()) for it in datasets.load(d).part("all")]
+
+
 # the held-out sets each model is scored on, and at which level
 SCORED = {"msl": [("robocup_msl", "object")], "orange": [("orange_ball", "object"), ("robocup_msl", "object")],
           "white": [("soccer_posneg", "image"), ("robocup_msl", "object")]}
@@ -157,35 +224,22 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
     sys.path.insert(0, str(ROOT / "python"))
-    from ahcc_native.train.fit import fit
 
     index_path = MODELS / "models.json"
     index = json.loads(index_path.read_text())
     entries = {e["name"]: e for e in index["models"]}
     for name in a.only:
-        if name in FITS and not a.skip_fit:
-            work = ROOT / "out" / "models" / name
-            if work.exists():
-                shutil.rmtree(work)
-            r = fit([DATA / s for s in FITS[name]], work, part="train", name=name, threads=a.threads)
-            dst = MODELS / name
-            if dst.exists():
-                shutil.rmtree(dst)
-            shutil.copytree(r.bundle, dst)
-        if name == "white" and not a.skip_fit:
-            work = ROOT / "out" / "models" / name
-            if work.exists():
-                shutil.rmtree(work)
-            r = fit(white_sets(ROOT / "out" / "models" / "white-data"), work, part="all", name=name, threads=a.threads)
-            record = json.loads((r.bundle / "model.json").read_text())
-            record["candidates"]["max_windows"] = WHITE_MAX_WINDOWS
-            record["candidates"]["rank"] = WHITE_RANK
-            record["pipeline"]["field_hue_floor"] = WHITE_FIELD_HUE_FLOOR
-            (r.bundle / "model.json").write_text(json.dumps(record, indent=1))
-            dst = MODELS / name
-            if dst.exists():
-                shutil.rmtree(dst)
-            shutil.copytree(r.bundle, dst)
+        if not a.skip_fit:
+            data = ROOT / "out" / "models" / f"{name}-data"
+            if name in FITS:
+                _fit_bundle(name, [DATA / s for s in FITS[name]], "train", a.threads, {})
+            elif name == "orange":
+                _fit_bundle(name, orange_sets(data), "all", a.threads,
+                            {"candidates": {"max_windows": ORANGE_MAX_WINDOWS, "rank": ORANGE_RANK}})
+            elif name == "white":
+                _fit_bundle(name, white_sets(data), "all", a.threads,
+                            {"candidates": {"max_windows": WHITE_MAX_WINDOWS, "rank": WHITE_RANK},
+                             "pipeline": {"field_hue_floor": WHITE_FIELD_HUE_FLOOR}})
         if name in FITS and (not a.skip_fit or name not in entries):
             from ahcc_native.pipeline.bundle import load_bundle
 
@@ -202,6 +256,28 @@ def main() -> None:
                 "licences": {s: LICENCES[s] for s in FITS[name]},
                 "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
                          "(ahcc_native.data.datasets.split); the figures come from the held-out part only",
+                "figures": []}
+        if name == "orange":  # the record follows from the bundle, so it is written again with --skip-fit too
+            from ahcc_native.pipeline.bundle import load_bundle
+
+            v = load_bundle(MODELS / name).record["validation"]
+            rendered = " ".join(ORANGE_RENDERED)
+            entries[name] = {
+                "name": name, "bundle": name, "status": "release",
+                "description": "ahcc fit (default preset) on the orange_ball and robocup_msl training splits and 600 "
+                               "rendered orange-ball scenes: learned colour table and field profile, candidate bands, "
+                               f"Haar cascade, learned score and operating point; the candidate window budget lowered to "
+                               f"{ORANGE_MAX_WINDOWS:,.0f} for speed, capped frames keeping their {ORANGE_RANK} cells "
+                               "(validation part of the fitted frames at the fit's budget: "
+                               f"precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
+                "training_data": [{"set": s, "use": "training split (index % 5 != 4)"} for s in ORANGE_BACKDROPS]
+                + [{"set": "rendered", "use": f"ahcc synth {rendered}, into training-split frames of "
+                    + " and ".join(ORANGE_BACKDROPS) + " clear of their balls"}],
+                "licences": {**{s: LICENCES[s] for s in ORANGE_BACKDROPS},
+                             "rendered": "ours; backdrops from the sets above"},
+                "split": "held out in each set (per folder, files sorted by name): index % 5 == 4 "
+                         "(ahcc_native.data.datasets.split); 80 % of the fitted frames to fit, 20 % to choose the operating "
+                         "point; the figures come from the held-out part only",
                 "figures": []}
         if name == "white":  # the record follows from the bundle, so it is written again with --skip-fit too
             from ahcc_native.pipeline.bundle import load_bundle
@@ -233,6 +309,26 @@ def main() -> None:
         e["figures"] = [held_out(name, s, level) for s, level in SCORED[name]]
         print(json.dumps({name: e["figures"]}, indent=1), flush=True)
         save(index, entries, index_path)
+
+
+def _fit_bundle(name: str, sets: List[Path], part: str, threads: int, settings: Dict[str, Dict[str, Any]]) -> None:
+    """``ahcc fit`` of ``sets`` into the bundled model ``name``, with ``settings`` (a section of
+    ``model.json`` -> its keys to set) written over what the fit chose."""
+    from ahcc_native.train.fit import fit
+
+    work = ROOT / "out" / "models" / name
+    if work.exists():
+        shutil.rmtree(work)
+    r = fit(sets, work, part=part, name=name, threads=threads)
+    if settings:
+        record = json.loads((r.bundle / "model.json").read_text())
+        for section, values in settings.items():
+            record[section].update(values)
+        (r.bundle / "model.json").write_text(json.dumps(record, indent=1))
+    dst = MODELS / name
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(r.bundle, dst)
 
 
 def save(index: Dict[str, Any], entries: Dict[str, Any], path: Path) -> None:

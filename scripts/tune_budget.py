@@ -3,8 +3,8 @@
 
 For each budget (``--budgets``) and rank of capped cells (``dense``, ``compact``), the bundled model
 runs with its candidate rule changed to that budget on the validation part of its training frames
-(the same 80 / 20 seeded split ``ahcc fit`` made: ``fit.fit_split`` of the training splits of the
-sets in ``make_models.FITS``), scored at object level (IoU >= 0.5), and on the bundled 640x480 sample
+(the same 80 / 20 seeded split ``ahcc fit`` made: ``fit.fit_split`` of the frames
+``make_models.fitted_items`` names), scored at object level (IoU >= 0.5), and on the bundled 640x480 sample
 frames for the time (median over the frames of the median of 5 calls, single thread, every
 configuration timed in turn, ``--rounds`` times). Prints one row per configuration; ``--json`` writes them.
 
@@ -43,12 +43,10 @@ def main() -> None:
     from ahcc_native.evaluate.metrics import run, summarise
     from ahcc_native.train.fit import FitOptions, fit_split
     from benchlib import vga_frames
-    from make_models import DATA, FITS
+    from make_models import fitted_items
 
     cv2.setNumThreads(1)
-    items: List[Any] = []
-    for s in FITS[a.model]:
-        items += list(datasets.load(DATA / s).part("train"))
+    items: List[Any] = fitted_items(a.model)
     opt = FitOptions()
     _, val = fit_split(items, opt.val_fraction, opt.seed)
     base = an.Detector(model=a.model)

@@ -38,7 +38,8 @@ DETECTORS: Dict[str, Dict[str, Any]] = {
                              min_radius=20, max_radius=200),
     "white-auto-profile": dict(model="white", profile="auto"),
     "orange-named-profile-tolerance": dict(model="orange", profile="outdoor", tolerance=0.1),
-    "orange-hull-hsv-only": dict(model="orange", stages=("hull", "hsv")),
+    # blobs without the cascade: every blob scored (the model's min_score is the cascade's, and keeps none of them)
+    "orange-hull-hsv-only": dict(model="orange", stages=("hull", "hsv"), min_score=-1.0),
     "msl-hough-opencv-groups": dict(model="msl", stages=("hsv", "cascade", "hough"), grouping="opencv", min_neighbors=1,
                                     min_score=-1.0, max_balls=0),
     "white-full-resolution": dict(model="white", analysis_scale=1),

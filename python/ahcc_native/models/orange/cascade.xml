@@ -22,6354 +22,6336 @@
     <!-- stage 0 -->
     <_>
       <maxWeakCount>9</maxWeakCount>
-      <stageThreshold>-1.6218526</stageThreshold>
+      <stageThreshold>-1.4900041</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 534 -0.097162664</internalNodes>
-          <leafValues>0.73941845 -0.7511582</leafValues></_>
+          <internalNodes>0 -1 585 -0.106714495</internalNodes>
+          <leafValues>0.79201484 -0.72259945</leafValues></_>
         <_>
-          <internalNodes>0 -1 42 0.13292053</internalNodes>
-          <leafValues>-0.5366763 0.57608193</leafValues></_>
+          <internalNodes>0 -1 41 0.1418415</internalNodes>
+          <leafValues>-0.5534122 0.66502875</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 0.13431755</internalNodes>
-          <leafValues>-0.34683976 0.588191</leafValues></_>
+          <internalNodes>0 -1 209 0.086981356</internalNodes>
+          <leafValues>-0.34672907 0.43814567</leafValues></_>
         <_>
-          <internalNodes>0 -1 168 0.012125645</internalNodes>
-          <leafValues>-0.29314634 0.39766788</leafValues></_>
+          <internalNodes>0 -1 300 -0.006097241</internalNodes>
+          <leafValues>-0.7597136 0.14671512</leafValues></_>
         <_>
-          <internalNodes>0 -1 704 0.0069145197</internalNodes>
-          <leafValues>0.1150343 -0.85465264</leafValues></_>
+          <internalNodes>0 -1 605 -0.009715332</internalNodes>
+          <leafValues>-0.8293789 0.10063776</leafValues></_>
         <_>
-          <internalNodes>0 -1 424 -0.0070294314</internalNodes>
-          <leafValues>-0.7755885 0.09649135</leafValues></_>
+          <internalNodes>0 -1 955 -0.00475365</internalNodes>
+          <leafValues>-0.8755095 0.07748802</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 0.00459625</internalNodes>
-          <leafValues>0.09202614 -0.8732523</leafValues></_>
+          <internalNodes>0 -1 1077 -0.0005813495</internalNodes>
+          <leafValues>0.18568632 -0.38288778</leafValues></_>
         <_>
-          <internalNodes>0 -1 586 0.09606968</internalNodes>
-          <leafValues>-0.17650285 0.8683254</leafValues></_>
+          <internalNodes>0 -1 536 -0.008014422</internalNodes>
+          <leafValues>-0.9175056 0.07225458</leafValues></_>
         <_>
-          <internalNodes>0 -1 915 0.004505925</internalNodes>
-          <leafValues>0.17891899 -0.9176774</leafValues></_>
+          <internalNodes>0 -1 1059 -0.0013176482</internalNodes>
+          <leafValues>0.18147032 -0.32849115</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>11</maxWeakCount>
-      <stageThreshold>-1.5653874</stageThreshold>
+      <maxWeakCount>16</maxWeakCount>
+      <stageThreshold>-1.745328</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 593 -0.117674455</internalNodes>
-          <leafValues>0.6201633 -0.68720055</leafValues></_>
+          <internalNodes>0 -1 527 -0.109923616</internalNodes>
+          <leafValues>0.6502375 -0.6312584</leafValues></_>
         <_>
-          <internalNodes>0 -1 396 0.11364652</internalNodes>
-          <leafValues>-0.46646938 0.5471069</leafValues></_>
+          <internalNodes>0 -1 32 0.15606049</internalNodes>
+          <leafValues>-0.513518 0.6094204</leafValues></_>
         <_>
-          <internalNodes>0 -1 32 0.05139362</internalNodes>
-          <leafValues>-0.44391146 0.43082157</leafValues></_>
+          <internalNodes>0 -1 571 0.07410934</internalNodes>
+          <leafValues>-0.32764304 0.36753577</leafValues></_>
         <_>
-          <internalNodes>0 -1 1072 -0.03480392</internalNodes>
-          <leafValues>0.37954688 -0.2768158</leafValues></_>
+          <internalNodes>0 -1 862 -0.004995398</internalNodes>
+          <leafValues>-0.7671503 0.114216074</leafValues></_>
         <_>
-          <internalNodes>0 -1 767 0.0032264723</internalNodes>
-          <leafValues>0.1127911 -0.82768136</leafValues></_>
+          <internalNodes>0 -1 803 0.0056929635</internalNodes>
+          <leafValues>0.1272371 -0.7185196</leafValues></_>
         <_>
-          <internalNodes>0 -1 378 -0.007928027</internalNodes>
-          <leafValues>-0.740488 0.075176485</leafValues></_>
+          <internalNodes>0 -1 752 -0.003780629</internalNodes>
+          <leafValues>0.25552848 -0.326639</leafValues></_>
         <_>
-          <internalNodes>0 -1 603 -0.02205887</internalNodes>
-          <leafValues>-0.7944956 0.074657135</leafValues></_>
+          <internalNodes>0 -1 743 0.009347105</internalNodes>
+          <leafValues>0.080611184 -0.76631224</leafValues></_>
         <_>
-          <internalNodes>0 -1 494 -0.000629263</internalNodes>
-          <leafValues>0.23631458 -0.2726702</leafValues></_>
+          <internalNodes>0 -1 1062 -0.02526023</internalNodes>
+          <leafValues>0.43674022 -0.18394107</leafValues></_>
         <_>
-          <internalNodes>0 -1 1063 0.0090828845</internalNodes>
-          <leafValues>0.070538364 -0.704172</leafValues></_>
+          <internalNodes>0 -1 293 -0.08577645</internalNodes>
+          <leafValues>0.41458467 -0.17170647</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 -0.08560131</internalNodes>
-          <leafValues>0.4161901 -0.16723926</leafValues></_>
+          <internalNodes>0 -1 232 0.005724607</internalNodes>
+          <leafValues>-0.22683808 0.2603182</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 -0.082536444</internalNodes>
-          <leafValues>0.46333447 -0.16767317</leafValues></_>
+          <internalNodes>0 -1 309 0.008687938</internalNodes>
+          <leafValues>0.07504274 -0.77999336</leafValues></_>
+        <_>
+          <internalNodes>0 -1 796 -0.0133423805</internalNodes>
+          <leafValues>-0.9593618 0.042912282</leafValues></_>
+        <_>
+          <internalNodes>0 -1 358 0.0064208144</internalNodes>
+          <leafValues>0.04434353 -0.8016634</leafValues></_>
+        <_>
+          <internalNodes>0 -1 302 -0.001385576</internalNodes>
+          <leafValues>0.1791503 -0.2643927</leafValues></_>
+        <_>
+          <internalNodes>0 -1 944 -0.025743065</internalNodes>
+          <leafValues>0.32472417 -0.14881122</leafValues></_>
+        <_>
+          <internalNodes>0 -1 776 0.063830525</internalNodes>
+          <leafValues>-0.10592636 0.6006857</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.5130383</stageThreshold>
+      <maxWeakCount>21</maxWeakCount>
+      <stageThreshold>-1.6448971</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 535 -0.1726658</internalNodes>
-          <leafValues>0.6524338 -0.52664113</leafValues></_>
+          <internalNodes>0 -1 622 -0.017360594</internalNodes>
+          <leafValues>0.47428855 -0.6798965</leafValues></_>
         <_>
-          <internalNodes>0 -1 397 0.05441983</internalNodes>
-          <leafValues>-0.37633002 0.5472335</leafValues></_>
+          <internalNodes>0 -1 26 0.23589662</internalNodes>
+          <leafValues>-0.49622437 0.5303041</leafValues></_>
         <_>
-          <internalNodes>0 -1 335 0.0031972108</internalNodes>
-          <leafValues>-0.4581207 0.33451235</leafValues></_>
+          <internalNodes>0 -1 531 -0.0041611353</internalNodes>
+          <leafValues>0.38282448 -0.52762026</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 -0.0020894564</internalNodes>
-          <leafValues>0.31935963 -0.431217</leafValues></_>
+          <internalNodes>0 -1 600 -0.007796316</internalNodes>
+          <leafValues>-0.84616035 0.1303034</leafValues></_>
         <_>
-          <internalNodes>0 -1 1027 -0.024380676</internalNodes>
-          <leafValues>0.3111367 -0.33478442</leafValues></_>
+          <internalNodes>0 -1 338 0.060360454</internalNodes>
+          <leafValues>-0.34783253 0.29339045</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 -0.007748754</internalNodes>
-          <leafValues>-0.8707586 0.05838511</leafValues></_>
+          <internalNodes>0 -1 557 -0.0031249393</internalNodes>
+          <leafValues>0.31140953 -0.28708085</leafValues></_>
         <_>
-          <internalNodes>0 -1 564 0.008428864</internalNodes>
-          <leafValues>0.05742522 -0.88476664</leafValues></_>
+          <internalNodes>0 -1 421 -0.010119509</internalNodes>
+          <leafValues>-0.6159698 0.11167718</leafValues></_>
         <_>
-          <internalNodes>0 -1 1068 0.0116362255</internalNodes>
-          <leafValues>0.062527135 -0.8061836</leafValues></_>
+          <internalNodes>0 -1 923 0.005044098</internalNodes>
+          <leafValues>0.022750676 -0.7863548</leafValues></_>
         <_>
-          <internalNodes>0 -1 714 0.00030662623</internalNodes>
-          <leafValues>-0.19509946 0.28799605</leafValues></_>
+          <internalNodes>0 -1 1116 -0.025628146</internalNodes>
+          <leafValues>0.3964257 -0.17492196</leafValues></_>
         <_>
-          <internalNodes>0 -1 284 -0.011522366</internalNodes>
-          <leafValues>-0.7294538 0.07384476</leafValues></_>
+          <internalNodes>0 -1 413 0.0051157665</internalNodes>
+          <leafValues>0.13254832 -0.687258</leafValues></_>
         <_>
-          <internalNodes>0 -1 985 0.012422595</internalNodes>
-          <leafValues>0.05646141 -0.85602677</leafValues></_>
+          <internalNodes>0 -1 92 -0.16891903</internalNodes>
+          <leafValues>0.5180222 -0.16398984</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 0.004994991</internalNodes>
-          <leafValues>0.06452418 -0.57939917</leafValues></_>
+          <internalNodes>0 -1 1011 -0.01887403</internalNodes>
+          <leafValues>0.43064493 -0.11490512</leafValues></_>
         <_>
-          <internalNodes>0 -1 502 -0.0011384736</internalNodes>
-          <leafValues>0.23735632 -0.22032888</leafValues></_>
+          <internalNodes>0 -1 138 0.024680544</internalNodes>
+          <leafValues>-0.15302303 0.3594803</leafValues></_>
         <_>
-          <internalNodes>0 -1 470 0.20283803</internalNodes>
-          <leafValues>-0.06640163 0.82953614</leafValues></_>
+          <internalNodes>0 -1 1025 -0.0006512109</internalNodes>
+          <leafValues>0.2020749 -0.2660688</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 0.0010526883</internalNodes>
-          <leafValues>-0.19516851 0.265032</leafValues></_>
+          <internalNodes>0 -1 47 0.03177698</internalNodes>
+          <leafValues>-0.15873097 0.34300518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 603 -0.006252518</internalNodes>
+          <leafValues>-0.66764826 0.08620104</leafValues></_>
+        <_>
+          <internalNodes>0 -1 698 0.018418137</internalNodes>
+          <leafValues>-0.13320272 0.50921804</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1015 0.0057615517</internalNodes>
+          <leafValues>0.1300598 -0.46816424</leafValues></_>
+        <_>
+          <internalNodes>0 -1 654 0.012760228</internalNodes>
+          <leafValues>-0.14144924 0.34877935</leafValues></_>
+        <_>
+          <internalNodes>0 -1 794 -0.0045186225</internalNodes>
+          <leafValues>-0.720228 0.0854671</leafValues></_>
+        <_>
+          <internalNodes>0 -1 949 -0.008747648</internalNodes>
+          <leafValues>0.124320745 -0.3514143</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>27</maxWeakCount>
-      <stageThreshold>-1.5597496</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.4268119</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 52 0.14822832</internalNodes>
-          <leafValues>-0.49310777 0.5155084</leafValues></_>
+          <internalNodes>0 -1 520 -0.17841664</internalNodes>
+          <leafValues>0.5130123 -0.46662194</leafValues></_>
         <_>
-          <internalNodes>0 -1 416 -0.17798951</internalNodes>
-          <leafValues>0.47091526 -0.40122396</leafValues></_>
+          <internalNodes>0 -1 144 0.11251464</internalNodes>
+          <leafValues>-0.44157144 0.4038511</leafValues></_>
         <_>
-          <internalNodes>0 -1 705 -0.0045099836</internalNodes>
-          <leafValues>0.35385472 -0.22031079</leafValues></_>
+          <internalNodes>0 -1 968 -0.0026687263</internalNodes>
+          <leafValues>0.21440913 -0.43520743</leafValues></_>
         <_>
-          <internalNodes>0 -1 961 -0.0010289142</internalNodes>
-          <leafValues>0.20535621 -0.32784632</leafValues></_>
+          <internalNodes>0 -1 570 0.010808209</internalNodes>
+          <leafValues>-0.33154497 0.25873291</leafValues></_>
         <_>
-          <internalNodes>0 -1 622 -0.0054552373</internalNodes>
-          <leafValues>-0.65025353 0.049137723</leafValues></_>
+          <internalNodes>0 -1 805 -0.011251297</internalNodes>
+          <leafValues>-0.40968853 0.17961985</leafValues></_>
         <_>
-          <internalNodes>0 -1 1097 -0.011236071</internalNodes>
-          <leafValues>0.355352 -0.1788243</leafValues></_>
+          <internalNodes>0 -1 539 -0.0012856119</internalNodes>
+          <leafValues>0.13091843 -0.42417532</leafValues></_>
         <_>
-          <internalNodes>0 -1 523 0.028443571</internalNodes>
-          <leafValues>-0.109692946 0.49331093</leafValues></_>
+          <internalNodes>0 -1 734 0.002642495</internalNodes>
+          <leafValues>0.11059501 -0.69361126</leafValues></_>
         <_>
-          <internalNodes>0 -1 685 0.007381305</internalNodes>
-          <leafValues>0.083891936 -0.5679763</leafValues></_>
+          <internalNodes>0 -1 731 -0.008864462</internalNodes>
+          <leafValues>-0.8105262 0.04849196</leafValues></_>
         <_>
-          <internalNodes>0 -1 657 0.1504594</internalNodes>
-          <leafValues>-0.06453148 0.7983725</leafValues></_>
+          <internalNodes>0 -1 121 0.00038433226</internalNodes>
+          <leafValues>-0.20871066 0.2641645</leafValues></_>
         <_>
-          <internalNodes>0 -1 708 0.01119081</internalNodes>
-          <leafValues>-0.1522511 0.3848032</leafValues></_>
+          <internalNodes>0 -1 157 0.0155107835</internalNodes>
+          <leafValues>-0.2080295 0.2525077</leafValues></_>
         <_>
-          <internalNodes>0 -1 812 -0.005548481</internalNodes>
-          <leafValues>-0.7299589 0.08827804</leafValues></_>
+          <internalNodes>0 -1 908 -0.0012190214</internalNodes>
+          <leafValues>0.2179657 -0.2786699</leafValues></_>
         <_>
-          <internalNodes>0 -1 120 0.008405372</internalNodes>
-          <leafValues>-0.17667842 0.27765334</leafValues></_>
+          <internalNodes>0 -1 520 -0.17883275</internalNodes>
+          <leafValues>-0.33500347 0.1872239</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 0.085967556</internalNodes>
-          <leafValues>-0.16001585 0.27787647</leafValues></_>
+          <internalNodes>0 -1 790 -0.005187058</internalNodes>
+          <leafValues>-0.73575634 0.094602674</leafValues></_>
         <_>
-          <internalNodes>0 -1 77 0.016470734</internalNodes>
-          <leafValues>0.03429927 -0.8507865</leafValues></_>
+          <internalNodes>0 -1 424 0.009623689</internalNodes>
+          <leafValues>0.038419347 -0.8942641</leafValues></_>
         <_>
-          <internalNodes>0 -1 614 0.007436093</internalNodes>
-          <leafValues>0.04099805 -0.8863511</leafValues></_>
+          <internalNodes>0 -1 550 -0.008827534</internalNodes>
+          <leafValues>0.24384306 -0.19449605</leafValues></_>
         <_>
-          <internalNodes>0 -1 485 -0.0068603777</internalNodes>
-          <leafValues>-0.7943945 0.04044455</leafValues></_>
+          <internalNodes>0 -1 517 -0.23667687</internalNodes>
+          <leafValues>0.6803055 -0.07948213</leafValues></_>
         <_>
-          <internalNodes>0 -1 773 0.004245392</internalNodes>
-          <leafValues>0.03203004 -0.82758987</leafValues></_>
+          <internalNodes>0 -1 1083 -0.008216161</internalNodes>
+          <leafValues>0.26215783 -0.16957818</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 0.19916171</internalNodes>
-          <leafValues>-0.10593902 0.3909391</leafValues></_>
+          <internalNodes>0 -1 961 0.059764586</internalNodes>
+          <leafValues>-0.08680984 0.51312333</leafValues></_>
         <_>
-          <internalNodes>0 -1 667 -0.0011861775</internalNodes>
-          <leafValues>0.22325875 -0.2305816</leafValues></_>
+          <internalNodes>0 -1 408 -0.011866468</internalNodes>
+          <leafValues>-0.61444956 0.06970605</leafValues></_>
         <_>
-          <internalNodes>0 -1 656 -0.022048343</internalNodes>
-          <leafValues>0.41657552 -0.11089359</leafValues></_>
+          <internalNodes>0 -1 416 -0.0021308525</internalNodes>
+          <leafValues>0.1586697 -0.23482014</leafValues></_>
         <_>
-          <internalNodes>0 -1 423 0.008164896</internalNodes>
-          <leafValues>0.05154693 -0.9003625</leafValues></_>
+          <internalNodes>0 -1 836 0.035762466</internalNodes>
+          <leafValues>-0.1575343 0.26408595</leafValues></_>
         <_>
-          <internalNodes>0 -1 756 -0.004296298</internalNodes>
-          <leafValues>-0.76308703 0.034287978</leafValues></_>
+          <internalNodes>0 -1 1048 0.007862879</internalNodes>
+          <leafValues>0.051405057 -0.84676087</leafValues></_>
         <_>
-          <internalNodes>0 -1 899 -0.0005611107</internalNodes>
-          <leafValues>0.20943412 -0.17447136</leafValues></_>
+          <internalNodes>0 -1 11 0.005570826</internalNodes>
+          <leafValues>0.08000936 -0.48040274</leafValues></_>
         <_>
-          <internalNodes>0 -1 217 -0.12613995</internalNodes>
-          <leafValues>0.60221153 -0.06530083</leafValues></_>
+          <internalNodes>0 -1 772 -0.011254091</internalNodes>
+          <leafValues>-0.48443156 0.080346964</leafValues></_>
         <_>
-          <internalNodes>0 -1 635 0.038918335</internalNodes>
-          <leafValues>-0.08952805 0.42182773</leafValues></_>
+          <internalNodes>0 -1 1004 -0.012757165</internalNodes>
+          <leafValues>0.2426792 -0.1583147</leafValues></_>
         <_>
-          <internalNodes>0 -1 433 -0.0064891665</internalNodes>
-          <leafValues>-0.718375 0.057600476</leafValues></_>
+          <internalNodes>0 -1 687 -0.0054361233</internalNodes>
+          <leafValues>-0.6510551 0.04945461</leafValues></_>
         <_>
-          <internalNodes>0 -1 95 -0.011528623</internalNodes>
-          <leafValues>0.19043037 -0.19694771</leafValues></_>
+          <internalNodes>0 -1 708 0.06214589</internalNodes>
+          <leafValues>-0.06748612 0.54601604</leafValues></_>
+        <_>
+          <internalNodes>0 -1 887 0.0002164791</internalNodes>
+          <leafValues>-0.15041615 0.22483361</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>29</maxWeakCount>
-      <stageThreshold>-1.3744074</stageThreshold>
+      <maxWeakCount>35</maxWeakCount>
+      <stageThreshold>-1.3924557</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 33 0.20100789</internalNodes>
-          <leafValues>-0.48211354 0.448737</leafValues></_>
+          <internalNodes>0 -1 384 0.06764226</internalNodes>
+          <leafValues>-0.6047904 0.39417288</leafValues></_>
         <_>
-          <internalNodes>0 -1 769 -0.0044001583</internalNodes>
-          <leafValues>0.28743973 -0.45767328</leafValues></_>
+          <internalNodes>0 -1 876 -0.0036933995</internalNodes>
+          <leafValues>0.3266674 -0.45717213</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 0.12571472</internalNodes>
-          <leafValues>-0.37450936 0.33696193</leafValues></_>
+          <internalNodes>0 -1 278 0.02727783</internalNodes>
+          <leafValues>-0.44350538 0.2946355</leafValues></_>
         <_>
-          <internalNodes>0 -1 865 0.036676064</internalNodes>
-          <leafValues>-0.14985026 0.41755146</leafValues></_>
+          <internalNodes>0 -1 1013 -0.0010625302</internalNodes>
+          <leafValues>0.22115275 -0.34439543</leafValues></_>
         <_>
-          <internalNodes>0 -1 1084 0.044872195</internalNodes>
-          <leafValues>-0.17235684 0.47582516</leafValues></_>
+          <internalNodes>0 -1 90 -0.015552137</internalNodes>
+          <leafValues>0.33003518 -0.19996399</leafValues></_>
         <_>
-          <internalNodes>0 -1 600 -0.006205622</internalNodes>
-          <leafValues>-0.66278195 0.14734861</leafValues></_>
+          <internalNodes>0 -1 122 0.0019278068</internalNodes>
+          <leafValues>-0.18562348 0.29687366</leafValues></_>
         <_>
-          <internalNodes>0 -1 680 -0.0009832537</internalNodes>
-          <leafValues>0.19459134 -0.2917758</leafValues></_>
+          <internalNodes>0 -1 861 -0.008417062</internalNodes>
+          <leafValues>-0.75817084 0.056964763</leafValues></_>
         <_>
-          <internalNodes>0 -1 707 -0.026208133</internalNodes>
-          <leafValues>0.43045154 -0.17509717</leafValues></_>
+          <internalNodes>0 -1 1038 -0.013589387</internalNodes>
+          <leafValues>0.15765733 -0.30695558</leafValues></_>
         <_>
-          <internalNodes>0 -1 610 -0.011561509</internalNodes>
-          <leafValues>-0.62589496 0.099224985</leafValues></_>
+          <internalNodes>0 -1 748 0.009084953</internalNodes>
+          <leafValues>0.06465267 -0.7094627</leafValues></_>
         <_>
-          <internalNodes>0 -1 9 0.016629964</internalNodes>
-          <leafValues>-0.18797334 0.27853417</leafValues></_>
+          <internalNodes>0 -1 807 0.0044712643</internalNodes>
+          <leafValues>0.062467355 -0.59574157</leafValues></_>
         <_>
-          <internalNodes>0 -1 506 0.015875475</internalNodes>
-          <leafValues>-0.12215744 0.39527285</leafValues></_>
+          <internalNodes>0 -1 445 -0.049370997</internalNodes>
+          <leafValues>0.5031173 -0.09127597</leafValues></_>
         <_>
-          <internalNodes>0 -1 806 -0.0046077254</internalNodes>
-          <leafValues>-0.6110694 0.06248858</leafValues></_>
+          <internalNodes>0 -1 271 0.032146595</internalNodes>
+          <leafValues>-0.14421502 0.34731892</leafValues></_>
         <_>
-          <internalNodes>0 -1 355 -0.27466342</internalNodes>
-          <leafValues>0.45618206 -0.09635295</leafValues></_>
+          <internalNodes>0 -1 236 -0.006466601</internalNodes>
+          <leafValues>-0.5513146 0.06351701</leafValues></_>
         <_>
-          <internalNodes>0 -1 1069 -0.029264472</internalNodes>
-          <leafValues>0.37831315 -0.104026645</leafValues></_>
+          <internalNodes>0 -1 234 -0.002420804</internalNodes>
+          <leafValues>0.17388554 -0.25858825</leafValues></_>
         <_>
-          <internalNodes>0 -1 70 0.027816873</internalNodes>
-          <leafValues>-0.1479405 0.27388895</leafValues></_>
+          <internalNodes>0 -1 59 0.046218835</internalNodes>
+          <leafValues>-0.119839296 0.30089256</leafValues></_>
         <_>
-          <internalNodes>0 -1 949 -0.0020770957</internalNodes>
-          <leafValues>0.18527478 -0.21274424</leafValues></_>
+          <internalNodes>0 -1 64 -0.018061498</internalNodes>
+          <leafValues>0.3383692 -0.1405099</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 -0.0049129236</internalNodes>
-          <leafValues>-0.5729584 0.067768835</leafValues></_>
+          <internalNodes>0 -1 523 0.0050217267</internalNodes>
+          <leafValues>0.04481101 -0.87302047</leafValues></_>
         <_>
-          <internalNodes>0 -1 671 -0.0030070907</internalNodes>
-          <leafValues>-0.86629176 0.039679706</leafValues></_>
+          <internalNodes>0 -1 852 0.0051198406</internalNodes>
+          <leafValues>0.05504714 -0.48796132</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 -0.011295715</internalNodes>
-          <leafValues>0.27544212 -0.15705262</leafValues></_>
+          <internalNodes>0 -1 491 0.0132975485</internalNodes>
+          <leafValues>-0.08510183 0.44350967</leafValues></_>
         <_>
-          <internalNodes>0 -1 529 0.33394617</internalNodes>
-          <leafValues>-0.033534635 0.8602778</leafValues></_>
+          <internalNodes>0 -1 1028 -0.0023607234</internalNodes>
+          <leafValues>0.17902616 -0.20126028</leafValues></_>
         <_>
-          <internalNodes>0 -1 265 -0.011648414</internalNodes>
-          <leafValues>0.44699606 -0.0677423</leafValues></_>
+          <internalNodes>0 -1 193 0.0004598106</internalNodes>
+          <leafValues>-0.16224684 0.23899744</leafValues></_>
         <_>
-          <internalNodes>0 -1 1113 0.007772788</internalNodes>
-          <leafValues>0.05227481 -0.695649</leafValues></_>
+          <internalNodes>0 -1 756 0.005096064</internalNodes>
+          <leafValues>0.044767484 -0.89555144</leafValues></_>
         <_>
-          <internalNodes>0 -1 950 -0.0067397715</internalNodes>
-          <leafValues>-0.48174626 0.05813017</leafValues></_>
+          <internalNodes>0 -1 630 0.0024624749</internalNodes>
+          <leafValues>-0.13480082 0.2693047</leafValues></_>
         <_>
-          <internalNodes>0 -1 582 0.01569597</internalNodes>
-          <leafValues>-0.19261874 0.16369288</leafValues></_>
+          <internalNodes>0 -1 411 0.005422746</internalNodes>
+          <leafValues>0.05445748 -0.7402267</leafValues></_>
         <_>
-          <internalNodes>0 -1 224 0.0005985652</internalNodes>
-          <leafValues>-0.14617142 0.21643624</leafValues></_>
+          <internalNodes>0 -1 1041 -0.014348233</internalNodes>
+          <leafValues>0.30026427 -0.12596868</leafValues></_>
         <_>
-          <internalNodes>0 -1 639 -0.010603355</internalNodes>
-          <leafValues>0.34933832 -0.09428002</leafValues></_>
+          <internalNodes>0 -1 292 -0.15777671</internalNodes>
+          <leafValues>0.54790515 -0.07850832</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 -0.00032846682</internalNodes>
-          <leafValues>0.14732382 -0.22478135</leafValues></_>
+          <internalNodes>0 -1 313 0.0078111785</internalNodes>
+          <leafValues>-0.18641381 0.22424214</leafValues></_>
         <_>
-          <internalNodes>0 -1 1014 0.002745289</internalNodes>
-          <leafValues>-0.15060367 0.22552168</leafValues></_>
+          <internalNodes>0 -1 810 0.009856873</internalNodes>
+          <leafValues>0.053283926 -0.58652997</leafValues></_>
         <_>
-          <internalNodes>0 -1 994 -0.0074986573</internalNodes>
-          <leafValues>0.2730088 -0.12851262</leafValues></_>
+          <internalNodes>0 -1 350 -0.38068515</internalNodes>
+          <leafValues>0.76079017 -0.040931977</leafValues></_>
+        <_>
+          <internalNodes>0 -1 750 0.00035390005</internalNodes>
+          <leafValues>0.08762853 -0.4136293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1112 0.010103162</internalNodes>
+          <leafValues>-0.08580953 0.37650612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1104 -0.015849497</internalNodes>
+          <leafValues>0.3212976 -0.092705175</leafValues></_>
+        <_>
+          <internalNodes>0 -1 677 -0.0004291471</internalNodes>
+          <leafValues>0.10420735 -0.3085282</leafValues></_>
+        <_>
+          <internalNodes>0 -1 334 0.23506218</internalNodes>
+          <leafValues>-0.058582246 0.5938145</leafValues></_>
+        <_>
+          <internalNodes>0 -1 787 -0.0004229343</internalNodes>
+          <leafValues>0.16699797 -0.18679394</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>45</maxWeakCount>
-      <stageThreshold>-1.3086231</stageThreshold>
+      <maxWeakCount>46</maxWeakCount>
+      <stageThreshold>-1.3493348</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 289 0.15567121</internalNodes>
-          <leafValues>-0.4487932 0.4171343</leafValues></_>
+          <internalNodes>0 -1 628 -0.01783118</internalNodes>
+          <leafValues>0.40335196 -0.40816328</leafValues></_>
         <_>
-          <internalNodes>0 -1 292 0.049066365</internalNodes>
-          <leafValues>-0.4005312 0.27844635</leafValues></_>
+          <internalNodes>0 -1 500 0.06293029</internalNodes>
+          <leafValues>-0.4948532 0.2880698</leafValues></_>
         <_>
-          <internalNodes>0 -1 1006 -0.00334498</internalNodes>
-          <leafValues>0.20739533 -0.40706968</leafValues></_>
+          <internalNodes>0 -1 503 0.013177744</internalNodes>
+          <leafValues>-0.33277008 0.26324043</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 -0.023138952</internalNodes>
-          <leafValues>0.33911002 -0.1614637</leafValues></_>
+          <internalNodes>0 -1 546 -0.0020867046</internalNodes>
+          <leafValues>0.23867977 -0.40706044</leafValues></_>
         <_>
-          <internalNodes>0 -1 959 0.00670333</internalNodes>
-          <leafValues>0.07195528 -0.553534</leafValues></_>
+          <internalNodes>0 -1 669 0.0075235814</internalNodes>
+          <leafValues>0.10608955 -0.4778701</leafValues></_>
         <_>
-          <internalNodes>0 -1 1083 -0.048808843</internalNodes>
-          <leafValues>0.37553084 -0.12312472</leafValues></_>
+          <internalNodes>0 -1 167 0.01277262</internalNodes>
+          <leafValues>-0.16476691 0.34895095</leafValues></_>
         <_>
-          <internalNodes>0 -1 638 0.016596416</internalNodes>
-          <leafValues>-0.13949724 0.35528672</leafValues></_>
+          <internalNodes>0 -1 989 0.0010516611</internalNodes>
+          <leafValues>-0.20917563 0.25929072</leafValues></_>
         <_>
-          <internalNodes>0 -1 617 -0.006128232</internalNodes>
-          <leafValues>-0.5754594 0.052981585</leafValues></_>
+          <internalNodes>0 -1 417 0.0048590554</internalNodes>
+          <leafValues>0.0759055 -0.6472668</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 -0.021754261</internalNodes>
-          <leafValues>0.40265688 -0.088267714</leafValues></_>
+          <internalNodes>0 -1 356 -0.0048117572</internalNodes>
+          <leafValues>-0.47150993 0.073213995</leafValues></_>
         <_>
-          <internalNodes>0 -1 1044 -0.00095012167</internalNodes>
-          <leafValues>0.15139906 -0.21281882</leafValues></_>
+          <internalNodes>0 -1 623 0.0052987663</internalNodes>
+          <leafValues>0.062005043 -0.6062558</leafValues></_>
         <_>
-          <internalNodes>0 -1 892 -0.005848418</internalNodes>
-          <leafValues>-0.58760345 0.07494171</leafValues></_>
+          <internalNodes>0 -1 1052 -0.030400688</internalNodes>
+          <leafValues>0.23199487 -0.17060603</leafValues></_>
         <_>
-          <internalNodes>0 -1 358 0.012655884</internalNodes>
-          <leafValues>-0.0993782 0.34424874</leafValues></_>
+          <internalNodes>0 -1 857 -0.00047610805</internalNodes>
+          <leafValues>0.10585953 -0.34128508</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.09950098</internalNodes>
-          <leafValues>0.3966741 -0.10824617</leafValues></_>
+          <internalNodes>0 -1 348 -0.002054682</internalNodes>
+          <leafValues>0.35697192 -0.10762336</leafValues></_>
         <_>
-          <internalNodes>0 -1 413 0.27745843</internalNodes>
-          <leafValues>-0.030401113 0.8524031</leafValues></_>
+          <internalNodes>0 -1 28 -0.019913396</internalNodes>
+          <leafValues>-0.3446392 0.1034297</leafValues></_>
         <_>
-          <internalNodes>0 -1 791 -0.16112003</internalNodes>
-          <leafValues>0.66049635 -0.016033739</leafValues></_>
+          <internalNodes>0 -1 850 0.0061199404</internalNodes>
+          <leafValues>0.08388478 -0.39546865</leafValues></_>
         <_>
-          <internalNodes>0 -1 544 0.006919192</internalNodes>
-          <leafValues>0.06712267 -0.4857821</leafValues></_>
+          <internalNodes>0 -1 505 -0.011967797</internalNodes>
+          <leafValues>0.40023112 -0.09002273</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 0.11439037</internalNodes>
-          <leafValues>-0.14132944 0.19993053</leafValues></_>
+          <internalNodes>0 -1 965 -0.0016221774</internalNodes>
+          <leafValues>0.13424312 -0.27799335</leafValues></_>
         <_>
-          <internalNodes>0 -1 733 -0.00043160634</internalNodes>
-          <leafValues>0.20727336 -0.1731437</leafValues></_>
+          <internalNodes>0 -1 635 -0.021962598</internalNodes>
+          <leafValues>0.34734216 -0.10442111</leafValues></_>
         <_>
-          <internalNodes>0 -1 801 -0.004802636</internalNodes>
-          <leafValues>-0.6340437 0.047221508</leafValues></_>
+          <internalNodes>0 -1 259 0.0027819457</internalNodes>
+          <leafValues>-0.11889396 0.27510026</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 8.640379e-05</internalNodes>
-          <leafValues>-0.16027114 0.18149783</leafValues></_>
+          <internalNodes>0 -1 1088 -0.005413035</internalNodes>
+          <leafValues>-0.4495419 0.07762646</leafValues></_>
         <_>
-          <internalNodes>0 -1 375 -0.0018945572</internalNodes>
-          <leafValues>0.120806865 -0.23034282</leafValues></_>
+          <internalNodes>0 -1 722 -0.005794414</internalNodes>
+          <leafValues>-0.9014931 0.031416975</leafValues></_>
         <_>
-          <internalNodes>0 -1 1105 0.00029741524</internalNodes>
-          <leafValues>-0.10309943 0.26871672</leafValues></_>
+          <internalNodes>0 -1 906 -0.0033815927</internalNodes>
+          <leafValues>-0.77304375 0.026577637</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 0.11240341</internalNodes>
-          <leafValues>-0.06076313 0.43645924</leafValues></_>
+          <internalNodes>0 -1 697 0.0048920186</internalNodes>
+          <leafValues>0.024132814 -0.8530876</leafValues></_>
         <_>
-          <internalNodes>0 -1 499 -0.007105509</internalNodes>
-          <leafValues>-0.78883934 0.037428983</leafValues></_>
+          <internalNodes>0 -1 7 -0.0043804944</internalNodes>
+          <leafValues>0.17698856 -0.14927371</leafValues></_>
         <_>
-          <internalNodes>0 -1 336 0.009268801</internalNodes>
-          <leafValues>-0.09376842 0.29998636</leafValues></_>
+          <internalNodes>0 -1 44 0.008269974</internalNodes>
+          <leafValues>-0.07890776 0.36615628</leafValues></_>
         <_>
-          <internalNodes>0 -1 3 0.0016611957</internalNodes>
-          <leafValues>0.09207739 -0.2800585</leafValues></_>
+          <internalNodes>0 -1 1098 0.010706004</internalNodes>
+          <leafValues>0.04118044 -0.67945915</leafValues></_>
         <_>
-          <internalNodes>0 -1 174 -0.026227387</internalNodes>
-          <leafValues>0.3616878 -0.07410419</leafValues></_>
+          <internalNodes>0 -1 834 0.03544708</internalNodes>
+          <leafValues>-0.107969604 0.24913326</leafValues></_>
         <_>
-          <internalNodes>0 -1 802 0.11228712</internalNodes>
-          <leafValues>-0.07317045 0.33323744</leafValues></_>
+          <internalNodes>0 -1 775 -0.042488366</internalNodes>
+          <leafValues>0.38404208 -0.08348177</leafValues></_>
         <_>
-          <internalNodes>0 -1 1150 -0.014038308</internalNodes>
-          <leafValues>0.28804758 -0.0875453</leafValues></_>
+          <internalNodes>0 -1 984 0.010817586</internalNodes>
+          <leafValues>0.059513204 -0.53817815</leafValues></_>
         <_>
-          <internalNodes>0 -1 1039 -0.00078428123</internalNodes>
-          <leafValues>0.16969654 -0.1586428</leafValues></_>
+          <internalNodes>0 -1 1024 -0.011588191</internalNodes>
+          <leafValues>0.25547567 -0.1068093</leafValues></_>
         <_>
-          <internalNodes>0 -1 812 -0.0030331095</internalNodes>
-          <leafValues>-0.46510345 0.059598964</leafValues></_>
+          <internalNodes>0 -1 591 -0.00066678465</internalNodes>
+          <leafValues>0.16605723 -0.1719936</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 -0.0058316523</internalNodes>
-          <leafValues>0.2373704 -0.12271571</leafValues></_>
+          <internalNodes>0 -1 598 -0.016519373</internalNodes>
+          <leafValues>-0.7068943 0.038216747</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 0.022942219</internalNodes>
-          <leafValues>-0.09148551 0.3133664</leafValues></_>
+          <internalNodes>0 -1 582 0.061596453</internalNodes>
+          <leafValues>-0.03786397 0.8618895</leafValues></_>
         <_>
-          <internalNodes>0 -1 691 -0.0052221646</internalNodes>
-          <leafValues>-0.71572363 0.03751474</leafValues></_>
+          <internalNodes>0 -1 936 -0.008271885</internalNodes>
+          <leafValues>-0.7319629 0.044429183</leafValues></_>
         <_>
-          <internalNodes>0 -1 132 0.013010655</internalNodes>
-          <leafValues>-0.11868125 0.2103843</leafValues></_>
+          <internalNodes>0 -1 551 -0.0046065017</internalNodes>
+          <leafValues>0.14449404 -0.16600543</leafValues></_>
         <_>
-          <internalNodes>0 -1 340 0.41658622</internalNodes>
-          <leafValues>-0.029415658 0.82958746</leafValues></_>
+          <internalNodes>0 -1 83 -0.12220873</internalNodes>
+          <leafValues>0.47621718 -0.060374323</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 -0.12086267</internalNodes>
-          <leafValues>0.7212272 -0.02767397</leafValues></_>
+          <internalNodes>0 -1 377 0.0011275166</internalNodes>
+          <leafValues>-0.26795098 0.11240863</leafValues></_>
         <_>
-          <internalNodes>0 -1 674 -0.006248784</internalNodes>
-          <leafValues>-0.7247174 0.03995505</leafValues></_>
+          <internalNodes>0 -1 216 -0.05018469</internalNodes>
+          <leafValues>0.717061 -0.039568946</leafValues></_>
         <_>
-          <internalNodes>0 -1 1074 -0.004127553</internalNodes>
-          <leafValues>0.26250628 -0.09190494</leafValues></_>
+          <internalNodes>0 -1 197 3.8451075e-05</internalNodes>
+          <leafValues>-0.15186392 0.16840029</leafValues></_>
         <_>
-          <internalNodes>0 -1 1140 -0.0026487436</internalNodes>
-          <leafValues>-0.26448038 0.089933835</leafValues></_>
+          <internalNodes>0 -1 954 -0.00042995578</internalNodes>
+          <leafValues>0.16355678 -0.1458882</leafValues></_>
         <_>
-          <internalNodes>0 -1 673 -0.0740203</internalNodes>
-          <leafValues>0.67302513 -0.032279186</leafValues></_>
+          <internalNodes>0 -1 903 -0.0058453465</internalNodes>
+          <leafValues>-0.5750063 0.055074777</leafValues></_>
         <_>
-          <internalNodes>0 -1 933 0.015908577</internalNodes>
-          <leafValues>-0.07568967 0.2973032</leafValues></_>
+          <internalNodes>0 -1 369 0.0052782847</internalNodes>
+          <leafValues>-0.12782663 0.18969047</leafValues></_>
         <_>
-          <internalNodes>0 -1 1190 0.0047338367</internalNodes>
-          <leafValues>0.11193567 -0.2408061</leafValues></_>
+          <internalNodes>0 -1 556 0.005749913</internalNodes>
+          <leafValues>0.034181412 -0.71277153</leafValues></_>
         <_>
-          <internalNodes>0 -1 229 -0.21915802</internalNodes>
-          <leafValues>-0.6411187 0.040750463</leafValues></_>
+          <internalNodes>0 -1 1137 0.0004622858</internalNodes>
+          <leafValues>-0.080975175 0.32057145</leafValues></_>
         <_>
-          <internalNodes>0 -1 88 0.08714461</internalNodes>
-          <leafValues>-0.052546736 0.5049441</leafValues></_>
+          <internalNodes>0 -1 13 0.0029994221</internalNodes>
+          <leafValues>0.123913154 -0.20804308</leafValues></_>
+        <_>
+          <internalNodes>0 -1 409 -0.00807604</internalNodes>
+          <leafValues>-0.9368214 0.023817563</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>52</maxWeakCount>
-      <stageThreshold>-1.292977</stageThreshold>
+      <maxWeakCount>42</maxWeakCount>
+      <stageThreshold>-1.3491824</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 63 0.08768858</internalNodes>
-          <leafValues>-0.35309353 0.42667845</leafValues></_>
+          <internalNodes>0 -1 970 -0.004108981</internalNodes>
+          <leafValues>0.3990348 -0.5224131</leafValues></_>
         <_>
-          <internalNodes>0 -1 956 -0.0070748655</internalNodes>
-          <leafValues>0.22108716 -0.46848133</leafValues></_>
+          <internalNodes>0 -1 342 0.016903237</internalNodes>
+          <leafValues>-0.5607304 0.23056456</leafValues></_>
         <_>
-          <internalNodes>0 -1 561 -0.005321404</internalNodes>
-          <leafValues>0.244066 -0.25020093</leafValues></_>
+          <internalNodes>0 -1 487 -0.003203291</internalNodes>
+          <leafValues>0.24560241 -0.3070641</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 -0.010855186</internalNodes>
-          <leafValues>-0.5931037 0.13532877</leafValues></_>
+          <internalNodes>0 -1 668 0.014360048</internalNodes>
+          <leafValues>0.13600819 -0.6128734</leafValues></_>
         <_>
-          <internalNodes>0 -1 864 0.025942247</internalNodes>
-          <leafValues>-0.22486494 0.26369146</leafValues></_>
+          <internalNodes>0 -1 644 -0.011663129</internalNodes>
+          <leafValues>-0.66638005 0.0972055</leafValues></_>
         <_>
-          <internalNodes>0 -1 650 0.09751713</internalNodes>
-          <leafValues>-0.08807509 0.59156924</leafValues></_>
+          <internalNodes>0 -1 958 0.0046643144</internalNodes>
+          <leafValues>0.11005611 -0.48076537</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 0.016822044</internalNodes>
-          <leafValues>-0.14512315 0.2507051</leafValues></_>
+          <internalNodes>0 -1 262 0.00014877514</internalNodes>
+          <leafValues>-0.26862612 0.21625902</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 -0.374904</internalNodes>
-          <leafValues>0.6072502 -0.09317333</leafValues></_>
+          <internalNodes>0 -1 943 0.009653275</internalNodes>
+          <leafValues>-0.28677964 0.22544791</leafValues></_>
         <_>
-          <internalNodes>0 -1 692 -0.0064346027</internalNodes>
-          <leafValues>-0.39735684 0.10067509</leafValues></_>
+          <internalNodes>0 -1 441 -0.007636912</internalNodes>
+          <leafValues>-0.43123305 0.07811608</leafValues></_>
         <_>
-          <internalNodes>0 -1 885 -0.0026339223</internalNodes>
-          <leafValues>0.16662341 -0.20703062</leafValues></_>
+          <internalNodes>0 -1 797 -0.0036212727</internalNodes>
+          <leafValues>-0.31002337 0.119931675</leafValues></_>
         <_>
-          <internalNodes>0 -1 290 0.3650905</internalNodes>
-          <leafValues>-0.060384795 0.7115793</leafValues></_>
+          <internalNodes>0 -1 472 -0.15761748</internalNodes>
+          <leafValues>0.48400226 -0.07676335</leafValues></_>
         <_>
-          <internalNodes>0 -1 627 0.0020350132</internalNodes>
-          <leafValues>-0.09988468 0.29967204</leafValues></_>
+          <internalNodes>0 -1 625 0.000906728</internalNodes>
+          <leafValues>-0.14320333 0.3139568</leafValues></_>
         <_>
-          <internalNodes>0 -1 516 0.00056726753</internalNodes>
-          <leafValues>-0.17501158 0.2192772</leafValues></_>
+          <internalNodes>0 -1 2 -0.031669345</internalNodes>
+          <leafValues>-0.50582147 0.076762445</leafValues></_>
         <_>
-          <internalNodes>0 -1 879 -0.0069580935</internalNodes>
-          <leafValues>-0.58949757 0.062189423</leafValues></_>
+          <internalNodes>0 -1 738 -0.0009269299</internalNodes>
+          <leafValues>0.10926803 -0.32737994</leafValues></_>
         <_>
-          <internalNodes>0 -1 167 0.060228825</internalNodes>
-          <leafValues>-0.18180749 0.15807515</leafValues></_>
+          <internalNodes>0 -1 620 -0.0037372583</internalNodes>
+          <leafValues>-0.5471757 0.07105111</leafValues></_>
         <_>
-          <internalNodes>0 -1 568 0.0047790483</internalNodes>
-          <leafValues>-0.11808409 0.26356262</leafValues></_>
+          <internalNodes>0 -1 94 -0.00084303506</internalNodes>
+          <leafValues>0.31255177 -0.12627016</leafValues></_>
         <_>
-          <internalNodes>0 -1 910 -0.004388242</internalNodes>
-          <leafValues>0.24839947 -0.14647742</leafValues></_>
+          <internalNodes>0 -1 295 -0.007767729</internalNodes>
+          <leafValues>-0.46385288 0.08999889</leafValues></_>
         <_>
-          <internalNodes>0 -1 25 -0.8698571</internalNodes>
-          <leafValues>-0.6566441 0.030016411</leafValues></_>
+          <internalNodes>0 -1 1165 -0.0022171582</internalNodes>
+          <leafValues>-0.18703158 0.18113063</leafValues></_>
         <_>
-          <internalNodes>0 -1 804 -0.00033819192</internalNodes>
-          <leafValues>0.12941352 -0.22057752</leafValues></_>
+          <internalNodes>0 -1 728 0.0049596517</internalNodes>
+          <leafValues>0.056438457 -0.5875485</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 -0.0037357626</internalNodes>
-          <leafValues>-0.52722454 0.058248308</leafValues></_>
+          <internalNodes>0 -1 270 0.04538183</internalNodes>
+          <leafValues>-0.07381057 0.4330045</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 -0.009145338</internalNodes>
-          <leafValues>0.32056513 -0.08648507</leafValues></_>
+          <internalNodes>0 -1 827 -0.010855675</internalNodes>
+          <leafValues>-0.59071094 0.053151306</leafValues></_>
         <_>
-          <internalNodes>0 -1 1043 0.008297001</internalNodes>
-          <leafValues>0.039888427 -0.6760175</leafValues></_>
+          <internalNodes>0 -1 1068 0.011907569</internalNodes>
+          <leafValues>0.052764636 -0.50827014</leafValues></_>
         <_>
-          <internalNodes>0 -1 101 -0.08455491</internalNodes>
-          <leafValues>0.3782831 -0.06826271</leafValues></_>
+          <internalNodes>0 -1 1017 -0.008943233</internalNodes>
+          <leafValues>-0.46562147 0.05660983</leafValues></_>
         <_>
-          <internalNodes>0 -1 850 -0.01246783</internalNodes>
-          <leafValues>0.12238142 -0.26530257</leafValues></_>
+          <internalNodes>0 -1 962 -0.0022248635</internalNodes>
+          <leafValues>0.14989097 -0.20799556</leafValues></_>
         <_>
-          <internalNodes>0 -1 1161 -0.0010042277</internalNodes>
-          <leafValues>-0.15562493 0.15450326</leafValues></_>
+          <internalNodes>0 -1 547 -0.0027142141</internalNodes>
+          <leafValues>-0.19846359 0.15801558</leafValues></_>
         <_>
-          <internalNodes>0 -1 792 -0.008094737</internalNodes>
-          <leafValues>-0.74309534 0.032195043</leafValues></_>
+          <internalNodes>0 -1 1155 -0.0005281358</internalNodes>
+          <leafValues>-0.18128498 0.1683643</leafValues></_>
         <_>
-          <internalNodes>0 -1 388 0.0034277441</internalNodes>
-          <leafValues>-0.22328092 0.09603809</leafValues></_>
+          <internalNodes>0 -1 1113 -0.03396339</internalNodes>
+          <leafValues>0.31017473 -0.11017596</leafValues></_>
         <_>
-          <internalNodes>0 -1 216 0.011208354</internalNodes>
-          <leafValues>0.02416408 -0.790571</leafValues></_>
+          <internalNodes>0 -1 614 0.0063489415</internalNodes>
+          <leafValues>0.059105337 -0.56067896</leafValues></_>
         <_>
-          <internalNodes>0 -1 621 0.012923107</internalNodes>
-          <leafValues>0.01766939 -0.9314092</leafValues></_>
+          <internalNodes>0 -1 111 -0.0035942872</internalNodes>
+          <leafValues>-0.16597514 0.17016545</leafValues></_>
         <_>
-          <internalNodes>0 -1 1020 -0.000382722</internalNodes>
-          <leafValues>0.27046522 -0.08073301</leafValues></_>
+          <internalNodes>0 -1 360 -0.005281412</internalNodes>
+          <leafValues>0.15677384 -0.19678493</leafValues></_>
         <_>
-          <internalNodes>0 -1 83 0.023226231</internalNodes>
-          <leafValues>-0.06879213 0.2939339</leafValues></_>
+          <internalNodes>0 -1 484 0.014499944</internalNodes>
+          <leafValues>-0.10093471 0.3391366</leafValues></_>
         <_>
-          <internalNodes>0 -1 47 0.0019086434</internalNodes>
-          <leafValues>0.16330162 -0.17347443</leafValues></_>
+          <internalNodes>0 -1 387 -0.030656591</internalNodes>
+          <leafValues>0.49418655 -0.050670456</leafValues></_>
         <_>
-          <internalNodes>0 -1 509 -0.003243622</internalNodes>
-          <leafValues>-0.57744014 0.038140725</leafValues></_>
+          <internalNodes>0 -1 801 -0.0009200083</internalNodes>
+          <leafValues>0.14388643 -0.19199549</leafValues></_>
         <_>
-          <internalNodes>0 -1 962 0.0032667657</internalNodes>
-          <leafValues>0.053802002 -0.36316624</leafValues></_>
+          <internalNodes>0 -1 858 0.0045556724</internalNodes>
+          <leafValues>0.057539903 -0.47473645</leafValues></_>
         <_>
-          <internalNodes>0 -1 1009 0.00029508153</internalNodes>
-          <leafValues>-0.10358894 0.25593975</leafValues></_>
+          <internalNodes>0 -1 528 0.012706481</internalNodes>
+          <leafValues>-0.062461033 0.5244746</leafValues></_>
         <_>
-          <internalNodes>0 -1 774 0.005002853</internalNodes>
-          <leafValues>0.028627597 -0.81524765</leafValues></_>
+          <internalNodes>0 -1 93 0.11264703</internalNodes>
+          <leafValues>-0.031929296 0.64589953</leafValues></_>
         <_>
-          <internalNodes>0 -1 394 0.0710244</internalNodes>
-          <leafValues>-0.078438126 0.30575383</leafValues></_>
+          <internalNodes>0 -1 316 -0.027590418</internalNodes>
+          <leafValues>0.30250174 -0.09590467</leafValues></_>
         <_>
-          <internalNodes>0 -1 735 -0.0047174906</internalNodes>
-          <leafValues>-0.71601224 0.037755605</leafValues></_>
+          <internalNodes>0 -1 345 -0.5199061</internalNodes>
+          <leafValues>0.6267435 -0.04149183</leafValues></_>
         <_>
-          <internalNodes>0 -1 320 -0.025815643</internalNodes>
-          <leafValues>0.2670083 -0.0980426</leafValues></_>
+          <internalNodes>0 -1 346 0.00019909895</internalNodes>
+          <leafValues>-0.1134889 0.23622708</leafValues></_>
         <_>
-          <internalNodes>0 -1 474 0.009847915</internalNodes>
-          <leafValues>-0.12723684 0.17852993</leafValues></_>
+          <internalNodes>0 -1 213 0.11678922</internalNodes>
+          <leafValues>-0.2189589 0.12604907</leafValues></_>
         <_>
-          <internalNodes>0 -1 612 -0.0039736843</internalNodes>
-          <leafValues>-0.14374745 0.20800959</leafValues></_>
+          <internalNodes>0 -1 596 -0.002347865</internalNodes>
+          <leafValues>0.16702172 -0.17549656</leafValues></_>
         <_>
-          <internalNodes>0 -1 900 -0.0017026993</internalNodes>
-          <leafValues>0.14604445 -0.20969047</leafValues></_>
-        <_>
-          <internalNodes>0 -1 793 -0.0011957679</internalNodes>
-          <leafValues>0.226276 -0.119607925</leafValues></_>
-        <_>
-          <internalNodes>0 -1 563 0.014194604</internalNodes>
-          <leafValues>-0.10122924 0.2488587</leafValues></_>
-        <_>
-          <internalNodes>0 -1 918 0.0038924958</internalNodes>
-          <leafValues>-0.10544183 0.21456678</leafValues></_>
-        <_>
-          <internalNodes>0 -1 782 0.0037900843</internalNodes>
-          <leafValues>0.04186577 -0.5470135</leafValues></_>
-        <_>
-          <internalNodes>0 -1 794 0.0051441127</internalNodes>
-          <leafValues>0.023765678 -0.79696196</leafValues></_>
-        <_>
-          <internalNodes>0 -1 417 0.012309979</internalNodes>
-          <leafValues>-0.12581576 0.17123613</leafValues></_>
-        <_>
-          <internalNodes>0 -1 891 -0.0021284493</internalNodes>
-          <leafValues>-0.1316468 0.16307874</leafValues></_>
-        <_>
-          <internalNodes>0 -1 138 0.024104562</internalNodes>
-          <leafValues>-0.08376784 0.27671668</leafValues></_>
-        <_>
-          <internalNodes>0 -1 159 0.00052002753</internalNodes>
-          <leafValues>0.12187314 -0.17764066</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1073 0.00031743414</internalNodes>
-          <leafValues>-0.0843645 0.24443303</leafValues></_>
+          <internalNodes>0 -1 440 0.015175426</internalNodes>
+          <leafValues>0.07280037 -0.40635577</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>48</maxWeakCount>
-      <stageThreshold>-1.2518638</stageThreshold>
+      <maxWeakCount>53</maxWeakCount>
+      <stageThreshold>-1.3078941</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 722 0.07765508</internalNodes>
-          <leafValues>-0.51741713 0.28271788</leafValues></_>
+          <internalNodes>0 -1 46 -0.038597867</internalNodes>
+          <leafValues>0.3794337 -0.31963626</leafValues></_>
         <_>
-          <internalNodes>0 -1 349 0.0021961385</internalNodes>
-          <leafValues>-0.4261844 0.20241892</leafValues></_>
+          <internalNodes>0 -1 926 -0.004953212</internalNodes>
+          <leafValues>0.3047073 -0.34784395</leafValues></_>
         <_>
-          <internalNodes>0 -1 1000 -0.0035119848</internalNodes>
-          <leafValues>0.20545174 -0.34760237</leafValues></_>
+          <internalNodes>0 -1 594 0.0032547466</internalNodes>
+          <leafValues>-0.33674178 0.19587246</leafValues></_>
         <_>
-          <internalNodes>0 -1 1132 -0.02625103</internalNodes>
-          <leafValues>0.42237788 -0.12411583</leafValues></_>
+          <internalNodes>0 -1 1177 -0.0028590623</internalNodes>
+          <leafValues>0.45571303 -0.09960712</leafValues></_>
         <_>
-          <internalNodes>0 -1 574 0.007088423</internalNodes>
-          <leafValues>-0.13633882 0.3583745</leafValues></_>
+          <internalNodes>0 -1 1182 0.001293449</internalNodes>
+          <leafValues>-0.1830648 0.33892325</leafValues></_>
         <_>
-          <internalNodes>0 -1 892 0.0056016827</internalNodes>
-          <leafValues>0.076469146 -0.53200686</leafValues></_>
+          <internalNodes>0 -1 242 0.01832144</internalNodes>
+          <leafValues>-0.2367624 0.23021182</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 0.0014701661</internalNodes>
-          <leafValues>-0.19770974 0.20144926</leafValues></_>
+          <internalNodes>0 -1 901 0.007961889</internalNodes>
+          <leafValues>0.05231615 -0.59713954</leafValues></_>
         <_>
-          <internalNodes>0 -1 645 -0.0041872393</internalNodes>
-          <leafValues>-0.37596482 0.067333356</leafValues></_>
+          <internalNodes>0 -1 10 0.0025074522</internalNodes>
+          <leafValues>0.1805724 -0.2083871</leafValues></_>
         <_>
-          <internalNodes>0 -1 549 -0.0061879745</internalNodes>
-          <leafValues>-0.4584678 0.06731259</leafValues></_>
+          <internalNodes>0 -1 67 -0.0054678195</internalNodes>
+          <leafValues>0.20043752 -0.18063344</leafValues></_>
         <_>
-          <internalNodes>0 -1 764 -0.004795872</internalNodes>
-          <leafValues>-0.47277087 0.05558921</leafValues></_>
+          <internalNodes>0 -1 671 -0.008794581</internalNodes>
+          <leafValues>-0.38985592 0.1058677</leafValues></_>
         <_>
-          <internalNodes>0 -1 649 0.012237026</internalNodes>
-          <leafValues>-0.2167785 0.13168426</leafValues></_>
+          <internalNodes>0 -1 569 0.005597604</internalNodes>
+          <leafValues>-0.074775554 0.49764046</leafValues></_>
         <_>
-          <internalNodes>0 -1 630 0.010906974</internalNodes>
-          <leafValues>-0.09974149 0.3268533</leafValues></_>
+          <internalNodes>0 -1 1070 -0.00046226993</internalNodes>
+          <leafValues>-0.17082231 0.20526524</leafValues></_>
         <_>
-          <internalNodes>0 -1 327 -0.096423194</internalNodes>
-          <leafValues>0.34128463 -0.08047547</leafValues></_>
+          <internalNodes>0 -1 560 -0.007926643</internalNodes>
+          <leafValues>0.2600479 -0.12747554</leafValues></_>
         <_>
-          <internalNodes>0 -1 964 0.006508452</internalNodes>
-          <leafValues>0.0660498 -0.4966362</leafValues></_>
+          <internalNodes>0 -1 674 -0.0006279084</internalNodes>
+          <leafValues>0.10554046 -0.33977962</leafValues></_>
         <_>
-          <internalNodes>0 -1 452 0.004904463</internalNodes>
-          <leafValues>-0.2319723 0.11027295</leafValues></_>
+          <internalNodes>0 -1 1019 -0.022049291</internalNodes>
+          <leafValues>0.24324377 -0.13436784</leafValues></_>
         <_>
-          <internalNodes>0 -1 182 0.0033448306</internalNodes>
-          <leafValues>-0.12783739 0.22740605</leafValues></_>
+          <internalNodes>0 -1 637 0.0045547998</internalNodes>
+          <leafValues>-0.108471416 0.33596912</leafValues></_>
         <_>
-          <internalNodes>0 -1 1106 -0.00027423183</internalNodes>
-          <leafValues>0.25356528 -0.096460685</leafValues></_>
+          <internalNodes>0 -1 121 3.8542865e-05</internalNodes>
+          <leafValues>-0.17366208 0.19261469</leafValues></_>
         <_>
-          <internalNodes>0 -1 1106 5.8021407e-05</internalNodes>
-          <leafValues>-0.1339136 0.19442813</leafValues></_>
+          <internalNodes>0 -1 476 0.00449021</internalNodes>
+          <leafValues>0.062193383 -0.4781534</leafValues></_>
         <_>
-          <internalNodes>0 -1 420 -0.0074198963</internalNodes>
-          <leafValues>-0.649779 0.034252472</leafValues></_>
+          <internalNodes>0 -1 1124 -0.011108002</internalNodes>
+          <leafValues>-0.3973308 0.06719889</leafValues></_>
         <_>
-          <internalNodes>0 -1 17 0.03476251</internalNodes>
-          <leafValues>0.051111065 -0.46792132</leafValues></_>
+          <internalNodes>0 -1 1045 0.0075355014</internalNodes>
+          <leafValues>-0.24158795 0.1269355</leafValues></_>
         <_>
-          <internalNodes>0 -1 1182 1.3125401e-05</internalNodes>
-          <leafValues>-0.12627563 0.189559</leafValues></_>
+          <internalNodes>0 -1 941 -0.002234113</internalNodes>
+          <leafValues>-0.20903328 0.14771944</leafValues></_>
         <_>
-          <internalNodes>0 -1 605 0.008876769</internalNodes>
-          <leafValues>0.05790085 -0.51690996</leafValues></_>
+          <internalNodes>0 -1 30 0.019720271</internalNodes>
+          <leafValues>-0.090218775 0.28773344</leafValues></_>
         <_>
-          <internalNodes>0 -1 547 -0.013065503</internalNodes>
-          <leafValues>-0.39939204 0.060295988</leafValues></_>
+          <internalNodes>0 -1 51 -3.859413e-05</internalNodes>
+          <leafValues>0.25401083 -0.12790127</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 -0.001609875</internalNodes>
-          <leafValues>0.12544954 -0.19427007</leafValues></_>
+          <internalNodes>0 -1 75 0.0005298258</internalNodes>
+          <leafValues>-0.07435115 0.35740873</leafValues></_>
         <_>
-          <internalNodes>0 -1 611 -0.0011039407</internalNodes>
-          <leafValues>-0.14212175 0.21692114</leafValues></_>
+          <internalNodes>0 -1 821 0.004952999</internalNodes>
+          <leafValues>0.041747056 -0.6937878</leafValues></_>
         <_>
-          <internalNodes>0 -1 909 0.0058004307</internalNodes>
-          <leafValues>0.047654796 -0.58165944</leafValues></_>
+          <internalNodes>0 -1 442 0.0016793436</internalNodes>
+          <leafValues>-0.22497861 0.10330801</leafValues></_>
         <_>
-          <internalNodes>0 -1 403 -0.03970798</internalNodes>
-          <leafValues>0.4818344 -0.05973083</leafValues></_>
+          <internalNodes>0 -1 735 -0.0030135722</internalNodes>
+          <leafValues>-0.21254617 0.11245999</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.4321557</internalNodes>
-          <leafValues>0.5729744 -0.043301743</leafValues></_>
+          <internalNodes>0 -1 616 -0.008306401</internalNodes>
+          <leafValues>0.11860639 -0.27043745</leafValues></_>
         <_>
-          <internalNodes>0 -1 1191 -0.01091465</internalNodes>
-          <leafValues>-0.220344 0.13352811</leafValues></_>
+          <internalNodes>0 -1 1065 -0.001136512</internalNodes>
+          <leafValues>-0.124014914 0.23526849</leafValues></_>
         <_>
-          <internalNodes>0 -1 1090 0.00025412452</internalNodes>
-          <leafValues>-0.10220541 0.25696737</leafValues></_>
+          <internalNodes>0 -1 678 -0.0042760945</internalNodes>
+          <leafValues>-0.15001783 0.25357765</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 -0.20607126</internalNodes>
-          <leafValues>-0.6394136 0.03979649</leafValues></_>
+          <internalNodes>0 -1 675 0.024426777</internalNodes>
+          <leafValues>0.05590079 -0.4926181</leafValues></_>
         <_>
-          <internalNodes>0 -1 878 -0.0010911715</internalNodes>
-          <leafValues>0.141623 -0.20467171</leafValues></_>
+          <internalNodes>0 -1 1163 -0.00022292559</internalNodes>
+          <leafValues>0.20405217 -0.117154345</leafValues></_>
         <_>
-          <internalNodes>0 -1 426 0.04875171</internalNodes>
-          <leafValues>-0.13519165 0.2110569</leafValues></_>
+          <internalNodes>0 -1 110 -0.012719025</internalNodes>
+          <leafValues>-0.6596829 0.038774952</leafValues></_>
         <_>
-          <internalNodes>0 -1 119 -0.16194905</internalNodes>
-          <leafValues>0.4205431 -0.069488</leafValues></_>
+          <internalNodes>0 -1 1169 -0.00015154117</internalNodes>
+          <leafValues>-0.16660509 0.13361038</leafValues></_>
         <_>
-          <internalNodes>0 -1 269 -0.4139177</internalNodes>
-          <leafValues>0.6001605 -0.043134138</leafValues></_>
+          <internalNodes>0 -1 769 0.029663444</internalNodes>
+          <leafValues>-0.14306581 0.18412873</leafValues></_>
         <_>
-          <internalNodes>0 -1 759 0.0057441383</internalNodes>
-          <leafValues>0.06398889 -0.44276106</leafValues></_>
+          <internalNodes>0 -1 599 -0.02054869</internalNodes>
+          <leafValues>-0.6933428 0.031401627</leafValues></_>
         <_>
-          <internalNodes>0 -1 1009 0.00037634672</internalNodes>
-          <leafValues>-0.09452589 0.27511945</leafValues></_>
+          <internalNodes>0 -1 788 -0.0144682955</internalNodes>
+          <leafValues>0.22875923 -0.108462304</leafValues></_>
         <_>
-          <internalNodes>0 -1 758 -0.011793575</internalNodes>
-          <leafValues>-0.8505249 0.030763987</leafValues></_>
+          <internalNodes>0 -1 863 -0.0030436523</internalNodes>
+          <leafValues>-0.29770035 0.098155886</leafValues></_>
         <_>
-          <internalNodes>0 -1 697 -0.0029251124</internalNodes>
-          <leafValues>-0.61118305 0.027695647</leafValues></_>
+          <internalNodes>0 -1 854 -0.02315611</internalNodes>
+          <leafValues>0.3520745 -0.06796545</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 0.03761878</internalNodes>
-          <leafValues>-0.1287478 0.17040998</leafValues></_>
+          <internalNodes>0 -1 217 -0.00036098255</internalNodes>
+          <leafValues>0.33398265 -0.066062614</leafValues></_>
         <_>
-          <internalNodes>0 -1 596 0.14673306</internalNodes>
-          <leafValues>-0.07267962 0.36905506</leafValues></_>
+          <internalNodes>0 -1 588 -0.0045097503</internalNodes>
+          <leafValues>-0.82599485 0.02902509</leafValues></_>
         <_>
-          <internalNodes>0 -1 1103 -0.04524125</internalNodes>
-          <leafValues>0.3949593 -0.054712757</leafValues></_>
+          <internalNodes>0 -1 999 0.0002912117</internalNodes>
+          <leafValues>-0.08575582 0.26055524</leafValues></_>
         <_>
-          <internalNodes>0 -1 689 0.03557919</internalNodes>
-          <leafValues>-0.124002896 0.23776363</leafValues></_>
+          <internalNodes>0 -1 269 -0.031273156</internalNodes>
+          <leafValues>0.4172102 -0.0498662</leafValues></_>
         <_>
-          <internalNodes>0 -1 356 -0.5579334</internalNodes>
-          <leafValues>0.5939206 -0.03771274</leafValues></_>
+          <internalNodes>0 -1 317 0.0011767696</internalNodes>
+          <leafValues>-0.15289621 0.15999423</leafValues></_>
         <_>
-          <internalNodes>0 -1 231 -0.025658462</internalNodes>
-          <leafValues>0.33751926 -0.0703665</leafValues></_>
+          <internalNodes>0 -1 178 -0.08385955</internalNodes>
+          <leafValues>0.42356494 -0.05850389</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 -0.00016581455</internalNodes>
-          <leafValues>0.22622816 -0.1055219</leafValues></_>
+          <internalNodes>0 -1 701 0.0038663063</internalNodes>
+          <leafValues>0.03403015 -0.80506426</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 -0.0071815257</internalNodes>
-          <leafValues>-0.51227325 0.04768264</leafValues></_>
+          <internalNodes>0 -1 49 0.06988792</internalNodes>
+          <leafValues>0.021105867 -0.707837</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 0.059939597</internalNodes>
-          <leafValues>-0.11783958 0.18436097</leafValues></_>
+          <internalNodes>0 -1 224 -0.40341374</internalNodes>
+          <leafValues>0.7006897 -0.033327512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1060 -0.00395104</internalNodes>
+          <leafValues>-0.35486746 0.06954884</leafValues></_>
+        <_>
+          <internalNodes>0 -1 549 -0.00016910171</internalNodes>
+          <leafValues>-0.15458217 0.1383672</leafValues></_>
+        <_>
+          <internalNodes>0 -1 939 0.031460293</internalNodes>
+          <leafValues>-0.120675914 0.16672593</leafValues></_>
+        <_>
+          <internalNodes>0 -1 151 -0.09434992</internalNodes>
+          <leafValues>0.48058087 -0.05161048</leafValues></_>
+        <_>
+          <internalNodes>0 -1 502 -0.020958792</internalNodes>
+          <leafValues>0.54447 -0.043676727</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>53</maxWeakCount>
-      <stageThreshold>-1.2457552</stageThreshold>
+      <maxWeakCount>54</maxWeakCount>
+      <stageThreshold>-1.2670147</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 984 -0.022045262</internalNodes>
-          <leafValues>0.31736022 -0.30238095</leafValues></_>
+          <internalNodes>0 -1 220 0.0313136</internalNodes>
+          <leafValues>-0.36523125 0.3249476</leafValues></_>
         <_>
-          <internalNodes>0 -1 59 -0.058519043</internalNodes>
-          <leafValues>0.24870989 -0.23870026</leafValues></_>
+          <internalNodes>0 -1 372 -0.013438974</internalNodes>
+          <leafValues>0.38510376 -0.22946987</leafValues></_>
         <_>
-          <internalNodes>0 -1 903 -0.006983363</internalNodes>
-          <leafValues>0.14724034 -0.32959408</leafValues></_>
+          <internalNodes>0 -1 336 0.0046353433</internalNodes>
+          <leafValues>-0.43320262 0.17640728</leafValues></_>
         <_>
-          <internalNodes>0 -1 653 0.01867012</internalNodes>
-          <leafValues>-0.06345857 0.54269993</leafValues></_>
+          <internalNodes>0 -1 795 -0.0007528147</internalNodes>
+          <leafValues>0.17815475 -0.44536164</leafValues></_>
         <_>
-          <internalNodes>0 -1 5 0.0035578974</internalNodes>
-          <leafValues>0.16359176 -0.28497097</leafValues></_>
+          <internalNodes>0 -1 415 -0.0025577517</internalNodes>
+          <leafValues>0.14219 -0.3126177</leafValues></_>
         <_>
-          <internalNodes>0 -1 1045 0.00895947</internalNodes>
-          <leafValues>-0.17277269 0.22294895</leafValues></_>
+          <internalNodes>0 -1 942 -0.007411061</internalNodes>
+          <leafValues>0.31836203 -0.14246316</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.00084560027</internalNodes>
-          <leafValues>0.12548786 -0.24921863</leafValues></_>
+          <internalNodes>0 -1 798 -0.0041000573</internalNodes>
+          <leafValues>-0.33135405 0.12720248</leafValues></_>
         <_>
-          <internalNodes>0 -1 971 0.016365726</internalNodes>
-          <leafValues>-0.117833346 0.32398438</leafValues></_>
+          <internalNodes>0 -1 1142 6.3261745e-05</internalNodes>
+          <leafValues>-0.1657399 0.23927481</leafValues></_>
         <_>
-          <internalNodes>0 -1 631 0.004203613</internalNodes>
-          <leafValues>-0.12519823 0.3151047</leafValues></_>
+          <internalNodes>0 -1 124 -3.6377434e-05</internalNodes>
+          <leafValues>0.19698918 -0.18054886</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 -0.0002834703</internalNodes>
-          <leafValues>0.3441194 -0.07758459</leafValues></_>
+          <internalNodes>0 -1 976 0.003548808</internalNodes>
+          <leafValues>-0.15031143 0.22195286</leafValues></_>
         <_>
-          <internalNodes>0 -1 634 -0.00976596</internalNodes>
-          <leafValues>0.35524866 -0.08814533</leafValues></_>
+          <internalNodes>0 -1 947 -0.0036195288</internalNodes>
+          <leafValues>0.13560307 -0.25616288</leafValues></_>
         <_>
-          <internalNodes>0 -1 13 0.03423311</internalNodes>
-          <leafValues>-0.18835805 0.16969785</leafValues></_>
+          <internalNodes>0 -1 967 0.0052995104</internalNodes>
+          <leafValues>0.064733714 -0.49689698</leafValues></_>
         <_>
-          <internalNodes>0 -1 618 0.009604547</internalNodes>
-          <leafValues>0.06411467 -0.4347207</leafValues></_>
+          <internalNodes>0 -1 541 0.04626426</internalNodes>
+          <leafValues>0.046853237 -0.6235023</leafValues></_>
         <_>
-          <internalNodes>0 -1 1158 -0.001982234</internalNodes>
-          <leafValues>-0.22212444 0.14564048</leafValues></_>
+          <internalNodes>0 -1 981 -0.007872058</internalNodes>
+          <leafValues>0.31026608 -0.10209098</leafValues></_>
         <_>
-          <internalNodes>0 -1 376 -0.0054234522</internalNodes>
-          <leafValues>0.11166782 -0.26708072</leafValues></_>
+          <internalNodes>0 -1 757 0.0010779186</internalNodes>
+          <leafValues>-0.11479444 0.26210192</leafValues></_>
         <_>
-          <internalNodes>0 -1 439 0.0002751528</internalNodes>
-          <leafValues>-0.09602876 0.31924164</leafValues></_>
+          <internalNodes>0 -1 375 4.8985275e-05</internalNodes>
+          <leafValues>-0.14670357 0.17188711</leafValues></_>
         <_>
-          <internalNodes>0 -1 421 0.011274166</internalNodes>
-          <leafValues>0.035717167 -0.8857968</leafValues></_>
+          <internalNodes>0 -1 725 -0.006410411</internalNodes>
+          <leafValues>-0.56499267 0.045698334</leafValues></_>
         <_>
-          <internalNodes>0 -1 128 0.00041748903</internalNodes>
-          <leafValues>-0.098863564 0.29767323</leafValues></_>
+          <internalNodes>0 -1 869 -0.0015055756</internalNodes>
+          <leafValues>0.071452595 -0.3374576</leafValues></_>
         <_>
-          <internalNodes>0 -1 875 -0.0061705178</internalNodes>
-          <leafValues>-0.51513153 0.05398851</leafValues></_>
+          <internalNodes>0 -1 740 -0.0010169238</internalNodes>
+          <leafValues>-0.16297361 0.20825891</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 0.00015472014</internalNodes>
-          <leafValues>0.17379364 -0.15105423</leafValues></_>
+          <internalNodes>0 -1 778 -0.08017136</internalNodes>
+          <leafValues>0.32545164 -0.08925707</leafValues></_>
         <_>
-          <internalNodes>0 -1 60 -0.020249315</internalNodes>
-          <leafValues>0.23622136 -0.11835965</leafValues></_>
+          <internalNodes>0 -1 933 0.0023027596</internalNodes>
+          <leafValues>-0.13013715 0.22361715</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 0.37709165</internalNodes>
-          <leafValues>-0.038404316 0.73878753</leafValues></_>
+          <internalNodes>0 -1 434 -0.0002590095</internalNodes>
+          <leafValues>0.28426805 -0.081523195</leafValues></_>
         <_>
-          <internalNodes>0 -1 1144 0.0003845369</internalNodes>
-          <leafValues>-0.06707361 0.34817168</leafValues></_>
+          <internalNodes>0 -1 107 0.02086762</internalNodes>
+          <leafValues>0.046326496 -0.5583515</leafValues></_>
         <_>
-          <internalNodes>0 -1 980 -0.0014616272</internalNodes>
-          <leafValues>0.114742786 -0.24225579</leafValues></_>
+          <internalNodes>0 -1 22 -0.90423787</internalNodes>
+          <leafValues>-0.59597105 0.039369352</leafValues></_>
         <_>
-          <internalNodes>0 -1 1184 0.00037425198</internalNodes>
-          <leafValues>-0.09407405 0.26490653</leafValues></_>
+          <internalNodes>0 -1 742 0.006628967</internalNodes>
+          <leafValues>0.035539072 -0.64501446</leafValues></_>
         <_>
-          <internalNodes>0 -1 171 -0.00815896</internalNodes>
-          <leafValues>-0.3084755 0.083093904</leafValues></_>
+          <internalNodes>0 -1 152 -0.0004736067</internalNodes>
+          <leafValues>0.26927355 -0.09193964</leafValues></_>
         <_>
-          <internalNodes>0 -1 1189 -0.0069189314</internalNodes>
-          <leafValues>-0.34169918 0.06733023</leafValues></_>
+          <internalNodes>0 -1 1072 -0.0076982924</internalNodes>
+          <leafValues>-0.7218509 0.03415272</leafValues></_>
         <_>
-          <internalNodes>0 -1 521 -0.022250075</internalNodes>
-          <leafValues>0.37322822 -0.071287625</leafValues></_>
+          <internalNodes>0 -1 1143 3.653753e-05</internalNodes>
+          <leafValues>-0.15383525 0.16418217</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 -0.11373427</internalNodes>
-          <leafValues>0.82169634 -0.032824054</leafValues></_>
+          <internalNodes>0 -1 171 0.0009138533</internalNodes>
+          <leafValues>-0.091674775 0.2548006</leafValues></_>
         <_>
-          <internalNodes>0 -1 491 -0.018089674</internalNodes>
-          <leafValues>-0.1890859 0.13898553</leafValues></_>
+          <internalNodes>0 -1 18 -0.014342543</internalNodes>
+          <leafValues>-0.31925967 0.07694802</leafValues></_>
         <_>
-          <internalNodes>0 -1 889 -0.0007614441</internalNodes>
-          <leafValues>0.15135503 -0.25003174</leafValues></_>
+          <internalNodes>0 -1 113 0.0017486082</internalNodes>
+          <leafValues>0.05791525 -0.3907977</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 0.0015428851</internalNodes>
-          <leafValues>-0.09344643 0.28739086</leafValues></_>
+          <internalNodes>0 -1 164 -0.0014044099</internalNodes>
+          <leafValues>0.25304142 -0.105132475</leafValues></_>
         <_>
-          <internalNodes>0 -1 619 -0.0026521813</internalNodes>
-          <leafValues>-0.22288631 0.120049365</leafValues></_>
+          <internalNodes>0 -1 20 0.030868728</internalNodes>
+          <leafValues>0.08076306 -0.3159286</leafValues></_>
         <_>
-          <internalNodes>0 -1 1207 -0.0033451277</internalNodes>
-          <leafValues>-0.207251 0.11871859</leafValues></_>
+          <internalNodes>0 -1 802 0.003276021</internalNodes>
+          <leafValues>0.052702624 -0.4025147</leafValues></_>
         <_>
-          <internalNodes>0 -1 517 0.00030229578</internalNodes>
-          <leafValues>-0.0931611 0.25350916</leafValues></_>
+          <internalNodes>0 -1 737 -0.0055196304</internalNodes>
+          <leafValues>-0.32389453 0.06842313</leafValues></_>
         <_>
-          <internalNodes>0 -1 976 -0.011473797</internalNodes>
-          <leafValues>-0.62657803 0.043893456</leafValues></_>
+          <internalNodes>0 -1 758 0.00014090381</internalNodes>
+          <leafValues>-0.096276 0.22427829</leafValues></_>
         <_>
-          <internalNodes>0 -1 18 0.2084117</internalNodes>
-          <leafValues>0.031469274 -0.60533684</leafValues></_>
+          <internalNodes>0 -1 297 0.012467625</internalNodes>
+          <leafValues>0.033425603 -0.8538131</leafValues></_>
         <_>
-          <internalNodes>0 -1 1104 -0.0023757992</internalNodes>
-          <leafValues>0.3080459 -0.077977814</leafValues></_>
+          <internalNodes>0 -1 686 0.0028078055</internalNodes>
+          <leafValues>-0.09631927 0.23944442</leafValues></_>
         <_>
-          <internalNodes>0 -1 696 0.0033443351</internalNodes>
-          <leafValues>0.04236695 -0.67016494</leafValues></_>
+          <internalNodes>0 -1 864 -0.0014548651</internalNodes>
+          <leafValues>0.11158137 -0.26341254</leafValues></_>
         <_>
-          <internalNodes>0 -1 1018 0.00011735468</internalNodes>
-          <leafValues>-0.15314245 0.16393656</leafValues></_>
+          <internalNodes>0 -1 992 0.038695734</internalNodes>
+          <leafValues>-0.042297553 0.6280271</leafValues></_>
         <_>
-          <internalNodes>0 -1 1125 0.0074278004</internalNodes>
-          <leafValues>-0.08476347 0.27151412</leafValues></_>
+          <internalNodes>0 -1 831 -0.023390336</internalNodes>
+          <leafValues>0.49572638 -0.033391625</leafValues></_>
         <_>
-          <internalNodes>0 -1 263 -0.53022844</internalNodes>
-          <leafValues>0.5841673 -0.033692375</leafValues></_>
+          <internalNodes>0 -1 707 0.0006776678</internalNodes>
+          <leafValues>-0.27448812 0.104987435</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 -0.006007669</internalNodes>
-          <leafValues>0.24078174 -0.08996477</leafValues></_>
+          <internalNodes>0 -1 1139 0.00050290197</internalNodes>
+          <leafValues>-0.06878091 0.3216062</leafValues></_>
         <_>
-          <internalNodes>0 -1 760 0.0066796103</internalNodes>
-          <leafValues>0.062401377 -0.3811409</leafValues></_>
+          <internalNodes>0 -1 296 0.0068762917</internalNodes>
+          <leafValues>0.0572017 -0.4631439</leafValues></_>
         <_>
-          <internalNodes>0 -1 679 -0.013580529</internalNodes>
-          <leafValues>-0.4154969 0.049080137</leafValues></_>
+          <internalNodes>0 -1 667 -0.00021248174</internalNodes>
+          <leafValues>0.13261512 -0.1790925</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 0.00027455398</internalNodes>
-          <leafValues>-0.079571575 0.27306956</leafValues></_>
+          <internalNodes>0 -1 1111 7.1415925e-05</internalNodes>
+          <leafValues>-0.1810624 0.12634872</leafValues></_>
         <_>
-          <internalNodes>0 -1 381 0.00029192126</internalNodes>
-          <leafValues>-0.0727016 0.25914708</leafValues></_>
+          <internalNodes>0 -1 1091 0.00042379252</internalNodes>
+          <leafValues>-0.07712651 0.30721608</leafValues></_>
         <_>
-          <internalNodes>0 -1 200 -0.00813516</internalNodes>
-          <leafValues>-0.70957714 0.029574431</leafValues></_>
+          <internalNodes>0 -1 537 -0.005521929</internalNodes>
+          <leafValues>-0.5153517 0.0486394</leafValues></_>
         <_>
-          <internalNodes>0 -1 842 0.0063827494</internalNodes>
-          <leafValues>0.027511472 -0.56577176</leafValues></_>
+          <internalNodes>0 -1 27 -3.8287188e-05</internalNodes>
+          <leafValues>0.16756329 -0.11875098</leafValues></_>
         <_>
-          <internalNodes>0 -1 775 -0.026322782</internalNodes>
-          <leafValues>0.252362 -0.08626799</leafValues></_>
+          <internalNodes>0 -1 618 0.006472296</internalNodes>
+          <leafValues>0.03143794 -0.6810793</leafValues></_>
         <_>
-          <internalNodes>0 -1 762 -0.001260347</internalNodes>
-          <leafValues>0.083974265 -0.24312867</leafValues></_>
+          <internalNodes>0 -1 194 -0.012705525</internalNodes>
+          <leafValues>-0.71034914 0.021581657</leafValues></_>
         <_>
-          <internalNodes>0 -1 693 -0.00056610926</internalNodes>
-          <leafValues>-0.11493087 0.18535505</leafValues></_>
+          <internalNodes>0 -1 435 -0.0006326692</internalNodes>
+          <leafValues>0.39461818 -0.059884366</leafValues></_>
         <_>
-          <internalNodes>0 -1 1198 -0.0008714658</internalNodes>
-          <leafValues>-0.14867128 0.14105898</leafValues></_>
+          <internalNodes>0 -1 514 0.00355093</internalNodes>
+          <leafValues>0.031196296 -0.7560034</leafValues></_>
+        <_>
+          <internalNodes>0 -1 518 -0.40942517</internalNodes>
+          <leafValues>0.81959474 -0.028541809</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>69</maxWeakCount>
-      <stageThreshold>-1.2539493</stageThreshold>
+      <maxWeakCount>54</maxWeakCount>
+      <stageThreshold>-1.3243536</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 179 0.083807155</internalNodes>
-          <leafValues>-0.41932842 0.2314225</leafValues></_>
+          <internalNodes>0 -1 33 0.25176036</internalNodes>
+          <leafValues>-0.36752138 0.38566554</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 0.0135828685</internalNodes>
-          <leafValues>-0.22522564 0.28008264</leafValues></_>
+          <internalNodes>0 -1 475 -0.014269519</internalNodes>
+          <leafValues>0.2975088 -0.4537968</leafValues></_>
         <_>
-          <internalNodes>0 -1 497 -0.0035626334</internalNodes>
-          <leafValues>0.12526345 -0.34945753</leafValues></_>
+          <internalNodes>0 -1 881 -0.0023340066</internalNodes>
+          <leafValues>0.25731343 -0.33900043</leafValues></_>
         <_>
-          <internalNodes>0 -1 226 0.028861213</internalNodes>
-          <leafValues>-0.23884419 0.16969515</leafValues></_>
+          <internalNodes>0 -1 597 -0.010181075</internalNodes>
+          <leafValues>0.33891 -0.14321674</leafValues></_>
         <_>
-          <internalNodes>0 -1 887 -0.01905036</internalNodes>
-          <leafValues>-0.463213 0.07545612</leafValues></_>
+          <internalNodes>0 -1 875 0.003256932</internalNodes>
+          <leafValues>0.077274196 -0.5703325</leafValues></_>
         <_>
-          <internalNodes>0 -1 225 0.0009011156</internalNodes>
-          <leafValues>-0.17550117 0.18695578</leafValues></_>
+          <internalNodes>0 -1 280 -0.39550376</internalNodes>
+          <leafValues>0.7154217 -0.13130625</leafValues></_>
         <_>
-          <internalNodes>0 -1 640 -0.023331141</internalNodes>
-          <leafValues>0.41744787 -0.11261782</leafValues></_>
+          <internalNodes>0 -1 833 0.048305765</internalNodes>
+          <leafValues>-0.04992379 0.42023507</leafValues></_>
         <_>
-          <internalNodes>0 -1 1079 0.02640767</internalNodes>
-          <leafValues>-0.063499674 0.35779157</leafValues></_>
+          <internalNodes>0 -1 97 -0.015686221</internalNodes>
+          <leafValues>0.2560015 -0.16827002</leafValues></_>
         <_>
-          <internalNodes>0 -1 821 0.007763689</internalNodes>
-          <leafValues>0.04852287 -0.48396364</leafValues></_>
+          <internalNodes>0 -1 4 -0.0020176396</internalNodes>
+          <leafValues>-0.36867234 0.06579002</leafValues></_>
         <_>
-          <internalNodes>0 -1 1011 -0.0023387624</internalNodes>
-          <leafValues>0.1913909 -0.14238665</leafValues></_>
+          <internalNodes>0 -1 973 -0.0022035684</internalNodes>
+          <leafValues>0.10748117 -0.31810516</leafValues></_>
         <_>
-          <internalNodes>0 -1 219 0.013228133</internalNodes>
-          <leafValues>-0.094796866 0.32695872</leafValues></_>
+          <internalNodes>0 -1 808 -0.0048092837</internalNodes>
+          <leafValues>-0.58831394 0.052002344</leafValues></_>
         <_>
-          <internalNodes>0 -1 45 0.0010928874</internalNodes>
-          <leafValues>0.12608293 -0.19670554</leafValues></_>
+          <internalNodes>0 -1 239 -0.007896526</internalNodes>
+          <leafValues>-0.5991568 0.048962455</leafValues></_>
         <_>
-          <internalNodes>0 -1 395 0.07305821</internalNodes>
-          <leafValues>-0.09910198 0.28047147</leafValues></_>
+          <internalNodes>0 -1 1053 0.04710505</internalNodes>
+          <leafValues>-0.0740199 0.4370358</leafValues></_>
         <_>
-          <internalNodes>0 -1 1001 -0.0009337475</internalNodes>
-          <leafValues>0.1229347 -0.23269682</leafValues></_>
+          <internalNodes>0 -1 186 0.018462192</internalNodes>
+          <leafValues>-0.09298078 0.31631455</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 0.1761173</internalNodes>
-          <leafValues>-0.07550924 0.5521836</leafValues></_>
+          <internalNodes>0 -1 563 0.0031138277</internalNodes>
+          <leafValues>0.0734764 -0.46715137</leafValues></_>
         <_>
-          <internalNodes>0 -1 220 -0.008405317</internalNodes>
-          <leafValues>0.22565962 -0.100450054</leafValues></_>
+          <internalNodes>0 -1 403 0.004472574</internalNodes>
+          <leafValues>0.0493919 -0.48766005</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 0.0006111604</internalNodes>
-          <leafValues>-0.0753439 0.3209193</leafValues></_>
+          <internalNodes>0 -1 782 -0.0030423282</internalNodes>
+          <leafValues>-0.7344683 0.028844759</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 -0.0054634036</internalNodes>
-          <leafValues>-0.30143476 0.07716552</leafValues></_>
+          <internalNodes>0 -1 888 -0.0046004066</internalNodes>
+          <leafValues>-0.44959775 0.045739047</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 -0.033847205</internalNodes>
-          <leafValues>0.23345603 -0.100693285</leafValues></_>
+          <internalNodes>0 -1 1003 -0.0038633705</internalNodes>
+          <leafValues>0.10622426 -0.20910697</leafValues></_>
         <_>
-          <internalNodes>0 -1 12 -0.006735192</internalNodes>
-          <leafValues>-0.6696327 0.03366214</leafValues></_>
+          <internalNodes>0 -1 657 0.021086559</internalNodes>
+          <leafValues>-0.054258555 0.45149088</leafValues></_>
         <_>
-          <internalNodes>0 -1 65 -0.46435657</internalNodes>
-          <leafValues>0.8637731 -0.028186176</leafValues></_>
+          <internalNodes>0 -1 479 -0.003437925</internalNodes>
+          <leafValues>0.123381555 -0.19850932</leafValues></_>
         <_>
-          <internalNodes>0 -1 441 0.008138737</internalNodes>
-          <leafValues>0.037157524 -0.82616985</leafValues></_>
+          <internalNodes>0 -1 34 0.2011936</internalNodes>
+          <leafValues>-0.052669518 0.53305423</leafValues></_>
         <_>
-          <internalNodes>0 -1 1118 0.00034502556</internalNodes>
-          <leafValues>-0.0906033 0.2597574</leafValues></_>
+          <internalNodes>0 -1 341 -0.02434268</internalNodes>
+          <leafValues>0.49031368 -0.042022586</leafValues></_>
         <_>
-          <internalNodes>0 -1 447 0.013688245</internalNodes>
-          <leafValues>0.048274953 -0.5990986</leafValues></_>
+          <internalNodes>0 -1 684 -0.0055724964</internalNodes>
+          <leafValues>-0.35120782 0.0636341</leafValues></_>
         <_>
-          <internalNodes>0 -1 481 -0.4080479</internalNodes>
-          <leafValues>0.6925135 -0.037670508</leafValues></_>
+          <internalNodes>0 -1 45 -0.020293877</internalNodes>
+          <leafValues>0.2190886 -0.103385374</leafValues></_>
         <_>
-          <internalNodes>0 -1 1118 -0.00028488686</internalNodes>
-          <leafValues>0.24587253 -0.07708176</leafValues></_>
+          <internalNodes>0 -1 31 0.029057037</internalNodes>
+          <leafValues>-0.07230575 0.32033285</leafValues></_>
         <_>
-          <internalNodes>0 -1 380 -0.009895192</internalNodes>
-          <leafValues>-0.5237326 0.0346054</leafValues></_>
+          <internalNodes>0 -1 574 -0.29623634</internalNodes>
+          <leafValues>0.48113662 -0.034405388</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 0.007698522</internalNodes>
-          <leafValues>-0.07039711 0.31312189</leafValues></_>
+          <internalNodes>0 -1 320 0.0072700744</internalNodes>
+          <leafValues>-0.12288543 0.20297971</leafValues></_>
         <_>
-          <internalNodes>0 -1 846 -0.0038957212</internalNodes>
-          <leafValues>-0.5993559 0.03363982</leafValues></_>
+          <internalNodes>0 -1 12 0.0020826068</internalNodes>
+          <leafValues>0.11427471 -0.2223171</leafValues></_>
         <_>
-          <internalNodes>0 -1 207 -0.0014743208</internalNodes>
-          <leafValues>0.22785035 -0.093634024</leafValues></_>
+          <internalNodes>0 -1 682 -0.00062998093</internalNodes>
+          <leafValues>0.07468561 -0.3090466</leafValues></_>
         <_>
-          <internalNodes>0 -1 815 -0.0028673038</internalNodes>
-          <leafValues>-0.43313578 0.047564868</leafValues></_>
+          <internalNodes>0 -1 610 0.002767656</internalNodes>
+          <leafValues>0.04032515 -0.49793932</leafValues></_>
         <_>
-          <internalNodes>0 -1 364 0.049267843</internalNodes>
-          <leafValues>-0.08145807 0.27123925</leafValues></_>
+          <internalNodes>0 -1 160 -0.066228375</internalNodes>
+          <leafValues>0.44714904 -0.050573222</leafValues></_>
         <_>
-          <internalNodes>0 -1 719 -0.11561215</internalNodes>
-          <leafValues>-0.24954475 0.085292235</leafValues></_>
+          <internalNodes>0 -1 645 0.0029870262</internalNodes>
+          <leafValues>0.059055023 -0.3694702</leafValues></_>
         <_>
-          <internalNodes>0 -1 543 -0.0030712057</internalNodes>
-          <leafValues>-0.34880525 0.052885022</leafValues></_>
+          <internalNodes>0 -1 784 0.005971656</internalNodes>
+          <leafValues>0.02333774 -0.8188099</leafValues></_>
         <_>
-          <internalNodes>0 -1 599 -0.00056912296</internalNodes>
-          <leafValues>0.096291654 -0.20118804</leafValues></_>
+          <internalNodes>0 -1 1129 -0.0003503645</internalNodes>
+          <leafValues>0.27542466 -0.07970604</leafValues></_>
         <_>
-          <internalNodes>0 -1 581 -0.01988526</internalNodes>
-          <leafValues>0.40799 -0.06226782</leafValues></_>
+          <internalNodes>0 -1 19 -0.009562978</internalNodes>
+          <leafValues>-0.21912561 0.09419055</leafValues></_>
         <_>
-          <internalNodes>0 -1 480 -0.010731455</internalNodes>
-          <leafValues>-0.73924637 0.033443775</leafValues></_>
+          <internalNodes>0 -1 653 -0.0262691</internalNodes>
+          <leafValues>0.36635193 -0.055698097</leafValues></_>
         <_>
-          <internalNodes>0 -1 571 -0.00043070887</internalNodes>
-          <leafValues>0.28408203 -0.07690587</leafValues></_>
+          <internalNodes>0 -1 579 0.04231029</internalNodes>
+          <leafValues>-0.16380534 0.14029416</leafValues></_>
         <_>
-          <internalNodes>0 -1 862 -0.010956671</internalNodes>
-          <leafValues>0.2094492 -0.08692137</leafValues></_>
+          <internalNodes>0 -1 1043 0.0078915935</internalNodes>
+          <leafValues>0.025421122 -0.7944632</leafValues></_>
         <_>
-          <internalNodes>0 -1 863 0.03694683</internalNodes>
-          <leafValues>-0.08978411 0.2771197</leafValues></_>
+          <internalNodes>0 -1 902 -0.0006879519</internalNodes>
+          <leafValues>0.11804794 -0.16115946</leafValues></_>
         <_>
-          <internalNodes>0 -1 1 -0.007648074</internalNodes>
-          <leafValues>-0.46659476 0.040657986</leafValues></_>
+          <internalNodes>0 -1 792 -0.005072711</internalNodes>
+          <leafValues>-0.427116 0.047275465</leafValues></_>
         <_>
-          <internalNodes>0 -1 1157 7.228149e-05</internalNodes>
-          <leafValues>-0.10197664 0.18766648</leafValues></_>
+          <internalNodes>0 -1 1188 -0.0019391286</internalNodes>
+          <leafValues>-0.25698858 0.07223412</leafValues></_>
         <_>
-          <internalNodes>0 -1 365 0.015642833</internalNodes>
-          <leafValues>0.03059748 -0.7018439</leafValues></_>
+          <internalNodes>0 -1 819 -0.00070414867</internalNodes>
+          <leafValues>0.39593098 -0.047727384</leafValues></_>
         <_>
-          <internalNodes>0 -1 1166 0.00026681265</internalNodes>
-          <leafValues>-0.08889897 0.21620427</leafValues></_>
+          <internalNodes>0 -1 1033 -0.0002650717</internalNodes>
+          <leafValues>-0.14727823 0.12220126</leafValues></_>
         <_>
-          <internalNodes>0 -1 1154 0.0065228986</internalNodes>
-          <leafValues>0.047937866 -0.3944544</leafValues></_>
+          <internalNodes>0 -1 613 0.002130286</internalNodes>
+          <leafValues>-0.09970356 0.22054034</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 -0.015885266</internalNodes>
-          <leafValues>0.21287286 -0.08238537</leafValues></_>
+          <internalNodes>0 -1 1106 -0.0065791495</internalNodes>
+          <leafValues>-0.6977901 0.029211065</leafValues></_>
         <_>
-          <internalNodes>0 -1 443 0.009497361</internalNodes>
-          <leafValues>-0.094072714 0.26604676</leafValues></_>
+          <internalNodes>0 -1 636 -0.0076253866</internalNodes>
+          <leafValues>0.19851677 -0.09801606</leafValues></_>
         <_>
-          <internalNodes>0 -1 966 -0.0020803087</internalNodes>
-          <leafValues>0.0881595 -0.23865445</leafValues></_>
+          <internalNodes>0 -1 324 -0.008160779</internalNodes>
+          <leafValues>-0.6743718 0.03235754</leafValues></_>
         <_>
-          <internalNodes>0 -1 1047 0.003993624</internalNodes>
-          <leafValues>0.05563757 -0.31381688</leafValues></_>
+          <internalNodes>0 -1 660 -4.7033725e-05</internalNodes>
+          <leafValues>0.12101822 -0.15372545</leafValues></_>
         <_>
-          <internalNodes>0 -1 1076 -0.022967622</internalNodes>
-          <leafValues>0.35844243 -0.0521282</leafValues></_>
+          <internalNodes>0 -1 410 0.0010403065</internalNodes>
+          <leafValues>-0.10990649 0.18442693</leafValues></_>
         <_>
-          <internalNodes>0 -1 1028 0.016743058</internalNodes>
-          <leafValues>-0.056944825 0.3129781</leafValues></_>
+          <internalNodes>0 -1 354 -0.0048945937</internalNodes>
+          <leafValues>-0.3889447 0.05403404</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 0.008450786</internalNodes>
-          <leafValues>-0.08370541 0.22977561</leafValues></_>
+          <internalNodes>0 -1 702 0.004214898</internalNodes>
+          <leafValues>0.042680386 -0.40590075</leafValues></_>
         <_>
-          <internalNodes>0 -1 213 -0.2298654</internalNodes>
-          <leafValues>0.40198216 -0.04991356</leafValues></_>
+          <internalNodes>0 -1 1167 -9.962915e-05</internalNodes>
+          <leafValues>-0.14470106 0.12851527</leafValues></_>
         <_>
-          <internalNodes>0 -1 787 -0.0057847453</internalNodes>
-          <leafValues>-0.7903875 0.02354716</leafValues></_>
-        <_>
-          <internalNodes>0 -1 151 0.0016633184</internalNodes>
-          <leafValues>0.05929192 -0.27855116</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1106 -0.0005007541</internalNodes>
-          <leafValues>0.27061138 -0.067009754</leafValues></_>
-        <_>
-          <internalNodes>0 -1 468 0.3548038</internalNodes>
-          <leafValues>-0.023255602 0.7718897</leafValues></_>
-        <_>
-          <internalNodes>0 -1 804 -0.00063347607</internalNodes>
-          <leafValues>0.13194548 -0.16535507</leafValues></_>
-        <_>
-          <internalNodes>0 -1 177 -0.007970334</internalNodes>
-          <leafValues>0.27739218 -0.070358045</leafValues></_>
-        <_>
-          <internalNodes>0 -1 118 0.047972366</internalNodes>
-          <leafValues>-0.10275065 0.18377984</leafValues></_>
-        <_>
-          <internalNodes>0 -1 214 -0.033938862</internalNodes>
-          <leafValues>0.25285143 -0.098691516</leafValues></_>
-        <_>
-          <internalNodes>0 -1 620 0.114961326</internalNodes>
-          <leafValues>-0.022334877 0.68708646</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1064 7.467807e-05</internalNodes>
-          <leafValues>-0.1121825 0.15654737</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1016 -0.0065882485</internalNodes>
-          <leafValues>-0.72948486 0.024928523</leafValues></_>
-        <_>
-          <internalNodes>0 -1 691 0.0033692191</internalNodes>
-          <leafValues>0.029426636 -0.5166683</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1177 -0.00046080851</internalNodes>
-          <leafValues>0.26274738 -0.06706905</leafValues></_>
-        <_>
-          <internalNodes>0 -1 158 -0.0020787972</internalNodes>
-          <leafValues>-0.42923352 0.039597247</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1061 0.0006532881</internalNodes>
-          <leafValues>-0.11466385 0.14424063</leafValues></_>
-        <_>
-          <internalNodes>0 -1 827 0.003405951</internalNodes>
-          <leafValues>0.052321795 -0.35048935</leafValues></_>
+          <internalNodes>0 -1 16 -0.28958106</internalNodes>
+          <leafValues>-0.56335425 0.031052593</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>59</maxWeakCount>
-      <stageThreshold>-1.2030032</stageThreshold>
+      <maxWeakCount>71</maxWeakCount>
+      <stageThreshold>-1.2315588</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 41 0.29989427</internalNodes>
-          <leafValues>-0.29606846 0.423</leafValues></_>
+          <internalNodes>0 -1 755 -0.0048009614</internalNodes>
+          <leafValues>0.32818034 -0.27616563</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 -0.3539767</internalNodes>
-          <leafValues>0.41303384 -0.1946803</leafValues></_>
+          <internalNodes>0 -1 789 -0.00082103733</internalNodes>
+          <leafValues>0.19787207 -0.38839775</leafValues></_>
         <_>
-          <internalNodes>0 -1 69 0.041874375</internalNodes>
-          <leafValues>-0.12538837 0.36343318</leafValues></_>
+          <internalNodes>0 -1 123 0.0022602086</internalNodes>
+          <leafValues>-0.21145098 0.32238632</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 -0.004047836</internalNodes>
-          <leafValues>0.120268635 -0.25508204</leafValues></_>
+          <internalNodes>0 -1 276 0.16496205</internalNodes>
+          <leafValues>-0.29161212 0.21813865</leafValues></_>
         <_>
-          <internalNodes>0 -1 652 0.044793475</internalNodes>
-          <leafValues>-0.1579867 0.23935805</leafValues></_>
+          <internalNodes>0 -1 57 -0.02772238</internalNodes>
+          <leafValues>0.22873926 -0.18476138</leafValues></_>
         <_>
-          <internalNodes>0 -1 526 0.20035976</internalNodes>
-          <leafValues>-0.050462216 0.7511798</leafValues></_>
+          <internalNodes>0 -1 798 -0.007383517</internalNodes>
+          <leafValues>-0.40043738 0.05894254</leafValues></_>
         <_>
-          <internalNodes>0 -1 807 -0.015925035</internalNodes>
-          <leafValues>-0.45028645 0.077702016</leafValues></_>
+          <internalNodes>0 -1 559 0.02283527</internalNodes>
+          <leafValues>-0.081776135 0.44301134</leafValues></_>
         <_>
-          <internalNodes>0 -1 72 -0.104884386</internalNodes>
-          <leafValues>0.40734234 -0.0795004</leafValues></_>
+          <internalNodes>0 -1 696 0.0029955306</internalNodes>
+          <leafValues>-0.10509607 0.30679876</leafValues></_>
         <_>
-          <internalNodes>0 -1 35 0.04345513</internalNodes>
-          <leafValues>-0.1330955 0.21552846</leafValues></_>
+          <internalNodes>0 -1 1120 -0.012359462</internalNodes>
+          <leafValues>0.3086196 -0.10072543</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 0.107320786</internalNodes>
-          <leafValues>-0.1150512 0.2559004</leafValues></_>
+          <internalNodes>0 -1 454 0.0031277926</internalNodes>
+          <leafValues>-0.24872896 0.15573809</leafValues></_>
         <_>
-          <internalNodes>0 -1 818 -0.0018321866</internalNodes>
-          <leafValues>0.12835711 -0.23345596</leafValues></_>
+          <internalNodes>0 -1 538 0.014917385</internalNodes>
+          <leafValues>0.07469626 -0.37884206</leafValues></_>
         <_>
-          <internalNodes>0 -1 1125 0.01467739</internalNodes>
-          <leafValues>-0.09045196 0.38309896</leafValues></_>
+          <internalNodes>0 -1 627 -0.0028786142</internalNodes>
+          <leafValues>0.11170251 -0.2617336</leafValues></_>
         <_>
-          <internalNodes>0 -1 843 -0.0106137</internalNodes>
-          <leafValues>0.28744462 -0.0631135</leafValues></_>
+          <internalNodes>0 -1 379 0.020964423</internalNodes>
+          <leafValues>-0.09086388 0.35273328</leafValues></_>
         <_>
-          <internalNodes>0 -1 438 0.02895164</internalNodes>
-          <leafValues>-0.091236465 0.2616475</leafValues></_>
+          <internalNodes>0 -1 1123 -0.009937378</internalNodes>
+          <leafValues>-0.36595732 0.07798895</leafValues></_>
         <_>
-          <internalNodes>0 -1 387 -0.0022926142</internalNodes>
-          <leafValues>-0.44507703 0.045974106</leafValues></_>
+          <internalNodes>0 -1 914 0.012749111</internalNodes>
+          <leafValues>0.0775332 -0.33887643</leafValues></_>
         <_>
-          <internalNodes>0 -1 1007 0.0109859705</internalNodes>
-          <leafValues>-0.11173131 0.18911117</leafValues></_>
+          <internalNodes>0 -1 446 -0.024021776</internalNodes>
+          <leafValues>0.37184587 -0.06907013</leafValues></_>
         <_>
-          <internalNodes>0 -1 633 0.0030443505</internalNodes>
-          <leafValues>0.044753425 -0.4389869</leafValues></_>
+          <internalNodes>0 -1 670 -0.0055091614</internalNodes>
+          <leafValues>-0.4713878 0.059235338</leafValues></_>
         <_>
-          <internalNodes>0 -1 555 0.004018559</internalNodes>
-          <leafValues>0.053746473 -0.39432296</leafValues></_>
+          <internalNodes>0 -1 478 -0.010936584</internalNodes>
+          <leafValues>-0.42448238 0.05430417</leafValues></_>
         <_>
-          <internalNodes>0 -1 291 -0.10122083</internalNodes>
-          <leafValues>0.50602275 -0.038338784</leafValues></_>
+          <internalNodes>0 -1 1181 -0.00033564318</internalNodes>
+          <leafValues>0.2129465 -0.09975674</leafValues></_>
         <_>
-          <internalNodes>0 -1 730 -0.0052058715</internalNodes>
-          <leafValues>-0.8076416 0.027789257</leafValues></_>
+          <internalNodes>0 -1 427 0.004022029</internalNodes>
+          <leafValues>-0.119071804 0.1657261</leafValues></_>
         <_>
-          <internalNodes>0 -1 484 -0.039077982</internalNodes>
-          <leafValues>0.22522157 -0.08702747</leafValues></_>
+          <internalNodes>0 -1 495 0.00056219025</internalNodes>
+          <leafValues>-0.10911055 0.21471883</leafValues></_>
         <_>
-          <internalNodes>0 -1 771 0.011794537</internalNodes>
-          <leafValues>-0.10365871 0.21503654</leafValues></_>
+          <internalNodes>0 -1 922 0.005660508</internalNodes>
+          <leafValues>0.038445994 -0.7444572</leafValues></_>
         <_>
-          <internalNodes>0 -1 1209 0.0017256353</internalNodes>
-          <leafValues>0.028544765 -0.6888636</leafValues></_>
+          <internalNodes>0 -1 721 -0.00056630466</internalNodes>
+          <leafValues>0.1785492 -0.121245176</leafValues></_>
         <_>
-          <internalNodes>0 -1 456 0.15729125</internalNodes>
-          <leafValues>0.024704628 -0.68753064</leafValues></_>
+          <internalNodes>0 -1 1027 -0.0008711921</internalNodes>
+          <leafValues>0.13646044 -0.16813083</leafValues></_>
         <_>
-          <internalNodes>0 -1 391 0.0102249775</internalNodes>
-          <leafValues>0.058799934 -0.30298623</leafValues></_>
+          <internalNodes>0 -1 222 0.023336345</internalNodes>
+          <leafValues>-0.060089074 0.44903076</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 -0.0050915806</internalNodes>
-          <leafValues>-0.21228643 0.10121119</leafValues></_>
+          <internalNodes>0 -1 1119 0.006557949</internalNodes>
+          <leafValues>-0.07041628 0.27429894</leafValues></_>
         <_>
-          <internalNodes>0 -1 87 -0.00994847</internalNodes>
-          <leafValues>0.15099797 -0.12972455</leafValues></_>
+          <internalNodes>0 -1 950 -0.012285625</internalNodes>
+          <leafValues>0.07971568 -0.28793126</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 0.007231175</internalNodes>
-          <leafValues>0.020000143 -0.90271956</leafValues></_>
+          <internalNodes>0 -1 405 -0.017589536</internalNodes>
+          <leafValues>0.08212193 -0.2674489</leafValues></_>
         <_>
-          <internalNodes>0 -1 342 0.03462875</internalNodes>
-          <leafValues>-0.059161372 0.3493378</leafValues></_>
+          <internalNodes>0 -1 1039 -0.0027729082</internalNodes>
+          <leafValues>-0.24788281 0.09684351</leafValues></_>
         <_>
-          <internalNodes>0 -1 104 -0.013871921</internalNodes>
-          <leafValues>0.21237403 -0.09021184</leafValues></_>
+          <internalNodes>0 -1 991 0.004252722</internalNodes>
+          <leafValues>-0.056681506 0.35603297</leafValues></_>
         <_>
-          <internalNodes>0 -1 1205 -0.0060347505</internalNodes>
-          <leafValues>-0.2317312 0.08087046</leafValues></_>
+          <internalNodes>0 -1 640 -0.0005866969</internalNodes>
+          <leafValues>0.2918029 -0.06424084</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 0.0034162938</internalNodes>
-          <leafValues>0.020389974 -0.8248505</leafValues></_>
+          <internalNodes>0 -1 422 0.008459549</internalNodes>
+          <leafValues>0.04641297 -0.43061993</leafValues></_>
         <_>
-          <internalNodes>0 -1 2 0.0012741756</internalNodes>
-          <leafValues>0.111726604 -0.16079156</leafValues></_>
+          <internalNodes>0 -1 945 -0.0085867755</internalNodes>
+          <leafValues>-0.5672245 0.030466205</leafValues></_>
         <_>
-          <internalNodes>0 -1 4 -0.004546487</internalNodes>
-          <leafValues>-0.27680576 0.07555079</leafValues></_>
+          <internalNodes>0 -1 1040 -0.00035364492</internalNodes>
+          <leafValues>0.24067914 -0.079159535</leafValues></_>
         <_>
-          <internalNodes>0 -1 232 -0.06621362</internalNodes>
-          <leafValues>0.36810437 -0.051008094</leafValues></_>
+          <internalNodes>0 -1 163 0.010277852</internalNodes>
+          <leafValues>0.027110863 -0.72053194</leafValues></_>
         <_>
-          <internalNodes>0 -1 592 -0.0047469893</internalNodes>
-          <leafValues>0.23156175 -0.08510399</leafValues></_>
+          <internalNodes>0 -1 459 -0.008666383</internalNodes>
+          <leafValues>0.37675178 -0.05048984</leafValues></_>
         <_>
-          <internalNodes>0 -1 940 -0.015517386</internalNodes>
-          <leafValues>-0.6158247 0.034586567</leafValues></_>
+          <internalNodes>0 -1 244 0.05246423</internalNodes>
+          <leafValues>-0.03617792 0.44814625</leafValues></_>
         <_>
-          <internalNodes>0 -1 1170 -0.0022044368</internalNodes>
-          <leafValues>-0.3409491 0.050802294</leafValues></_>
+          <internalNodes>0 -1 804 -0.0024754917</internalNodes>
+          <leafValues>-0.16293313 0.12101719</leafValues></_>
         <_>
-          <internalNodes>0 -1 121 0.012371232</internalNodes>
-          <leafValues>-0.09163079 0.19808485</leafValues></_>
+          <internalNodes>0 -1 115 -0.00090557116</internalNodes>
+          <leafValues>-0.19989227 0.09987642</leafValues></_>
         <_>
-          <internalNodes>0 -1 548 0.0021166978</internalNodes>
-          <leafValues>0.05260375 -0.34404817</leafValues></_>
+          <internalNodes>0 -1 799 0.010748377</internalNodes>
+          <leafValues>0.04892204 -0.36281347</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 0.012493776</internalNodes>
-          <leafValues>0.02146093 -0.7930038</leafValues></_>
+          <internalNodes>0 -1 641 0.0005376379</internalNodes>
+          <leafValues>-0.058986638 0.3206186</leafValues></_>
         <_>
-          <internalNodes>0 -1 911 -0.0026057935</internalNodes>
-          <leafValues>0.12616575 -0.15265127</leafValues></_>
+          <internalNodes>0 -1 147 -0.0026572775</internalNodes>
+          <leafValues>-0.24138227 0.07855294</leafValues></_>
         <_>
-          <internalNodes>0 -1 699 -0.0058918735</internalNodes>
-          <leafValues>-0.5080826 0.04056678</leafValues></_>
+          <internalNodes>0 -1 510 0.024659518</internalNodes>
+          <leafValues>0.02395837 -0.68421006</leafValues></_>
         <_>
-          <internalNodes>0 -1 935 -0.005122235</internalNodes>
-          <leafValues>-0.7899844 0.020141905</leafValues></_>
+          <internalNodes>0 -1 52 0.0003378936</internalNodes>
+          <leafValues>0.14565492 -0.1261618</leafValues></_>
         <_>
-          <internalNodes>0 -1 766 0.00045285566</internalNodes>
-          <leafValues>-0.06962035 0.30311146</leafValues></_>
+          <internalNodes>0 -1 1078 0.0068621794</internalNodes>
+          <leafValues>0.030178478 -0.64071697</leafValues></_>
         <_>
-          <internalNodes>0 -1 765 0.0004254951</internalNodes>
-          <leafValues>-0.0767373 0.25800946</leafValues></_>
+          <internalNodes>0 -1 1159 -0.00061438285</internalNodes>
+          <leafValues>0.37529787 -0.05587398</leafValues></_>
         <_>
-          <internalNodes>0 -1 53 0.07008085</internalNodes>
-          <leafValues>-0.08576026 0.21637769</leafValues></_>
+          <internalNodes>0 -1 463 -0.057769883</internalNodes>
+          <leafValues>0.24316607 -0.082377635</leafValues></_>
         <_>
-          <internalNodes>0 -1 732 -0.04130688</internalNodes>
-          <leafValues>0.44304088 -0.041808374</leafValues></_>
+          <internalNodes>0 -1 471 -0.00039005757</internalNodes>
+          <leafValues>-0.14382187 0.15256052</leafValues></_>
         <_>
-          <internalNodes>0 -1 1059 0.0061977976</internalNodes>
-          <leafValues>-0.09993212 0.16692509</leafValues></_>
+          <internalNodes>0 -1 343 0.009371612</internalNodes>
+          <leafValues>0.018921638 -0.847176</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 -0.575515</internalNodes>
-          <leafValues>0.8444719 -0.02187292</leafValues></_>
+          <internalNodes>0 -1 1 -0.030266687</internalNodes>
+          <leafValues>-0.4303149 0.038787887</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 0.0072223223</internalNodes>
-          <leafValues>0.027749978 -0.7910726</leafValues></_>
+          <internalNodes>0 -1 581 0.0155754145</internalNodes>
+          <leafValues>0.044251695 -0.45519385</leafValues></_>
         <_>
-          <internalNodes>0 -1 886 0.0074723437</internalNodes>
-          <leafValues>0.032951344 -0.4311211</leafValues></_>
+          <internalNodes>0 -1 741 -0.002910797</internalNodes>
+          <leafValues>0.087219894 -0.19493468</leafValues></_>
         <_>
-          <internalNodes>0 -1 1095 -0.005969255</internalNodes>
-          <leafValues>0.10093172 -0.17250183</leafValues></_>
+          <internalNodes>0 -1 964 0.0005748585</internalNodes>
+          <leafValues>-0.14932716 0.12177692</leafValues></_>
         <_>
-          <internalNodes>0 -1 1128 -0.07535373</internalNodes>
-          <leafValues>0.8595867 -0.020844884</leafValues></_>
+          <internalNodes>0 -1 1178 0.00011196406</internalNodes>
+          <leafValues>-0.090380706 0.20975271</leafValues></_>
         <_>
-          <internalNodes>0 -1 601 -0.006261478</internalNodes>
-          <leafValues>-0.43880072 0.045530498</leafValues></_>
+          <internalNodes>0 -1 1210 -0.0034196407</internalNodes>
+          <leafValues>-0.2516638 0.07367171</leafValues></_>
         <_>
-          <internalNodes>0 -1 203 -1.624619e-05</internalNodes>
-          <leafValues>0.16178569 -0.1078741</leafValues></_>
+          <internalNodes>0 -1 554 -0.00028779038</internalNodes>
+          <leafValues>-0.10900216 0.1662934</leafValues></_>
         <_>
-          <internalNodes>0 -1 218 -4.316672e-05</internalNodes>
-          <leafValues>0.14341927 -0.11737837</leafValues></_>
+          <internalNodes>0 -1 353 -0.0072777965</internalNodes>
+          <leafValues>-0.68709433 0.025208604</leafValues></_>
         <_>
-          <internalNodes>0 -1 825 0.0039250003</internalNodes>
-          <leafValues>0.02725627 -0.6441613</leafValues></_>
+          <internalNodes>0 -1 311 -0.0006124542</internalNodes>
+          <leafValues>0.30500865 -0.065468624</leafValues></_>
         <_>
-          <internalNodes>0 -1 770 -0.004429845</internalNodes>
-          <leafValues>-0.621089 0.022025565</leafValues></_>
+          <internalNodes>0 -1 125 -0.0035386318</internalNodes>
+          <leafValues>-0.38905364 0.048031315</leafValues></_>
+        <_>
+          <internalNodes>0 -1 173 -0.0053332364</internalNodes>
+          <leafValues>-0.56308 0.028331822</leafValues></_>
+        <_>
+          <internalNodes>0 -1 129 0.0010672286</internalNodes>
+          <leafValues>0.096104346 -0.17480445</leafValues></_>
+        <_>
+          <internalNodes>0 -1 576 0.0005386805</internalNodes>
+          <leafValues>-0.13685478 0.12242452</leafValues></_>
+        <_>
+          <internalNodes>0 -1 29 0.0072579007</internalNodes>
+          <leafValues>-0.07707725 0.23490092</leafValues></_>
+        <_>
+          <internalNodes>0 -1 63 -0.01298816</internalNodes>
+          <leafValues>0.2731014 -0.08127949</leafValues></_>
+        <_>
+          <internalNodes>0 -1 956 -0.0010510475</internalNodes>
+          <leafValues>0.13163708 -0.14553526</leafValues></_>
+        <_>
+          <internalNodes>0 -1 957 -0.0044004577</internalNodes>
+          <leafValues>-0.48834652 0.036534064</leafValues></_>
+        <_>
+          <internalNodes>0 -1 626 -0.00038035007</internalNodes>
+          <leafValues>0.2629289 -0.069972515</leafValues></_>
+        <_>
+          <internalNodes>0 -1 615 -0.004156759</internalNodes>
+          <leafValues>-0.27442315 0.064343624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 742 -0.0010115947</internalNodes>
+          <leafValues>-0.15747492 0.108776055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 870 -0.0009815329</internalNodes>
+          <leafValues>0.08612276 -0.21029876</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1007 0.00959569</internalNodes>
+          <leafValues>-0.089156 0.21094714</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>76</maxWeakCount>
-      <stageThreshold>-1.2359743</stageThreshold>
+      <maxWeakCount>67</maxWeakCount>
+      <stageThreshold>-1.1807188</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 239 0.12825143</internalNodes>
-          <leafValues>-0.46181172 0.2234012</leafValues></_>
+          <internalNodes>0 -1 399 -0.28686738</internalNodes>
+          <leafValues>0.4605364 -0.28916338</leafValues></_>
         <_>
-          <internalNodes>0 -1 834 -0.0071566626</internalNodes>
-          <leafValues>0.21502897 -0.29013228</leafValues></_>
+          <internalNodes>0 -1 315 0.016438387</internalNodes>
+          <leafValues>-0.22786205 0.30265644</leafValues></_>
         <_>
-          <internalNodes>0 -1 672 -0.0032551694</internalNodes>
-          <leafValues>0.20654856 -0.21049184</leafValues></_>
+          <internalNodes>0 -1 203 -0.013692822</internalNodes>
+          <leafValues>0.19558045 -0.33529645</leafValues></_>
         <_>
-          <internalNodes>0 -1 1089 -0.010080712</internalNodes>
-          <leafValues>0.2814182 -0.110896654</leafValues></_>
+          <internalNodes>0 -1 676 -0.0010191686</internalNodes>
+          <leafValues>0.1362001 -0.28815603</leafValues></_>
         <_>
-          <internalNodes>0 -1 628 -0.00566173</internalNodes>
-          <leafValues>-0.48387393 0.03913955</leafValues></_>
+          <internalNodes>0 -1 830 0.0002695977</internalNodes>
+          <leafValues>-0.3059655 0.12120666</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 0.0050676214</internalNodes>
-          <leafValues>-0.15402657 0.1760615</leafValues></_>
+          <internalNodes>0 -1 975 -0.0018591527</internalNodes>
+          <leafValues>0.08731299 -0.30446228</leafValues></_>
         <_>
-          <internalNodes>0 -1 608 -0.00841784</internalNodes>
-          <leafValues>-0.5854399 0.008732324</leafValues></_>
+          <internalNodes>0 -1 963 0.0027946366</internalNodes>
+          <leafValues>0.07876519 -0.43703207</leafValues></_>
         <_>
-          <internalNodes>0 -1 446 0.012415332</internalNodes>
-          <leafValues>-0.08730922 0.3141082</leafValues></_>
+          <internalNodes>0 -1 185 0.033865336</internalNodes>
+          <leafValues>-0.14336516 0.3232587</leafValues></_>
         <_>
-          <internalNodes>0 -1 778 -0.009733655</internalNodes>
-          <leafValues>0.28900528 -0.100280516</leafValues></_>
+          <internalNodes>0 -1 971 0.0035437252</internalNodes>
+          <leafValues>0.12567726 -0.36863127</leafValues></_>
         <_>
-          <internalNodes>0 -1 496 0.0052832505</internalNodes>
-          <leafValues>0.06539557 -0.45237684</leafValues></_>
+          <internalNodes>0 -1 1208 -0.0060405126</internalNodes>
+          <leafValues>-0.29318663 0.042315643</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 -0.00081761973</internalNodes>
-          <leafValues>0.11469022 -0.18977559</leafValues></_>
+          <internalNodes>0 -1 404 -0.000117916934</internalNodes>
+          <leafValues>0.106268704 -0.265603</leafValues></_>
         <_>
-          <internalNodes>0 -1 409 -0.033086464</internalNodes>
-          <leafValues>0.4676767 -0.05535479</leafValues></_>
+          <internalNodes>0 -1 404 -0.0061560646</internalNodes>
+          <leafValues>-0.546489 0.045333322</leafValues></_>
         <_>
-          <internalNodes>0 -1 684 -0.002930583</internalNodes>
-          <leafValues>0.15921666 -0.15882006</leafValues></_>
+          <internalNodes>0 -1 578 -0.013496323</internalNodes>
+          <leafValues>-0.47119227 0.04733584</leafValues></_>
         <_>
-          <internalNodes>0 -1 117 0.049892593</internalNodes>
-          <leafValues>-0.06695419 0.62533706</leafValues></_>
+          <internalNodes>0 -1 215 -0.5071546</internalNodes>
+          <leafValues>0.74245715 -0.032834996</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 -0.004523674</internalNodes>
-          <leafValues>-0.48818836 0.0623304</leafValues></_>
+          <internalNodes>0 -1 190 -0.0018748479</internalNodes>
+          <leafValues>-0.19875008 0.12841302</leafValues></_>
         <_>
-          <internalNodes>0 -1 723 0.005953327</internalNodes>
-          <leafValues>0.018168764 -0.61073613</leafValues></_>
+          <internalNodes>0 -1 812 0.0078507215</internalNodes>
+          <leafValues>-0.1321845 0.18055084</leafValues></_>
         <_>
-          <internalNodes>0 -1 726 0.030040566</internalNodes>
-          <leafValues>-0.06252614 0.319794</leafValues></_>
+          <internalNodes>0 -1 108 -0.0099643245</internalNodes>
+          <leafValues>0.16988133 -0.13336907</leafValues></_>
         <_>
-          <internalNodes>0 -1 717 -0.020377448</internalNodes>
-          <leafValues>-0.6933527 0.027463395</leafValues></_>
+          <internalNodes>0 -1 493 -0.019295905</internalNodes>
+          <leafValues>0.33102855 -0.071855634</leafValues></_>
         <_>
-          <internalNodes>0 -1 859 -0.009884061</internalNodes>
-          <leafValues>0.2185403 -0.09738117</leafValues></_>
+          <internalNodes>0 -1 145 0.050362192</internalNodes>
+          <leafValues>-0.112436034 0.18991023</leafValues></_>
         <_>
-          <internalNodes>0 -1 1108 -0.0049643246</internalNodes>
-          <leafValues>-0.561194 0.029539198</leafValues></_>
+          <internalNodes>0 -1 246 0.0023420164</internalNodes>
+          <leafValues>0.036919065 -0.52972174</leafValues></_>
         <_>
-          <internalNodes>0 -1 43 0.7117996</internalNodes>
-          <leafValues>-0.02403746 0.8533741</leafValues></_>
+          <internalNodes>0 -1 388 -0.028518444</internalNodes>
+          <leafValues>0.5158458 -0.040308416</leafValues></_>
         <_>
-          <internalNodes>0 -1 996 -0.028204763</internalNodes>
-          <leafValues>0.27534053 -0.05817571</leafValues></_>
+          <internalNodes>0 -1 385 -0.009654323</internalNodes>
+          <leafValues>-0.65361446 0.034672353</leafValues></_>
         <_>
-          <internalNodes>0 -1 352 0.25628954</internalNodes>
-          <leafValues>-0.03148214 0.61958474</leafValues></_>
+          <internalNodes>0 -1 1108 -0.0031011112</internalNodes>
+          <leafValues>-0.37544435 0.046479907</leafValues></_>
         <_>
-          <internalNodes>0 -1 318 -0.4527459</internalNodes>
-          <leafValues>0.5246782 -0.034768745</leafValues></_>
+          <internalNodes>0 -1 761 0.006402652</internalNodes>
+          <leafValues>-0.09179473 0.20183279</leafValues></_>
         <_>
-          <internalNodes>0 -1 166 0.06308016</internalNodes>
-          <leafValues>-0.08043843 0.23871607</leafValues></_>
+          <internalNodes>0 -1 763 -0.0025872104</internalNodes>
+          <leafValues>-0.3641189 0.050627813</leafValues></_>
         <_>
-          <internalNodes>0 -1 89 -0.01090009</internalNodes>
-          <leafValues>0.12002075 -0.16624641</leafValues></_>
+          <internalNodes>0 -1 746 0.004803032</internalNodes>
+          <leafValues>0.06121889 -0.2900085</leafValues></_>
         <_>
-          <internalNodes>0 -1 527 -0.009096414</internalNodes>
-          <leafValues>0.24262798 -0.08155168</leafValues></_>
+          <internalNodes>0 -1 925 -0.0004160791</internalNodes>
+          <leafValues>0.3002687 -0.064674936</leafValues></_>
         <_>
-          <internalNodes>0 -1 533 -0.0027949726</internalNodes>
-          <leafValues>0.17798238 -0.123287685</leafValues></_>
+          <internalNodes>0 -1 867 -0.0035349033</internalNodes>
+          <leafValues>-0.44046488 0.049920786</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 0.018683385</internalNodes>
-          <leafValues>-0.09180338 0.23091407</leafValues></_>
+          <internalNodes>0 -1 211 0.010775181</internalNodes>
+          <leafValues>-0.09734453 0.20999713</leafValues></_>
         <_>
-          <internalNodes>0 -1 802 0.123372585</internalNodes>
-          <leafValues>-0.07312226 0.2815364</leafValues></_>
+          <internalNodes>0 -1 451 0.0031075256</internalNodes>
+          <leafValues>-0.1693775 0.12456441</leafValues></_>
         <_>
-          <internalNodes>0 -1 1087 -0.000365177</internalNodes>
-          <leafValues>0.27180317 -0.065006986</leafValues></_>
+          <internalNodes>0 -1 133 -0.0070364624</internalNodes>
+          <leafValues>-0.5505351 0.026472257</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 -0.08966267</internalNodes>
-          <leafValues>0.5035929 -0.03616873</leafValues></_>
+          <internalNodes>0 -1 389 -0.0063208407</internalNodes>
+          <leafValues>-0.39779854 0.043336987</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 0.0053342534</internalNodes>
-          <leafValues>0.03244078 -0.60144395</leafValues></_>
+          <internalNodes>0 -1 530 0.004244198</internalNodes>
+          <leafValues>0.046489768 -0.36896113</leafValues></_>
         <_>
-          <internalNodes>0 -1 744 0.0007447429</internalNodes>
-          <leafValues>-0.059943754 0.3070731</leafValues></_>
+          <internalNodes>0 -1 400 -0.008515786</internalNodes>
+          <leafValues>-0.5795128 0.030833377</leafValues></_>
         <_>
-          <internalNodes>0 -1 385 0.005991988</internalNodes>
-          <leafValues>0.05495185 -0.33674562</leafValues></_>
+          <internalNodes>0 -1 673 0.0003734469</internalNodes>
+          <leafValues>-0.073031954 0.29565898</leafValues></_>
         <_>
-          <internalNodes>0 -1 809 0.00088305725</internalNodes>
-          <leafValues>-0.051077984 0.33816153</leafValues></_>
+          <internalNodes>0 -1 1132 0.0025645846</internalNodes>
+          <leafValues>0.045298252 -0.41256472</leafValues></_>
         <_>
-          <internalNodes>0 -1 683 -0.0035980023</internalNodes>
-          <leafValues>-0.51565146 0.04039503</leafValues></_>
+          <internalNodes>0 -1 753 -0.00064159406</internalNodes>
+          <leafValues>0.3814316 -0.044455927</leafValues></_>
         <_>
-          <internalNodes>0 -1 1086 -0.002543004</internalNodes>
-          <leafValues>-0.37464157 0.043414604</leafValues></_>
+          <internalNodes>0 -1 931 0.0042617</internalNodes>
+          <leafValues>0.052892905 -0.33518147</leafValues></_>
         <_>
-          <internalNodes>0 -1 1114 -0.00033959205</internalNodes>
-          <leafValues>0.2519731 -0.070256464</leafValues></_>
+          <internalNodes>0 -1 1103 -0.012636731</internalNodes>
+          <leafValues>0.20887227 -0.08644746</leafValues></_>
         <_>
-          <internalNodes>0 -1 938 -0.0012609824</internalNodes>
-          <leafValues>-0.22872216 0.07268702</leafValues></_>
+          <internalNodes>0 -1 1171 0.0029506413</internalNodes>
+          <leafValues>0.037264016 -0.48875156</leafValues></_>
         <_>
-          <internalNodes>0 -1 1172 0.0015351351</internalNodes>
-          <leafValues>0.121987246 -0.14750573</leafValues></_>
+          <internalNodes>0 -1 245 -0.00849921</internalNodes>
+          <leafValues>-0.706248 0.020192197</leafValues></_>
         <_>
-          <internalNodes>0 -1 1139 0.010942782</internalNodes>
-          <leafValues>0.04687918 -0.36217794</leafValues></_>
+          <internalNodes>0 -1 464 -0.00273696</internalNodes>
+          <leafValues>-0.6707272 0.02162726</leafValues></_>
         <_>
-          <internalNodes>0 -1 1169 0.0046732128</internalNodes>
-          <leafValues>0.04254604 -0.3494828</leafValues></_>
+          <internalNodes>0 -1 1199 0.00040350965</internalNodes>
+          <leafValues>-0.07093293 0.24917802</leafValues></_>
         <_>
-          <internalNodes>0 -1 1036 0.01966868</internalNodes>
-          <leafValues>-0.07701368 0.2219775</leafValues></_>
+          <internalNodes>0 -1 68 0.009140408</internalNodes>
+          <leafValues>0.04302567 -0.41519913</leafValues></_>
         <_>
-          <internalNodes>0 -1 947 -0.0041752374</internalNodes>
-          <leafValues>0.107417524 -0.17717211</leafValues></_>
+          <internalNodes>0 -1 844 -0.051233504</internalNodes>
+          <leafValues>0.5995004 -0.02764472</leafValues></_>
         <_>
-          <internalNodes>0 -1 595 -0.015634943</internalNodes>
-          <leafValues>-0.8777261 0.017631682</leafValues></_>
+          <internalNodes>0 -1 845 -0.009664811</internalNodes>
+          <leafValues>0.18068618 -0.09650786</leafValues></_>
         <_>
-          <internalNodes>0 -1 223 0.00041690096</internalNodes>
-          <leafValues>-0.071603015 0.2512855</leafValues></_>
+          <internalNodes>0 -1 662 -0.004201974</internalNodes>
+          <leafValues>-0.5144166 0.03580588</leafValues></_>
         <_>
-          <internalNodes>0 -1 79 -0.008656243</internalNodes>
-          <leafValues>-0.19206701 0.09327803</leafValues></_>
+          <internalNodes>0 -1 874 -0.0004343189</internalNodes>
+          <leafValues>0.2901338 -0.05616718</leafValues></_>
         <_>
-          <internalNodes>0 -1 86 0.011300527</internalNodes>
-          <leafValues>-0.062137745 0.37714726</leafValues></_>
+          <internalNodes>0 -1 1128 0.005910234</internalNodes>
+          <leafValues>0.024015335 -0.73258215</leafValues></_>
         <_>
-          <internalNodes>0 -1 270 0.010085503</internalNodes>
-          <leafValues>0.03042081 -0.685305</leafValues></_>
+          <internalNodes>0 -1 1107 0.012811262</internalNodes>
+          <leafValues>-0.059612215 0.28920826</leafValues></_>
         <_>
-          <internalNodes>0 -1 419 -0.004592498</internalNodes>
-          <leafValues>-0.44406068 0.033346955</leafValues></_>
+          <internalNodes>0 -1 584 -0.0075808726</internalNodes>
+          <leafValues>0.35414886 -0.043629132</leafValues></_>
         <_>
-          <internalNodes>0 -1 99 -0.00406566</internalNodes>
-          <leafValues>0.17032063 -0.0949487</leafValues></_>
+          <internalNodes>0 -1 661 0.0003201738</internalNodes>
+          <leafValues>-0.12184577 0.16166748</leafValues></_>
         <_>
-          <internalNodes>0 -1 321 0.0095043015</internalNodes>
-          <leafValues>0.03351202 -0.5249185</leafValues></_>
+          <internalNodes>0 -1 646 -0.0046167066</internalNodes>
+          <leafValues>-0.6137102 0.025994161</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 0.43241096</internalNodes>
-          <leafValues>0.05152123 -0.29547015</leafValues></_>
+          <internalNodes>0 -1 258 0.0034013381</internalNodes>
+          <leafValues>0.027143281 -0.50307167</leafValues></_>
         <_>
-          <internalNodes>0 -1 58 -0.002526901</internalNodes>
-          <leafValues>-0.21298581 0.080302276</leafValues></_>
+          <internalNodes>0 -1 100 -0.17158043</internalNodes>
+          <leafValues>-0.5938074 0.02501696</leafValues></_>
         <_>
-          <internalNodes>0 -1 1048 -0.019283026</internalNodes>
-          <leafValues>0.24413629 -0.07347845</leafValues></_>
+          <internalNodes>0 -1 882 0.004872532</internalNodes>
+          <leafValues>0.01670416 -0.76209414</leafValues></_>
         <_>
-          <internalNodes>0 -1 531 0.00051268295</internalNodes>
-          <leafValues>-0.060943812 0.24842124</leafValues></_>
+          <internalNodes>0 -1 1093 0.00045394019</internalNodes>
+          <leafValues>-0.06265216 0.26643375</leafValues></_>
         <_>
-          <internalNodes>0 -1 972 0.0039302697</internalNodes>
-          <leafValues>0.027496401 -0.58966434</leafValues></_>
+          <internalNodes>0 -1 734 0.0033200528</internalNodes>
+          <leafValues>0.032315407 -0.49863014</leafValues></_>
         <_>
-          <internalNodes>0 -1 835 0.00032059438</internalNodes>
-          <leafValues>-0.0813281 0.19864333</leafValues></_>
+          <internalNodes>0 -1 712 -0.009488102</internalNodes>
+          <leafValues>0.26374853 -0.06197654</leafValues></_>
         <_>
-          <internalNodes>0 -1 1070 0.002144924</internalNodes>
-          <leafValues>0.050049473 -0.34778348</leafValues></_>
+          <internalNodes>0 -1 619 0.0034046988</internalNodes>
+          <leafValues>0.044968113 -0.3887883</leafValues></_>
         <_>
-          <internalNodes>0 -1 872 -0.003215293</internalNodes>
-          <leafValues>-0.26528352 0.06470141</leafValues></_>
+          <internalNodes>0 -1 1157 -0.0006159049</internalNodes>
+          <leafValues>0.23528178 -0.071915045</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 0.029864393</internalNodes>
-          <leafValues>-0.11259022 0.14326328</leafValues></_>
+          <internalNodes>0 -1 681 -0.0014785542</internalNodes>
+          <leafValues>0.076447636 -0.2370894</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 -0.0001299865</internalNodes>
-          <leafValues>-0.12077309 0.14012818</leafValues></_>
+          <internalNodes>0 -1 1203 -0.0045432076</internalNodes>
+          <leafValues>-0.25159875 0.072808094</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 0.001727365</internalNodes>
-          <leafValues>0.082702726 -0.21812792</leafValues></_>
+          <internalNodes>0 -1 1201 0.00032298407</internalNodes>
+          <leafValues>0.13432892 -0.16464669</leafValues></_>
         <_>
-          <internalNodes>0 -1 736 0.0004241293</internalNodes>
-          <leafValues>-0.06225867 0.2624709</leafValues></_>
+          <internalNodes>0 -1 811 0.0020165392</internalNodes>
+          <leafValues>-0.12371149 0.13718174</leafValues></_>
         <_>
-          <internalNodes>0 -1 360 0.0084901415</internalNodes>
-          <leafValues>0.023584709 -0.7517005</leafValues></_>
+          <internalNodes>0 -1 91 0.023616591</internalNodes>
+          <leafValues>-0.08675476 0.20676985</leafValues></_>
         <_>
-          <internalNodes>0 -1 945 -0.0026184935</internalNodes>
-          <leafValues>-0.37052813 0.0422938</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1041 0.004459412</internalNodes>
-          <leafValues>0.05229776 -0.3088716</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1005 0.04039289</internalNodes>
-          <leafValues>0.01734574 -0.84056073</leafValues></_>
-        <_>
-          <internalNodes>0 -1 507 0.009894895</internalNodes>
-          <leafValues>-0.07469551 0.22396256</leafValues></_>
-        <_>
-          <internalNodes>0 -1 442 -0.015336353</internalNodes>
-          <leafValues>0.2263377 -0.07978788</leafValues></_>
-        <_>
-          <internalNodes>0 -1 296 -0.0045566764</internalNodes>
-          <leafValues>-0.6007949 0.027695773</leafValues></_>
-        <_>
-          <internalNodes>0 -1 440 0.007555262</internalNodes>
-          <leafValues>0.021218956 -0.68622</leafValues></_>
-        <_>
-          <internalNodes>0 -1 916 0.0055184737</internalNodes>
-          <leafValues>0.02742834 -0.5261739</leafValues></_>
-        <_>
-          <internalNodes>0 -1 530 0.0005994627</internalNodes>
-          <leafValues>-0.079803266 0.2037086</leafValues></_>
-        <_>
-          <internalNodes>0 -1 353 0.013284505</internalNodes>
-          <leafValues>-0.0600635 0.29206094</leafValues></_>
+          <internalNodes>0 -1 371 -0.013344897</internalNodes>
+          <leafValues>-0.18242589 0.120873205</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>79</maxWeakCount>
-      <stageThreshold>-1.1217846</stageThreshold>
+      <maxWeakCount>90</maxWeakCount>
+      <stageThreshold>-1.1528249</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 161 0.024659395</internalNodes>
-          <leafValues>-0.21571572 0.3448078</leafValues></_>
+          <internalNodes>0 -1 448 0.10776454</internalNodes>
+          <leafValues>-0.34623015 0.2093359</leafValues></_>
         <_>
-          <internalNodes>0 -1 854 0.00839846</internalNodes>
-          <leafValues>-0.16366962 0.27721843</leafValues></_>
+          <internalNodes>0 -1 555 -0.011172448</internalNodes>
+          <leafValues>0.21810421 -0.3128855</leafValues></_>
         <_>
-          <internalNodes>0 -1 702 -0.0069505516</internalNodes>
-          <leafValues>0.15949543 -0.25686204</leafValues></_>
+          <internalNodes>0 -1 1000 -0.0029042168</internalNodes>
+          <leafValues>0.11232724 -0.37224957</leafValues></_>
         <_>
-          <internalNodes>0 -1 805 -0.00056546635</internalNodes>
-          <leafValues>0.063246965 -0.32269216</leafValues></_>
+          <internalNodes>0 -1 671 0.009382451</internalNodes>
+          <leafValues>0.10586678 -0.36005628</leafValues></_>
         <_>
-          <internalNodes>0 -1 626 -0.00046942456</internalNodes>
-          <leafValues>-0.06604571 0.32059073</leafValues></_>
+          <internalNodes>0 -1 5 0.0022692834</internalNodes>
+          <leafValues>0.13499677 -0.30228397</leafValues></_>
         <_>
-          <internalNodes>0 -1 565 0.009411747</internalNodes>
-          <leafValues>-0.15233245 0.25985366</leafValues></_>
+          <internalNodes>0 -1 988 4.817635e-05</internalNodes>
+          <leafValues>-0.17142758 0.15870482</leafValues></_>
         <_>
-          <internalNodes>0 -1 1096 -0.009490931</internalNodes>
-          <leafValues>0.3192045 -0.048292145</leafValues></_>
+          <internalNodes>0 -1 370 0.0037386736</internalNodes>
+          <leafValues>-0.14686285 0.19328833</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 0.022184571</internalNodes>
-          <leafValues>-0.11665209 0.25795376</leafValues></_>
+          <internalNodes>0 -1 690 -0.0014446131</internalNodes>
+          <leafValues>0.049892925 -0.48887885</leafValues></_>
         <_>
-          <internalNodes>0 -1 20 0.18237844</internalNodes>
-          <leafValues>0.10795792 -0.38565427</leafValues></_>
+          <internalNodes>0 -1 534 0.01800618</internalNodes>
+          <leafValues>0.06973981 -0.35568914</leafValues></_>
         <_>
-          <internalNodes>0 -1 1091 0.0006137918</internalNodes>
-          <leafValues>-0.109169655 0.31495988</leafValues></_>
+          <internalNodes>0 -1 85 -0.0026240144</internalNodes>
+          <leafValues>-0.17952186 0.14341196</leafValues></_>
         <_>
-          <internalNodes>0 -1 813 -0.008384582</internalNodes>
-          <leafValues>-0.3880638 0.10588343</leafValues></_>
+          <internalNodes>0 -1 692 -0.0070163156</internalNodes>
+          <leafValues>-0.434173 0.049779784</leafValues></_>
         <_>
-          <internalNodes>0 -1 890 -0.0039400263</internalNodes>
-          <leafValues>0.05712379 -0.2971354</leafValues></_>
+          <internalNodes>0 -1 452 0.035890866</internalNodes>
+          <leafValues>-0.06734501 0.45495543</leafValues></_>
         <_>
-          <internalNodes>0 -1 893 -0.00701694</internalNodes>
-          <leafValues>-0.14344925 0.13846447</leafValues></_>
+          <internalNodes>0 -1 643 0.009160108</internalNodes>
+          <leafValues>0.06490525 -0.44047254</leafValues></_>
         <_>
-          <internalNodes>0 -1 880 0.013059026</internalNodes>
-          <leafValues>-0.1123674 0.17868565</leafValues></_>
+          <internalNodes>0 -1 70 -0.014510542</internalNodes>
+          <leafValues>0.24825698 -0.0867571</leafValues></_>
         <_>
-          <internalNodes>0 -1 503 0.01973053</internalNodes>
-          <leafValues>-0.075342044 0.30519396</leafValues></_>
+          <internalNodes>0 -1 72 0.009303424</internalNodes>
+          <leafValues>-0.070502274 0.35154283</leafValues></_>
         <_>
-          <internalNodes>0 -1 1017 2.5045674e-05</internalNodes>
-          <leafValues>-0.1310719 0.14395219</leafValues></_>
+          <internalNodes>0 -1 679 -0.009018444</internalNodes>
+          <leafValues>-0.3418149 0.060734794</leafValues></_>
         <_>
-          <internalNodes>0 -1 577 0.025078773</internalNodes>
-          <leafValues>0.03824967 -0.4710499</leafValues></_>
+          <internalNodes>0 -1 281 -0.0002776193</internalNodes>
+          <leafValues>0.25015756 -0.08028748</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 -0.016535139</internalNodes>
-          <leafValues>0.33069223 -0.06448723</leafValues></_>
+          <internalNodes>0 -1 1016 -0.00010901234</internalNodes>
+          <leafValues>0.07146628 -0.24594764</leafValues></_>
         <_>
-          <internalNodes>0 -1 688 0.018148184</internalNodes>
-          <leafValues>-0.11741185 0.15298574</leafValues></_>
+          <internalNodes>0 -1 53 -0.008374903</internalNodes>
+          <leafValues>-0.2836955 0.06445228</leafValues></_>
         <_>
-          <internalNodes>0 -1 609 -0.00621704</internalNodes>
-          <leafValues>-0.28609577 0.0641134</leafValues></_>
+          <internalNodes>0 -1 638 0.008625116</internalNodes>
+          <leafValues>-0.06321897 0.28521806</leafValues></_>
         <_>
-          <internalNodes>0 -1 1140 -0.003266681</internalNodes>
-          <leafValues>-0.2574064 0.069548786</leafValues></_>
+          <internalNodes>0 -1 310 0.02837013</internalNodes>
+          <leafValues>-0.118913166 0.14548814</leafValues></_>
         <_>
-          <internalNodes>0 -1 1167 -0.0004971889</internalNodes>
-          <leafValues>0.30758703 -0.062998936</leafValues></_>
+          <internalNodes>0 -1 717 -0.0057602418</internalNodes>
+          <leafValues>0.22262993 -0.108931385</leafValues></_>
         <_>
-          <internalNodes>0 -1 1003 0.005416451</internalNodes>
-          <leafValues>0.05241709 -0.329272</leafValues></_>
+          <internalNodes>0 -1 272 -0.0203638</internalNodes>
+          <leafValues>0.33170763 -0.06608721</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 -0.0067733796</internalNodes>
-          <leafValues>0.19334695 -0.087437555</leafValues></_>
+          <internalNodes>0 -1 816 0.00804623</internalNodes>
+          <leafValues>0.03302856 -0.69098127</leafValues></_>
         <_>
-          <internalNodes>0 -1 710 -0.0048592202</internalNodes>
-          <leafValues>-0.38002038 0.03945569</leafValues></_>
+          <internalNodes>0 -1 1023 0.006096701</internalNodes>
+          <leafValues>-0.091754146 0.1840899</leafValues></_>
         <_>
-          <internalNodes>0 -1 839 0.0006320424</internalNodes>
-          <leafValues>-0.05698018 0.30880824</leafValues></_>
+          <internalNodes>0 -1 1125 -0.0032505705</internalNodes>
+          <leafValues>0.17937817 -0.110937424</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 0.17474867</internalNodes>
-          <leafValues>-0.016539214 0.73110896</leafValues></_>
+          <internalNodes>0 -1 1133 -0.00046578993</internalNodes>
+          <leafValues>-0.19615296 0.091805965</leafValues></_>
         <_>
-          <internalNodes>0 -1 97 -0.011551038</internalNodes>
-          <leafValues>0.13188757 -0.11978151</leafValues></_>
+          <internalNodes>0 -1 724 -0.0049899677</internalNodes>
+          <leafValues>-0.46317604 0.03495223</leafValues></_>
         <_>
-          <internalNodes>0 -1 950 -0.007847646</internalNodes>
-          <leafValues>-0.5348223 0.032755524</leafValues></_>
+          <internalNodes>0 -1 127 0.010762859</internalNodes>
+          <leafValues>0.07322339 -0.21851042</leafValues></_>
         <_>
-          <internalNodes>0 -1 1109 0.002405384</internalNodes>
-          <leafValues>-0.13248639 0.13909672</leafValues></_>
+          <internalNodes>0 -1 288 0.27553773</internalNodes>
+          <leafValues>-0.035716794 0.5049168</leafValues></_>
         <_>
-          <internalNodes>0 -1 1111 0.0079964185</internalNodes>
-          <leafValues>0.013956571 -0.93984514</leafValues></_>
+          <internalNodes>0 -1 602 -0.0026112865</internalNodes>
+          <leafValues>0.11764006 -0.15215534</leafValues></_>
         <_>
-          <internalNodes>0 -1 1196 -0.0001966161</internalNodes>
-          <leafValues>-0.12024023 0.13405003</leafValues></_>
+          <internalNodes>0 -1 1029 0.00037931817</internalNodes>
+          <leafValues>-0.064268485 0.25583875</leafValues></_>
         <_>
-          <internalNodes>0 -1 1057 -0.00046681362</internalNodes>
-          <leafValues>0.30065176 -0.05130195</leafValues></_>
+          <internalNodes>0 -1 492 -0.002918539</internalNodes>
+          <leafValues>-0.48146132 0.035236098</leafValues></_>
         <_>
-          <internalNodes>0 -1 1149 -0.007636669</internalNodes>
-          <leafValues>-0.78445035 0.021189956</leafValues></_>
+          <internalNodes>0 -1 1190 3.677836e-05</internalNodes>
+          <leafValues>-0.10948127 0.15559459</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 -0.07088876</internalNodes>
-          <leafValues>0.7382353 -0.025005268</leafValues></_>
+          <internalNodes>0 -1 449 0.5186466</internalNodes>
+          <leafValues>0.04760553 -0.34774247</leafValues></_>
         <_>
-          <internalNodes>0 -1 347 0.014202388</internalNodes>
-          <leafValues>-0.07658369 0.1800814</leafValues></_>
+          <internalNodes>0 -1 1121 0.0065410603</internalNodes>
+          <leafValues>-0.063596234 0.2473726</leafValues></_>
         <_>
-          <internalNodes>0 -1 937 -0.011622317</internalNodes>
-          <leafValues>0.22461165 -0.091578476</leafValues></_>
+          <internalNodes>0 -1 506 0.16694087</internalNodes>
+          <leafValues>-0.020545064 0.7204559</leafValues></_>
         <_>
-          <internalNodes>0 -1 602 0.010855176</internalNodes>
-          <leafValues>0.05089787 -0.32462102</leafValues></_>
+          <internalNodes>0 -1 853 -0.0036739889</internalNodes>
+          <leafValues>-0.16332613 0.101361</leafValues></_>
         <_>
-          <internalNodes>0 -1 357 0.0035795579</internalNodes>
-          <leafValues>0.02532909 -0.5802598</leafValues></_>
+          <internalNodes>0 -1 935 3.2644297e-05</internalNodes>
+          <leafValues>-0.1287102 0.11901077</leafValues></_>
         <_>
-          <internalNodes>0 -1 1038 0.020923445</internalNodes>
-          <leafValues>-0.08232746 0.18746279</leafValues></_>
+          <internalNodes>0 -1 568 0.0012554475</internalNodes>
+          <leafValues>-0.17259523 0.10719205</leafValues></_>
         <_>
-          <internalNodes>0 -1 960 0.0018465098</internalNodes>
-          <leafValues>0.03441111 -0.47494844</leafValues></_>
+          <internalNodes>0 -1 330 0.05760579</internalNodes>
+          <leafValues>0.056408253 -0.2916588</leafValues></_>
         <_>
-          <internalNodes>0 -1 832 0.006676731</internalNodes>
-          <leafValues>0.018433858 -0.70074195</leafValues></_>
+          <internalNodes>0 -1 148 0.12564954</internalNodes>
+          <leafValues>-0.03252831 0.5108672</leafValues></_>
         <_>
-          <internalNodes>0 -1 776 -0.0004528938</internalNodes>
-          <leafValues>0.28281775 -0.06003491</leafValues></_>
+          <internalNodes>0 -1 256 0.004345106</internalNodes>
+          <leafValues>0.026990011 -0.5785628</leafValues></_>
         <_>
-          <internalNodes>0 -1 776 0.0003360055</internalNodes>
-          <leafValues>-0.0641781 0.2750275</leafValues></_>
+          <internalNodes>0 -1 666 -0.0005385098</internalNodes>
+          <leafValues>0.30089548 -0.053906977</leafValues></_>
         <_>
-          <internalNodes>0 -1 1056 -0.0002796749</internalNodes>
-          <leafValues>0.12693322 -0.12305798</leafValues></_>
+          <internalNodes>0 -1 1185 0.0043570613</internalNodes>
+          <leafValues>0.02352647 -0.6935692</leafValues></_>
         <_>
-          <internalNodes>0 -1 181 -0.002669584</internalNodes>
-          <leafValues>-0.31269357 0.05000649</leafValues></_>
+          <internalNodes>0 -1 951 -0.010775279</internalNodes>
+          <leafValues>0.3178308 -0.049796626</leafValues></_>
         <_>
-          <internalNodes>0 -1 1098 0.0016979859</internalNodes>
-          <leafValues>0.11603486 -0.1340558</leafValues></_>
+          <internalNodes>0 -1 924 0.0055652056</internalNodes>
+          <leafValues>0.036124263 -0.4227143</leafValues></_>
         <_>
-          <internalNodes>0 -1 1155 -0.004675623</internalNodes>
-          <leafValues>-0.26860058 0.06731063</leafValues></_>
+          <internalNodes>0 -1 612 -0.0035657263</internalNodes>
+          <leafValues>-0.1044922 0.15440267</leafValues></_>
         <_>
-          <internalNodes>0 -1 797 -0.0026798588</internalNodes>
-          <leafValues>0.16724499 -0.09803646</leafValues></_>
+          <internalNodes>0 -1 394 -0.29601312</internalNodes>
+          <leafValues>0.30645004 -0.050009698</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 -0.003424223</internalNodes>
-          <leafValues>-0.34716862 0.055525094</leafValues></_>
+          <internalNodes>0 -1 149 0.05665647</internalNodes>
+          <leafValues>-0.02873374 0.49925828</leafValues></_>
         <_>
-          <internalNodes>0 -1 567 0.004671327</internalNodes>
-          <leafValues>-0.075904846 0.21699402</leafValues></_>
+          <internalNodes>0 -1 383 -0.556998</internalNodes>
+          <leafValues>0.55272084 -0.022142753</leafValues></_>
         <_>
-          <internalNodes>0 -1 1127 -0.0004196917</internalNodes>
-          <leafValues>0.23155011 -0.06670865</leafValues></_>
+          <internalNodes>0 -1 929 4.502176e-05</internalNodes>
+          <leafValues>-0.10730463 0.1583951</leafValues></_>
         <_>
-          <internalNodes>0 -1 64 0.6104313</internalNodes>
-          <leafValues>-0.020084077 0.738098</leafValues></_>
+          <internalNodes>0 -1 183 0.0064630746</internalNodes>
+          <leafValues>-0.09121926 0.1505536</leafValues></_>
         <_>
-          <internalNodes>0 -1 860 -0.011588819</internalNodes>
-          <leafValues>0.072036296 -0.20661747</leafValues></_>
+          <internalNodes>0 -1 306 0.02313852</internalNodes>
+          <leafValues>0.026662871 -0.6471129</leafValues></_>
         <_>
-          <internalNodes>0 -1 989 -0.010154998</internalNodes>
-          <leafValues>0.2856333 -0.055186655</leafValues></_>
+          <internalNodes>0 -1 43 0.00046295288</internalNodes>
+          <leafValues>0.12555094 -0.12924999</leafValues></_>
         <_>
-          <internalNodes>0 -1 613 -0.0004930344</internalNodes>
-          <leafValues>0.27375528 -0.049218904</leafValues></_>
+          <internalNodes>0 -1 1061 -5.058427e-05</internalNodes>
+          <leafValues>0.08311933 -0.19109216</leafValues></_>
         <_>
-          <internalNodes>0 -1 1071 0.04429128</internalNodes>
-          <leafValues>0.02074514 -0.7294592</leafValues></_>
+          <internalNodes>0 -1 925 -0.0005849005</internalNodes>
+          <leafValues>0.33304313 -0.048417628</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 -0.0912825</internalNodes>
-          <leafValues>-0.29568425 0.043447148</leafValues></_>
+          <internalNodes>0 -1 1189 -0.034868103</internalNodes>
+          <leafValues>-0.24506845 0.06784781</leafValues></_>
         <_>
-          <internalNodes>0 -1 90 0.16414616</internalNodes>
-          <leafValues>0.051594023 -0.32052636</leafValues></_>
+          <internalNodes>0 -1 237 -0.005589759</internalNodes>
+          <leafValues>-0.37108898 0.036072697</leafValues></_>
         <_>
-          <internalNodes>0 -1 162 0.08772035</internalNodes>
-          <leafValues>0.08190817 -0.18149011</leafValues></_>
+          <internalNodes>0 -1 1101 -0.0011978113</internalNodes>
+          <leafValues>-0.11669946 0.1187578</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 -0.0021983334</internalNodes>
-          <leafValues>-0.18706629 0.084935695</leafValues></_>
+          <internalNodes>0 -1 650 0.045140147</internalNodes>
+          <leafValues>-0.12329231 0.1259007</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 0.0082222</internalNodes>
-          <leafValues>0.015579943 -0.9416779</leafValues></_>
+          <internalNodes>0 -1 785 -0.01783796</internalNodes>
+          <leafValues>0.18091111 -0.08469881</leafValues></_>
         <_>
-          <internalNodes>0 -1 78 -0.0056043984</internalNodes>
-          <leafValues>-0.19979766 0.06398738</leafValues></_>
+          <internalNodes>0 -1 230 0.15618847</internalNodes>
+          <leafValues>0.040419593 -0.40065467</leafValues></_>
         <_>
-          <internalNodes>0 -1 1192 0.00027579028</internalNodes>
-          <leafValues>-0.068803504 0.2094209</leafValues></_>
+          <internalNodes>0 -1 672 -0.0060694427</internalNodes>
+          <leafValues>-0.8337539 0.015927315</leafValues></_>
         <_>
-          <internalNodes>0 -1 363 0.0067274775</internalNodes>
-          <leafValues>0.018717887 -0.8100969</leafValues></_>
+          <internalNodes>0 -1 84 -0.0004532303</internalNodes>
+          <leafValues>0.25464818 -0.05754914</leafValues></_>
         <_>
-          <internalNodes>0 -1 830 0.011923533</internalNodes>
-          <leafValues>0.028593179 -0.4483445</leafValues></_>
+          <internalNodes>0 -1 192 0.0038369047</internalNodes>
+          <leafValues>0.023654122 -0.65803033</leafValues></_>
         <_>
-          <internalNodes>0 -1 1147 0.0003860223</internalNodes>
-          <leafValues>-0.06564651 0.21434088</leafValues></_>
+          <internalNodes>0 -1 274 0.017502088</internalNodes>
+          <leafValues>-0.06208605 0.2227571</leafValues></_>
         <_>
-          <internalNodes>0 -1 425 -0.001975236</internalNodes>
-          <leafValues>0.098336495 -0.14140517</leafValues></_>
+          <internalNodes>0 -1 251 0.13833538</internalNodes>
+          <leafValues>0.018062502 -0.70722127</leafValues></_>
         <_>
-          <internalNodes>0 -1 1085 0.0075008348</internalNodes>
-          <leafValues>0.023101393 -0.5283981</leafValues></_>
+          <internalNodes>0 -1 768 -0.02427708</internalNodes>
+          <leafValues>-0.34778568 0.033300363</leafValues></_>
         <_>
-          <internalNodes>0 -1 902 0.007066505</internalNodes>
-          <leafValues>-0.084420145 0.17181271</leafValues></_>
+          <internalNodes>0 -1 665 -4.493292e-05</internalNodes>
+          <leafValues>0.08697249 -0.15707995</leafValues></_>
         <_>
-          <internalNodes>0 -1 968 -0.0066654873</internalNodes>
-          <leafValues>-0.7767612 0.019345386</leafValues></_>
+          <internalNodes>0 -1 504 -0.0049748924</internalNodes>
+          <leafValues>0.32306784 -0.049303386</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 0.0003591613</internalNodes>
-          <leafValues>0.10707051 -0.13421224</leafValues></_>
+          <internalNodes>0 -1 896 4.228465e-05</internalNodes>
+          <leafValues>-0.14592633 0.094105676</leafValues></_>
         <_>
-          <internalNodes>0 -1 55 0.0073132953</internalNodes>
-          <leafValues>-0.07539813 0.22195156</leafValues></_>
+          <internalNodes>0 -1 1145 0.0023703035</internalNodes>
+          <leafValues>0.042744804 -0.2862857</leafValues></_>
         <_>
-          <internalNodes>0 -1 285 0.00431515</internalNodes>
-          <leafValues>-0.2664747 0.076640435</leafValues></_>
+          <internalNodes>0 -1 396 0.00038006168</internalNodes>
+          <leafValues>-0.059559997 0.22198212</leafValues></_>
         <_>
-          <internalNodes>0 -1 1146 -0.0030926052</internalNodes>
-          <leafValues>-0.11221938 0.13597296</leafValues></_>
+          <internalNodes>0 -1 396 -0.00034237</internalNodes>
+          <leafValues>0.21329291 -0.05964125</leafValues></_>
         <_>
-          <internalNodes>0 -1 912 0.0072787954</internalNodes>
-          <leafValues>-0.08766914 0.1569211</leafValues></_>
+          <internalNodes>0 -1 913 -0.003180218</internalNodes>
+          <leafValues>-0.23917985 0.058476485</leafValues></_>
         <_>
-          <internalNodes>0 -1 934 0.05101406</internalNodes>
-          <leafValues>-0.039162762 0.36126184</leafValues></_>
+          <internalNodes>0 -1 606 -0.009581929</internalNodes>
+          <leafValues>0.09282954 -0.1641161</leafValues></_>
         <_>
-          <internalNodes>0 -1 30 0.0012789264</internalNodes>
-          <leafValues>0.08026121 -0.18328346</leafValues></_>
+          <internalNodes>0 -1 182 0.0019292007</internalNodes>
+          <leafValues>-0.10466738 0.14281303</leafValues></_>
         <_>
-          <internalNodes>0 -1 91 0.0044968496</internalNodes>
-          <leafValues>-0.07194416 0.1879039</leafValues></_>
+          <internalNodes>0 -1 162 -0.029766247</internalNodes>
+          <leafValues>-0.3537347 0.03668427</leafValues></_>
+        <_>
+          <internalNodes>0 -1 437 3.882054e-05</internalNodes>
+          <leafValues>-0.12369198 0.11183344</leafValues></_>
+        <_>
+          <internalNodes>0 -1 791 0.006204687</internalNodes>
+          <leafValues>0.044128723 -0.3093221</leafValues></_>
+        <_>
+          <internalNodes>0 -1 880 -0.011691695</internalNodes>
+          <leafValues>0.31781498 -0.048589356</leafValues></_>
+        <_>
+          <internalNodes>0 -1 146 -0.0032196594</internalNodes>
+          <leafValues>-0.21480647 0.06747592</leafValues></_>
+        <_>
+          <internalNodes>0 -1 205 0.001377672</internalNodes>
+          <leafValues>0.11305928 -0.12276142</leafValues></_>
+        <_>
+          <internalNodes>0 -1 73 -0.044282563</internalNodes>
+          <leafValues>0.23692082 -0.055055216</leafValues></_>
+        <_>
+          <internalNodes>0 -1 642 0.0050242003</internalNodes>
+          <leafValues>0.044660877 -0.30275726</leafValues></_>
+        <_>
+          <internalNodes>0 -1 713 -0.19185281</internalNodes>
+          <leafValues>0.6978911 -0.02220879</leafValues></_>
+        <_>
+          <internalNodes>0 -1 720 0.00039166983</internalNodes>
+          <leafValues>0.114365384 -0.11426786</leafValues></_>
+        <_>
+          <internalNodes>0 -1 395 -0.53097856</internalNodes>
+          <leafValues>0.79983467 -0.017610759</leafValues></_>
+        <_>
+          <internalNodes>0 -1 161 0.045010544</internalNodes>
+          <leafValues>-0.012379727 0.7524882</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>99</maxWeakCount>
-      <stageThreshold>-1.1306286</stageThreshold>
+      <maxWeakCount>94</maxWeakCount>
+      <stageThreshold>-1.0964493</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 302 0.046438478</internalNodes>
-          <leafValues>-0.32117602 0.19724771</leafValues></_>
+          <internalNodes>0 -1 558 -0.013181874</internalNodes>
+          <leafValues>0.310007 -0.2154496</leafValues></_>
         <_>
-          <internalNodes>0 -1 1049 -0.0037639227</internalNodes>
-          <leafValues>0.1341666 -0.29250717</leafValues></_>
+          <internalNodes>0 -1 402 -0.01563745</internalNodes>
+          <leafValues>0.26797944 -0.2586476</leafValues></_>
         <_>
-          <internalNodes>0 -1 345 0.02470405</internalNodes>
-          <leafValues>-0.26286498 0.12392984</leafValues></_>
+          <internalNodes>0 -1 386 0.014514837</internalNodes>
+          <leafValues>-0.34163988 0.1203818</leafValues></_>
         <_>
-          <internalNodes>0 -1 552 -0.0103827715</internalNodes>
-          <leafValues>-0.42222267 0.07962504</leafValues></_>
+          <internalNodes>0 -1 546 -0.0020869398</internalNodes>
+          <leafValues>0.120292604 -0.31829327</leafValues></_>
         <_>
-          <internalNodes>0 -1 876 0.019164022</internalNodes>
-          <leafValues>-0.13277137 0.22086766</leafValues></_>
+          <internalNodes>0 -1 249 0.011823584</internalNodes>
+          <leafValues>-0.19199692 0.14356236</leafValues></_>
         <_>
-          <internalNodes>0 -1 575 0.0026163678</internalNodes>
-          <leafValues>-0.108619995 0.26062125</leafValues></_>
+          <internalNodes>0 -1 835 0.037303098</internalNodes>
+          <leafValues>-0.11396296 0.23542298</leafValues></_>
         <_>
-          <internalNodes>0 -1 346 0.2746318</internalNodes>
-          <leafValues>-0.04261835 0.6473749</leafValues></_>
+          <internalNodes>0 -1 1193 1.350496e-05</internalNodes>
+          <leafValues>-0.15222235 0.24562177</leafValues></_>
         <_>
-          <internalNodes>0 -1 901 -0.0008293025</internalNodes>
-          <leafValues>0.05273542 -0.3121516</leafValues></_>
+          <internalNodes>0 -1 137 0.015698295</internalNodes>
+          <leafValues>-0.116276875 0.25583556</leafValues></_>
         <_>
-          <internalNodes>0 -1 757 -0.0012058644</internalNodes>
-          <leafValues>-0.11134741 0.19989847</leafValues></_>
+          <internalNodes>0 -1 739 0.005845803</internalNodes>
+          <leafValues>0.06028873 -0.50138056</leafValues></_>
         <_>
-          <internalNodes>0 -1 1164 -0.001803372</internalNodes>
-          <leafValues>-0.12934344 0.14824988</leafValues></_>
+          <internalNodes>0 -1 729 -0.0057524107</internalNodes>
+          <leafValues>-0.560959 0.033227522</leafValues></_>
         <_>
-          <internalNodes>0 -1 505 0.008070318</internalNodes>
-          <leafValues>0.058860254 -0.68812597</leafValues></_>
+          <internalNodes>0 -1 540 0.0046137245</internalNodes>
+          <leafValues>0.06612342 -0.29520884</leafValues></_>
         <_>
-          <internalNodes>0 -1 703 0.0009722438</internalNodes>
-          <leafValues>-0.05316793 0.40370864</leafValues></_>
+          <internalNodes>0 -1 764 3.8758415e-05</internalNodes>
+          <leafValues>-0.13706918 0.13986321</leafValues></_>
         <_>
-          <internalNodes>0 -1 990 -0.117315866</internalNodes>
-          <leafValues>0.4331306 -0.03676254</leafValues></_>
+          <internalNodes>0 -1 1145 -0.0017236128</internalNodes>
+          <leafValues>-0.24779166 0.07552209</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 0.03304338</internalNodes>
-          <leafValues>-0.096650936 0.17229797</leafValues></_>
+          <internalNodes>0 -1 382 0.1181446</internalNodes>
+          <leafValues>0.039663 -0.46426177</leafValues></_>
         <_>
-          <internalNodes>0 -1 538 -0.0018906598</internalNodes>
-          <leafValues>0.11315024 -0.16008455</leafValues></_>
+          <internalNodes>0 -1 496 -0.019195445</internalNodes>
+          <leafValues>0.30488947 -0.060139664</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 -0.0044204514</internalNodes>
-          <leafValues>0.2504047 -0.08629985</leafValues></_>
+          <internalNodes>0 -1 629 -0.008715233</internalNodes>
+          <leafValues>0.09400026 -0.1893653</leafValues></_>
         <_>
-          <internalNodes>0 -1 486 0.009645568</internalNodes>
-          <leafValues>0.04644606 -0.4984905</leafValues></_>
+          <internalNodes>0 -1 170 0.010218095</internalNodes>
+          <leafValues>-0.055042103 0.35757113</leafValues></_>
         <_>
-          <internalNodes>0 -1 698 -0.00061505934</internalNodes>
-          <leafValues>0.32971478 -0.05367671</leafValues></_>
+          <internalNodes>0 -1 115 -0.0008423182</internalNodes>
+          <leafValues>-0.18978259 0.10083014</leafValues></_>
         <_>
-          <internalNodes>0 -1 46 0.0011918929</internalNodes>
-          <leafValues>0.10657001 -0.13872616</leafValues></_>
+          <internalNodes>0 -1 480 0.012198671</internalNodes>
+          <leafValues>0.065886766 -0.21665645</leafValues></_>
         <_>
-          <internalNodes>0 -1 406 0.014158077</internalNodes>
-          <leafValues>-0.061142784 0.27665398</leafValues></_>
+          <internalNodes>0 -1 337 -0.5208802</internalNodes>
+          <leafValues>0.55283165 -0.033749245</leafValues></_>
         <_>
-          <internalNodes>0 -1 1193 -0.0035617147</internalNodes>
-          <leafValues>-0.753837 0.02014879</leafValues></_>
+          <internalNodes>0 -1 376 -0.0031082248</internalNodes>
+          <leafValues>-0.17730232 0.10010705</leafValues></_>
         <_>
-          <internalNodes>0 -1 379 -0.20460615</internalNodes>
-          <leafValues>0.31567302 -0.051991623</leafValues></_>
+          <internalNodes>0 -1 105 -0.018073373</internalNodes>
+          <leafValues>0.24666995 -0.06534794</leafValues></_>
         <_>
-          <internalNodes>0 -1 624 0.0055322447</internalNodes>
-          <leafValues>0.02962577 -0.59823626</leafValues></_>
+          <internalNodes>0 -1 175 0.0063021616</internalNodes>
+          <leafValues>-0.09796199 0.17865558</leafValues></_>
         <_>
-          <internalNodes>0 -1 500 -0.053451627</internalNodes>
-          <leafValues>0.24753468 -0.064597934</leafValues></_>
+          <internalNodes>0 -1 1075 -0.01023361</internalNodes>
+          <leafValues>0.091979355 -0.15697002</leafValues></_>
         <_>
-          <internalNodes>0 -1 550 0.005648257</internalNodes>
-          <leafValues>0.05994492 -0.26363823</leafValues></_>
+          <internalNodes>0 -1 829 -0.0018623378</internalNodes>
+          <leafValues>-0.14231461 0.11303772</leafValues></_>
         <_>
-          <internalNodes>0 -1 1009 0.00030609855</internalNodes>
-          <leafValues>-0.07627244 0.19404551</leafValues></_>
+          <internalNodes>0 -1 589 -6.941593e-05</internalNodes>
+          <leafValues>0.1463638 -0.123056665</leafValues></_>
         <_>
-          <internalNodes>0 -1 288 -0.012866499</internalNodes>
-          <leafValues>-0.69730246 0.021272555</leafValues></_>
+          <internalNodes>0 -1 709 0.0062468722</internalNodes>
+          <leafValues>-0.053554356 0.2658598</leafValues></_>
         <_>
-          <internalNodes>0 -1 1206 -0.0094313435</internalNodes>
-          <leafValues>-0.21006593 0.06704274</leafValues></_>
+          <internalNodes>0 -1 842 -0.01337433</internalNodes>
+          <leafValues>0.14324671 -0.11504309</leafValues></_>
         <_>
-          <internalNodes>0 -1 1179 -0.06270617</internalNodes>
-          <leafValues>0.79586273 -0.020170297</leafValues></_>
+          <internalNodes>0 -1 899 4.0933668e-05</internalNodes>
+          <leafValues>-0.097881965 0.17873694</leafValues></_>
         <_>
-          <internalNodes>0 -1 1077 0.0044361744</internalNodes>
-          <leafValues>0.031857036 -0.58532244</leafValues></_>
+          <internalNodes>0 -1 865 -0.0075818305</internalNodes>
+          <leafValues>0.08539613 -0.18209751</leafValues></_>
         <_>
-          <internalNodes>0 -1 576 0.008405249</internalNodes>
-          <leafValues>0.03193763 -0.40630457</leafValues></_>
+          <internalNodes>0 -1 1089 -0.0101204505</internalNodes>
+          <leafValues>-0.31015864 0.044219486</leafValues></_>
         <_>
-          <internalNodes>0 -1 906 0.01352112</internalNodes>
-          <leafValues>-0.0889944 0.1707414</leafValues></_>
+          <internalNodes>0 -1 648 0.0017260474</internalNodes>
+          <leafValues>-0.25843158 0.062137444</leafValues></_>
         <_>
-          <internalNodes>0 -1 540 0.01812602</internalNodes>
-          <leafValues>0.03770027 -0.38927436</leafValues></_>
+          <internalNodes>0 -1 1158 0.00033989095</internalNodes>
+          <leafValues>-0.06894233 0.2176934</leafValues></_>
         <_>
-          <internalNodes>0 -1 888 -0.00035509147</internalNodes>
-          <leafValues>0.24293765 -0.06540747</leafValues></_>
+          <internalNodes>0 -1 1117 -0.006763757</internalNodes>
+          <leafValues>-0.2801566 0.052787885</leafValues></_>
         <_>
-          <internalNodes>0 -1 894 -0.00037682016</internalNodes>
-          <leafValues>0.25379094 -0.05823817</leafValues></_>
+          <internalNodes>0 -1 714 -0.04032433</internalNodes>
+          <leafValues>0.35498896 -0.046798717</leafValues></_>
         <_>
-          <internalNodes>0 -1 926 0.027325146</internalNodes>
-          <leafValues>0.040422786 -0.4123302</leafValues></_>
+          <internalNodes>0 -1 453 -0.52075577</internalNodes>
+          <leafValues>0.47358805 -0.031575747</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 0.21291961</internalNodes>
-          <leafValues>-0.05724598 0.29143724</leafValues></_>
+          <internalNodes>0 -1 1008 0.01575283</internalNodes>
+          <leafValues>-0.072998695 0.20506074</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 0.012238419</internalNodes>
-          <leafValues>-0.082365036 0.18331823</leafValues></_>
+          <internalNodes>0 -1 649 -0.013560645</internalNodes>
+          <leafValues>0.23706676 -0.068992384</leafValues></_>
         <_>
-          <internalNodes>0 -1 401 0.0017233797</internalNodes>
-          <leafValues>-0.22317098 0.06669638</leafValues></_>
+          <internalNodes>0 -1 344 -0.040113587</internalNodes>
+          <leafValues>0.32340294 -0.04636273</leafValues></_>
         <_>
-          <internalNodes>0 -1 1101 -0.0007039057</internalNodes>
-          <leafValues>-0.13767053 0.11466374</leafValues></_>
+          <internalNodes>0 -1 521 0.0004368427</internalNodes>
+          <leafValues>-0.13866606 0.14241588</leafValues></_>
         <_>
-          <internalNodes>0 -1 469 -0.024997957</internalNodes>
-          <leafValues>0.45214579 -0.03604236</leafValues></_>
+          <internalNodes>0 -1 790 0.0039027366</internalNodes>
+          <leafValues>0.049371697 -0.30736467</leafValues></_>
         <_>
-          <internalNodes>0 -1 323 -0.015999319</internalNodes>
-          <leafValues>0.102400735 -0.15594171</leafValues></_>
+          <internalNodes>0 -1 456 -0.03916397</internalNodes>
+          <leafValues>0.5416853 -0.031038802</leafValues></_>
         <_>
-          <internalNodes>0 -1 953 -0.0031683177</internalNodes>
-          <leafValues>-0.34847003 0.04329059</leafValues></_>
+          <internalNodes>0 -1 917 -0.0020515579</internalNodes>
+          <leafValues>0.056786172 -0.296704</leafValues></_>
         <_>
-          <internalNodes>0 -1 123 -0.08524498</internalNodes>
-          <leafValues>0.36966398 -0.03934178</leafValues></_>
+          <internalNodes>0 -1 1067 0.0004452899</internalNodes>
+          <leafValues>-0.06206376 0.24562272</leafValues></_>
         <_>
-          <internalNodes>0 -1 80 0.007597552</internalNodes>
-          <leafValues>0.032750353 -0.49265975</leafValues></_>
+          <internalNodes>0 -1 368 -0.015689373</internalNodes>
+          <leafValues>-0.6866867 0.022670925</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 -0.002816678</internalNodes>
-          <leafValues>-0.34528235 0.037273128</leafValues></_>
+          <internalNodes>0 -1 783 -0.0067905467</internalNodes>
+          <leafValues>-0.52572817 0.023531802</leafValues></_>
         <_>
-          <internalNodes>0 -1 882 -0.0004966804</internalNodes>
-          <leafValues>0.2988567 -0.053937722</leafValues></_>
+          <internalNodes>0 -1 759 0.003586926</internalNodes>
+          <leafValues>0.027223712 -0.47956082</leafValues></_>
         <_>
-          <internalNodes>0 -1 92 -3.4130506e-05</internalNodes>
-          <leafValues>0.15547234 -0.09093073</leafValues></_>
+          <internalNodes>0 -1 106 -0.03397178</internalNodes>
+          <leafValues>0.2915584 -0.04740345</leafValues></_>
         <_>
-          <internalNodes>0 -1 61 0.08030345</internalNodes>
-          <leafValues>-0.028240971 0.5153297</leafValues></_>
+          <internalNodes>0 -1 86 -0.012431351</internalNodes>
+          <leafValues>-0.7828036 0.017841619</leafValues></_>
         <_>
-          <internalNodes>0 -1 954 -0.0044658026</internalNodes>
-          <leafValues>-0.45642215 0.035607584</leafValues></_>
+          <internalNodes>0 -1 565 -0.0002988599</internalNodes>
+          <leafValues>0.20683984 -0.065400004</leafValues></_>
         <_>
-          <internalNodes>0 -1 930 0.009817818</internalNodes>
-          <leafValues>-0.10443245 0.15884146</leafValues></_>
+          <internalNodes>0 -1 1192 0.0010097034</internalNodes>
+          <leafValues>0.05291475 -0.26653618</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 0.21945144</internalNodes>
-          <leafValues>-0.020109357 0.7894395</leafValues></_>
+          <internalNodes>0 -1 260 0.023313642</internalNodes>
+          <leafValues>-0.046149023 0.28145844</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 -0.00048877415</internalNodes>
-          <leafValues>0.25189018 -0.053038955</leafValues></_>
+          <internalNodes>0 -1 218 0.009398673</internalNodes>
+          <leafValues>0.02044085 -0.7633719</leafValues></_>
         <_>
-          <internalNodes>0 -1 986 0.014780609</internalNodes>
-          <leafValues>0.024711506 -0.6176883</leafValues></_>
+          <internalNodes>0 -1 204 -0.12427106</internalNodes>
+          <leafValues>0.7527134 -0.020758538</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 0.42304277</internalNodes>
-          <leafValues>-0.02325019 0.66253024</leafValues></_>
+          <internalNodes>0 -1 322 0.009263391</internalNodes>
+          <leafValues>0.028317591 -0.5326911</leafValues></_>
         <_>
-          <internalNodes>0 -1 464 0.061339136</internalNodes>
-          <leafValues>0.05108013 -0.32567722</leafValues></_>
+          <internalNodes>0 -1 561 -0.013516029</internalNodes>
+          <leafValues>0.14950866 -0.08643974</leafValues></_>
         <_>
-          <internalNodes>0 -1 93 -0.0040107374</internalNodes>
-          <leafValues>-0.25852138 0.057015702</leafValues></_>
+          <internalNodes>0 -1 780 -0.004202827</internalNodes>
+          <leafValues>0.14004421 -0.0996487</leafValues></_>
         <_>
-          <internalNodes>0 -1 780 0.0045535215</internalNodes>
-          <leafValues>0.024793183 -0.5363119</leafValues></_>
+          <internalNodes>0 -1 1005 -0.03238503</internalNodes>
+          <leafValues>0.5284644 -0.029128179</leafValues></_>
         <_>
-          <internalNodes>0 -1 844 0.000627198</internalNodes>
-          <leafValues>-0.04358273 0.3387548</leafValues></_>
+          <internalNodes>0 -1 516 0.017778367</internalNodes>
+          <leafValues>0.025850035 -0.5702989</leafValues></_>
         <_>
-          <internalNodes>0 -1 974 0.0037362354</internalNodes>
-          <leafValues>0.03011091 -0.48298228</leafValues></_>
+          <internalNodes>0 -1 1204 -0.0017748303</internalNodes>
+          <leafValues>-0.30661482 0.039012488</leafValues></_>
         <_>
-          <internalNodes>0 -1 476 0.013236385</internalNodes>
-          <leafValues>0.01622462 -0.6924979</leafValues></_>
+          <internalNodes>0 -1 751 0.004254169</internalNodes>
+          <leafValues>0.033582237 -0.3823905</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 -0.19824307</internalNodes>
-          <leafValues>0.5490573 -0.027554296</leafValues></_>
+          <internalNodes>0 -1 564 -0.00040208135</internalNodes>
+          <leafValues>0.23746195 -0.057501957</leafValues></_>
         <_>
-          <internalNodes>0 -1 763 -0.0056127934</internalNodes>
-          <leafValues>-0.33233976 0.050299786</leafValues></_>
+          <internalNodes>0 -1 1134 -0.0006840461</internalNodes>
+          <leafValues>-0.1279735 0.09928828</leafValues></_>
         <_>
-          <internalNodes>0 -1 1022 -0.002948503</internalNodes>
-          <leafValues>-0.22920667 0.05778776</leafValues></_>
+          <internalNodes>0 -1 1127 -0.005174667</internalNodes>
+          <leafValues>-0.6011068 0.023312565</leafValues></_>
         <_>
-          <internalNodes>0 -1 831 -0.012294251</internalNodes>
-          <leafValues>0.2843723 -0.057269562</leafValues></_>
+          <internalNodes>0 -1 255 0.0002645027</internalNodes>
+          <leafValues>-0.06440685 0.2020053</leafValues></_>
         <_>
-          <internalNodes>0 -1 932 -0.010252567</internalNodes>
-          <leafValues>0.10591011 -0.16261566</leafValues></_>
+          <internalNodes>0 -1 884 -0.003568054</internalNodes>
+          <leafValues>-0.578028 0.023457188</leafValues></_>
         <_>
-          <internalNodes>0 -1 440 -0.0076481174</internalNodes>
-          <leafValues>-0.6244959 0.018208517</leafValues></_>
+          <internalNodes>0 -1 1135 0.0059625455</internalNodes>
+          <leafValues>-0.04247402 0.30030587</leafValues></_>
         <_>
-          <internalNodes>0 -1 1197 -0.00034802267</internalNodes>
-          <leafValues>0.20341757 -0.0672961</leafValues></_>
+          <internalNodes>0 -1 1207 0.0024366295</internalNodes>
+          <leafValues>0.050487585 -0.26743242</leafValues></_>
         <_>
-          <internalNodes>0 -1 1180 -0.0005662845</internalNodes>
-          <leafValues>0.16482592 -0.07883957</leafValues></_>
+          <internalNodes>0 -1 1109 -0.007472302</internalNodes>
+          <leafValues>-0.3006074 0.05025384</leafValues></_>
         <_>
-          <internalNodes>0 -1 333 -0.00268486</internalNodes>
-          <leafValues>-0.11956349 0.10768953</leafValues></_>
+          <internalNodes>0 -1 1085 -3.82742e-05</internalNodes>
+          <leafValues>0.08204509 -0.1566918</leafValues></_>
         <_>
-          <internalNodes>0 -1 450 -0.0031667412</internalNodes>
-          <leafValues>0.24303687 -0.06664165</leafValues></_>
+          <internalNodes>0 -1 994 0.06511393</internalNodes>
+          <leafValues>-0.031005824 0.4662944</leafValues></_>
         <_>
-          <internalNodes>0 -1 1174 -0.0023430544</internalNodes>
-          <leafValues>-0.2610125 0.05088078</leafValues></_>
+          <internalNodes>0 -1 651 0.0058847433</internalNodes>
+          <leafValues>0.018499663 -0.79129064</leafValues></_>
         <_>
-          <internalNodes>0 -1 588 -0.0042456705</internalNodes>
-          <leafValues>0.19448775 -0.06794166</leafValues></_>
+          <internalNodes>0 -1 703 -0.00044603343</internalNodes>
+          <leafValues>0.21519029 -0.060898066</leafValues></_>
         <_>
-          <internalNodes>0 -1 230 0.1465973</internalNodes>
-          <leafValues>0.05107261 -0.27436662</leafValues></_>
+          <internalNodes>0 -1 879 0.004835368</internalNodes>
+          <leafValues>0.037840318 -0.3615456</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 -0.0069365893</internalNodes>
-          <leafValues>-0.31799865 0.042332422</leafValues></_>
+          <internalNodes>0 -1 195 0.005403043</internalNodes>
+          <leafValues>0.014661089 -0.7309573</leafValues></_>
         <_>
-          <internalNodes>0 -1 1100 -0.118305534</internalNodes>
-          <leafValues>0.62105113 -0.02216146</leafValues></_>
+          <internalNodes>0 -1 200 0.00097114407</internalNodes>
+          <leafValues>0.08667052 -0.14795643</leafValues></_>
         <_>
-          <internalNodes>0 -1 668 -0.0043824934</internalNodes>
-          <leafValues>-0.6398362 0.023675863</leafValues></_>
+          <internalNodes>0 -1 952 -0.0036183796</internalNodes>
+          <leafValues>0.14242609 -0.09075687</leafValues></_>
         <_>
-          <internalNodes>0 -1 361 0.0042895824</internalNodes>
-          <leafValues>-0.12529895 0.10079624</leafValues></_>
+          <internalNodes>0 -1 247 0.0066929804</internalNodes>
+          <leafValues>-0.14568567 0.10663934</leafValues></_>
         <_>
-          <internalNodes>0 -1 1121 -0.0005931513</internalNodes>
-          <leafValues>0.24132438 -0.05430177</leafValues></_>
+          <internalNodes>0 -1 142 -0.054302774</internalNodes>
+          <leafValues>0.509782 -0.027092662</leafValues></_>
         <_>
-          <internalNodes>0 -1 73 0.079341486</internalNodes>
-          <leafValues>-0.023248024 0.49514621</leafValues></_>
+          <internalNodes>0 -1 824 0.00041441165</internalNodes>
+          <leafValues>-0.049576167 0.2493987</leafValues></_>
         <_>
-          <internalNodes>0 -1 76 0.30175617</internalNodes>
-          <leafValues>-0.01934816 0.6036568</leafValues></_>
+          <internalNodes>0 -1 1126 -0.023522839</internalNodes>
+          <leafValues>-0.5180273 0.024653368</leafValues></_>
         <_>
-          <internalNodes>0 -1 695 -0.012721906</internalNodes>
-          <leafValues>0.10121476 -0.13126513</leafValues></_>
+          <internalNodes>0 -1 600 -0.0036775079</internalNodes>
+          <leafValues>-0.315691 0.03868183</leafValues></_>
         <_>
-          <internalNodes>0 -1 286 -0.045728035</internalNodes>
-          <leafValues>0.3906462 -0.036034517</leafValues></_>
+          <internalNodes>0 -1 552 0.012008832</internalNodes>
+          <leafValues>-0.049858786 0.25662932</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 -0.10476037</internalNodes>
-          <leafValues>-0.28863096 0.053303204</leafValues></_>
+          <internalNodes>0 -1 885 0.005886972</internalNodes>
+          <leafValues>0.021210965 -0.6348677</leafValues></_>
         <_>
-          <internalNodes>0 -1 528 0.010432279</internalNodes>
-          <leafValues>-0.053531665 0.2574554</leafValues></_>
+          <internalNodes>0 -1 601 -3.854299e-05</internalNodes>
+          <leafValues>0.16071913 -0.08237425</leafValues></_>
         <_>
-          <internalNodes>0 -1 977 -0.006656518</internalNodes>
-          <leafValues>0.17582849 -0.07451965</leafValues></_>
+          <internalNodes>0 -1 98 -0.01140804</internalNodes>
+          <leafValues>-0.3006899 0.04077324</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 -0.008802144</internalNodes>
-          <leafValues>-0.75262 0.014960041</leafValues></_>
+          <internalNodes>0 -1 240 -0.20367864</internalNodes>
+          <leafValues>0.69735754 -0.024326483</leafValues></_>
         <_>
-          <internalNodes>0 -1 694 -0.00074815645</internalNodes>
-          <leafValues>-0.089044034 0.14069065</leafValues></_>
+          <internalNodes>0 -1 694 -0.0001977952</internalNodes>
+          <leafValues>-0.12014816 0.11345471</leafValues></_>
         <_>
-          <internalNodes>0 -1 905 0.006481064</internalNodes>
-          <leafValues>0.027162336 -0.51615745</leafValues></_>
+          <internalNodes>0 -1 609 -7.4447686e-05</internalNodes>
+          <leafValues>0.062195443 -0.21150556</leafValues></_>
         <_>
-          <internalNodes>0 -1 354 0.017186271</internalNodes>
-          <leafValues>-0.063710354 0.22548288</leafValues></_>
+          <internalNodes>0 -1 231 0.009061547</internalNodes>
+          <leafValues>0.061388526 -0.20708814</leafValues></_>
         <_>
-          <internalNodes>0 -1 477 0.02288712</internalNodes>
-          <leafValues>0.02361394 -0.6289314</leafValues></_>
+          <internalNodes>0 -1 993 -0.02763167</internalNodes>
+          <leafValues>0.24763666 -0.058190502</leafValues></_>
         <_>
-          <internalNodes>0 -1 1092 0.00037739094</internalNodes>
-          <leafValues>-0.061217576 0.22300103</leafValues></_>
+          <internalNodes>0 -1 202 -0.01277432</internalNodes>
+          <leafValues>0.42921692 -0.028909013</leafValues></_>
         <_>
-          <internalNodes>0 -1 594 -0.006249805</internalNodes>
-          <leafValues>0.15105869 -0.085695386</leafValues></_>
+          <internalNodes>0 -1 754 0.0008563184</internalNodes>
+          <leafValues>-0.032428853 0.35614496</leafValues></_>
         <_>
-          <internalNodes>0 -1 1024 -0.019311488</internalNodes>
-          <leafValues>0.2925811 -0.053054105</leafValues></_>
-        <_>
-          <internalNodes>0 -1 24 -0.07575266</internalNodes>
-          <leafValues>-0.5506991 0.030452589</leafValues></_>
-        <_>
-          <internalNodes>0 -1 370 -0.073968545</internalNodes>
-          <leafValues>0.6981719 -0.021942867</leafValues></_>
-        <_>
-          <internalNodes>0 -1 895 0.0051315064</internalNodes>
-          <leafValues>0.047284335 -0.32224634</leafValues></_>
-        <_>
-          <internalNodes>0 -1 210 -0.21820211</internalNodes>
-          <leafValues>0.68975145 -0.027999777</leafValues></_>
-        <_>
-          <internalNodes>0 -1 228 -0.032126978</internalNodes>
-          <leafValues>0.08175793 -0.16357614</leafValues></_>
+          <internalNodes>0 -1 423 -0.0022567986</internalNodes>
+          <leafValues>-0.24279451 0.05379311</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 14 -->
     <_>
-      <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.1940238</stageThreshold>
+      <maxWeakCount>98</maxWeakCount>
+      <stageThreshold>-1.0723417</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 233 0.32721487</internalNodes>
-          <leafValues>-0.24845633 0.24978614</leafValues></_>
+          <internalNodes>0 -1 1086 -0.0077586737</internalNodes>
+          <leafValues>0.22381823 -0.29236022</leafValues></_>
         <_>
-          <internalNodes>0 -1 925 -0.0013802631</internalNodes>
-          <leafValues>0.11920473 -0.25201836</leafValues></_>
+          <internalNodes>0 -1 664 0.0022878197</internalNodes>
+          <leafValues>-0.3269456 0.13487783</leafValues></_>
         <_>
-          <internalNodes>0 -1 852 -0.025513452</internalNodes>
-          <leafValues>-0.4957056 0.057729017</leafValues></_>
+          <internalNodes>0 -1 617 -0.0037623993</internalNodes>
+          <leafValues>-0.1875934 0.25852066</leafValues></_>
         <_>
-          <internalNodes>0 -1 462 0.0072416966</internalNodes>
-          <leafValues>-0.1539475 0.1688764</leafValues></_>
+          <internalNodes>0 -1 76 -0.0152651295</internalNodes>
+          <leafValues>0.19752707 -0.18637177</leafValues></_>
         <_>
-          <internalNodes>0 -1 777 -0.0011590297</internalNodes>
-          <leafValues>0.17220381 -0.13561906</leafValues></_>
+          <internalNodes>0 -1 1084 0.0071834847</internalNodes>
+          <leafValues>0.07339399 -0.39062247</leafValues></_>
         <_>
-          <internalNodes>0 -1 781 0.012572309</internalNodes>
-          <leafValues>-0.13603139 0.2061782</leafValues></_>
+          <internalNodes>0 -1 765 0.0019704155</internalNodes>
+          <leafValues>-0.31418023 0.08903893</leafValues></_>
         <_>
-          <internalNodes>0 -1 1120 0.15373613</internalNodes>
-          <leafValues>0.105220094 -0.58587813</leafValues></_>
+          <internalNodes>0 -1 1100 -0.014273882</internalNodes>
+          <leafValues>0.22264768 -0.12044003</leafValues></_>
         <_>
-          <internalNodes>0 -1 833 -0.00026363737</internalNodes>
-          <leafValues>-0.16242029 0.14345297</leafValues></_>
+          <internalNodes>0 -1 621 -0.008575892</internalNodes>
+          <leafValues>0.092717364 -0.24913579</leafValues></_>
         <_>
-          <internalNodes>0 -1 682 -0.0008809366</internalNodes>
-          <leafValues>0.111336395 -0.21887296</leafValues></_>
+          <internalNodes>0 -1 273 0.049608853</internalNodes>
+          <leafValues>-0.112706274 0.32728034</leafValues></_>
         <_>
-          <internalNodes>0 -1 606 -0.0077200485</internalNodes>
-          <leafValues>-0.3003232 0.07590143</leafValues></_>
+          <internalNodes>0 -1 1170 3.8788516e-05</internalNodes>
+          <leafValues>-0.11461399 0.18800938</leafValues></_>
         <_>
-          <internalNodes>0 -1 11 0.0017002688</internalNodes>
-          <leafValues>0.08123104 -0.19342667</leafValues></_>
+          <internalNodes>0 -1 71 -0.0204864</internalNodes>
+          <leafValues>0.22132711 -0.096020125</leafValues></_>
         <_>
-          <internalNodes>0 -1 855 0.01355211</internalNodes>
-          <leafValues>-0.11429157 0.18029752</leafValues></_>
+          <internalNodes>0 -1 639 -0.0111531345</internalNodes>
+          <leafValues>0.23252483 -0.083809294</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 0.0317906</internalNodes>
-          <leafValues>-0.13444589 0.13438824</leafValues></_>
+          <internalNodes>0 -1 806 -0.017016774</internalNodes>
+          <leafValues>-0.37052304 0.061091833</leafValues></_>
         <_>
-          <internalNodes>0 -1 754 -0.0025554816</internalNodes>
-          <leafValues>0.12661698 -0.1493394</leafValues></_>
+          <internalNodes>0 -1 706 0.0027718905</internalNodes>
+          <leafValues>0.05180204 -0.3804412</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 -0.0006634783</internalNodes>
-          <leafValues>0.35660297 -0.053516638</leafValues></_>
+          <internalNodes>0 -1 96 0.0077431044</internalNodes>
+          <leafValues>-0.08939694 0.19900455</leafValues></_>
         <_>
-          <internalNodes>0 -1 372 -0.036345985</internalNodes>
-          <leafValues>-0.32065514 0.059639595</leafValues></_>
+          <internalNodes>0 -1 378 0.0023668653</internalNodes>
+          <leafValues>-0.26820043 0.06954293</leafValues></_>
         <_>
-          <internalNodes>0 -1 515 0.0001765531</internalNodes>
-          <leafValues>-0.115131274 0.12747714</leafValues></_>
+          <internalNodes>0 -1 264 0.060215272</internalNodes>
+          <leafValues>0.06246148 -0.2641082</leafValues></_>
         <_>
-          <internalNodes>0 -1 566 0.0047316095</internalNodes>
-          <leafValues>0.02358845 -0.6309931</leafValues></_>
+          <internalNodes>0 -1 114 -0.0010923387</internalNodes>
+          <leafValues>-0.14089924 0.121795386</leafValues></_>
         <_>
-          <internalNodes>0 -1 637 0.004999317</internalNodes>
-          <leafValues>-0.0740725 0.20622706</leafValues></_>
+          <internalNodes>0 -1 1018 0.0115192905</internalNodes>
+          <leafValues>-0.07562137 0.19332893</leafValues></_>
         <_>
-          <internalNodes>0 -1 800 -0.007389376</internalNodes>
-          <leafValues>-0.4916595 0.027681692</leafValues></_>
+          <internalNodes>0 -1 1209 -0.005053218</internalNodes>
+          <leafValues>-0.28122345 0.057228908</leafValues></_>
         <_>
-          <internalNodes>0 -1 334 -0.0047848094</internalNodes>
-          <leafValues>-0.47444117 0.0306205</leafValues></_>
+          <internalNodes>0 -1 847 -0.049288727</internalNodes>
+          <leafValues>-0.19226183 0.08838366</leafValues></_>
         <_>
-          <internalNodes>0 -1 803 0.00054077106</internalNodes>
-          <leafValues>-0.060440347 0.23905231</leafValues></_>
+          <internalNodes>0 -1 1055 -0.009792959</internalNodes>
+          <leafValues>0.16006552 -0.11035766</leafValues></_>
         <_>
-          <internalNodes>0 -1 942 -0.0002625705</internalNodes>
-          <leafValues>0.12762678 -0.10541611</leafValues></_>
+          <internalNodes>0 -1 305 -0.009919808</internalNodes>
+          <leafValues>0.084910296 -0.22502372</leafValues></_>
         <_>
-          <internalNodes>0 -1 268 -0.46839535</internalNodes>
-          <leafValues>0.8422138 -0.01500609</leafValues></_>
+          <internalNodes>0 -1 81 -0.069951475</internalNodes>
+          <leafValues>-0.3737106 0.040207986</leafValues></_>
         <_>
-          <internalNodes>0 -1 294 0.38452986</internalNodes>
-          <leafValues>-0.020030543 0.61688197</leafValues></_>
+          <internalNodes>0 -1 927 -0.009945017</internalNodes>
+          <leafValues>0.2570492 -0.058767248</leafValues></_>
         <_>
-          <internalNodes>0 -1 1035 0.03291635</internalNodes>
-          <leafValues>-0.047708303 0.2943834</leafValues></_>
+          <internalNodes>0 -1 533 -0.003453868</internalNodes>
+          <leafValues>-0.29878715 0.055557024</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 0.093701124</internalNodes>
-          <leafValues>-0.09410486 0.18597928</leafValues></_>
+          <internalNodes>0 -1 19 -0.013399009</internalNodes>
+          <leafValues>-0.226649 0.05853657</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 -0.013872783</internalNodes>
-          <leafValues>0.17526317 -0.09189773</leafValues></_>
+          <internalNodes>0 -1 118 -3.8310405e-05</internalNodes>
+          <leafValues>0.12645812 -0.10783259</leafValues></_>
         <_>
-          <internalNodes>0 -1 993 0.005226754</internalNodes>
-          <leafValues>0.011124241 -0.8147601</leafValues></_>
+          <internalNodes>0 -1 291 0.00042822765</internalNodes>
+          <leafValues>-0.05769671 0.23772219</leafValues></_>
         <_>
-          <internalNodes>0 -1 44 -0.24046881</internalNodes>
-          <leafValues>0.36702868 -0.04303618</leafValues></_>
+          <internalNodes>0 -1 109 0.0023563672</internalNodes>
+          <leafValues>0.05661777 -0.2422306</leafValues></_>
         <_>
-          <internalNodes>0 -1 857 -0.029353594</internalNodes>
-          <leafValues>-0.28606573 0.051466018</leafValues></_>
+          <internalNodes>0 -1 436 0.000936821</internalNodes>
+          <leafValues>-0.08864597 0.16060057</leafValues></_>
         <_>
-          <internalNodes>0 -1 1178 -0.019837927</internalNodes>
-          <leafValues>-0.9012831 0.0139877405</leafValues></_>
+          <internalNodes>0 -1 179 0.013599598</internalNodes>
+          <leafValues>-0.14216623 0.11750802</leafValues></_>
         <_>
-          <internalNodes>0 -1 408 -0.5430254</internalNodes>
-          <leafValues>0.7871465 -0.021217825</leafValues></_>
+          <internalNodes>0 -1 909 0.004628523</internalNodes>
+          <leafValues>0.037330974 -0.36089543</leafValues></_>
         <_>
-          <internalNodes>0 -1 68 0.011517545</internalNodes>
-          <leafValues>-0.052955545 0.24573441</leafValues></_>
+          <internalNodes>0 -1 1012 -0.0005200435</internalNodes>
+          <leafValues>0.3324737 -0.047621988</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 -0.0069862343</internalNodes>
-          <leafValues>0.19895872 -0.09674265</leafValues></_>
+          <internalNodes>0 -1 514 -0.003305213</internalNodes>
+          <leafValues>-0.738595 0.020838514</leafValues></_>
         <_>
-          <internalNodes>0 -1 400 0.0044741533</internalNodes>
-          <leafValues>0.03100743 -0.47014418</leafValues></_>
+          <internalNodes>0 -1 23 0.001273959</internalNodes>
+          <leafValues>0.106567286 -0.1236441</leafValues></_>
         <_>
-          <internalNodes>0 -1 473 -0.0028536501</internalNodes>
-          <leafValues>0.2615006 -0.05727901</leafValues></_>
+          <internalNodes>0 -1 283 0.0024225693</internalNodes>
+          <leafValues>-0.11859318 0.11599428</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 0.042566195</internalNodes>
-          <leafValues>-0.05964117 0.21505338</leafValues></_>
+          <internalNodes>0 -1 892 0.003215715</internalNodes>
+          <leafValues>0.050059393 -0.25063875</leafValues></_>
         <_>
-          <internalNodes>0 -1 1044 -0.0009799055</internalNodes>
-          <leafValues>0.09015684 -0.19902542</leafValues></_>
+          <internalNodes>0 -1 1168 3.7361235e-05</internalNodes>
+          <leafValues>-0.102667846 0.13580547</leafValues></_>
         <_>
-          <internalNodes>0 -1 539 -0.009221192</internalNodes>
-          <leafValues>-0.29028615 0.059258133</leafValues></_>
+          <internalNodes>0 -1 1186 0.0039596027</internalNodes>
+          <leafValues>0.048429642 -0.30030754</leafValues></_>
         <_>
-          <internalNodes>0 -1 1129 -0.0004078341</internalNodes>
-          <leafValues>0.21350555 -0.06940473</leafValues></_>
+          <internalNodes>0 -1 1057 -0.00029132902</internalNodes>
+          <leafValues>0.22182025 -0.066384286</leafValues></_>
         <_>
-          <internalNodes>0 -1 1081 0.03448677</internalNodes>
-          <leafValues>-0.03265602 0.4135899</leafValues></_>
+          <internalNodes>0 -1 1066 -0.024404736</internalNodes>
+          <leafValues>-0.5874631 0.026454568</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 -0.0054802597</internalNodes>
-          <leafValues>-0.41897827 0.031784687</leafValues></_>
+          <internalNodes>0 -1 1102 -0.0022092713</internalNodes>
+          <leafValues>-0.12149712 0.11458818</leafValues></_>
         <_>
-          <internalNodes>0 -1 580 0.0005591798</internalNodes>
-          <leafValues>-0.05537365 0.24581924</leafValues></_>
+          <internalNodes>0 -1 1176 -0.0036508632</internalNodes>
+          <leafValues>0.27639592 -0.058953647</leafValues></_>
         <_>
-          <internalNodes>0 -1 562 0.007255627</internalNodes>
-          <leafValues>0.023405235 -0.5548838</leafValues></_>
+          <internalNodes>0 -1 420 0.005704316</internalNodes>
+          <leafValues>0.042485584 -0.31463096</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.012035937</internalNodes>
-          <leafValues>-0.14356424 0.08932127</leafValues></_>
+          <internalNodes>0 -1 482 -0.004915622</internalNodes>
+          <leafValues>-0.26111838 0.060090844</leafValues></_>
         <_>
-          <internalNodes>0 -1 85 -0.09088162</internalNodes>
-          <leafValues>0.8084222 -0.018048761</leafValues></_>
+          <internalNodes>0 -1 979 0.00037278287</internalNodes>
+          <leafValues>-0.05979694 0.23560603</leafValues></_>
         <_>
-          <internalNodes>0 -1 753 -0.011437334</internalNodes>
-          <leafValues>-0.37516898 0.041095577</leafValues></_>
+          <internalNodes>0 -1 919 -0.0005443052</internalNodes>
+          <leafValues>0.09482445 -0.14651239</leafValues></_>
         <_>
-          <internalNodes>0 -1 1052 0.0064891567</internalNodes>
-          <leafValues>0.01158655 -0.7828432</leafValues></_>
+          <internalNodes>0 -1 1179 -0.0087458845</internalNodes>
+          <leafValues>-0.64107466 0.01862902</leafValues></_>
         <_>
-          <internalNodes>0 -1 1138 0.00047203613</internalNodes>
-          <leafValues>-0.05539807 0.22870974</leafValues></_>
+          <internalNodes>0 -1 577 -0.0043038065</internalNodes>
+          <leafValues>0.36979815 -0.037863545</leafValues></_>
         <_>
-          <internalNodes>0 -1 578 0.008401481</internalNodes>
-          <leafValues>0.016240165 -0.76479024</leafValues></_>
+          <internalNodes>0 -1 883 0.006555479</internalNodes>
+          <leafValues>-0.08971356 0.15132777</leafValues></_>
         <_>
-          <internalNodes>0 -1 715 -0.0033478276</internalNodes>
-          <leafValues>-0.65431964 0.015662948</leafValues></_>
+          <internalNodes>0 -1 419 0.0030440923</internalNodes>
+          <leafValues>-0.064974666 0.24515283</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 0.000651227</internalNodes>
-          <leafValues>-0.052123796 0.26233876</leafValues></_>
+          <internalNodes>0 -1 374 0.0029104254</internalNodes>
+          <leafValues>0.049572073 -0.30167133</leafValues></_>
         <_>
-          <internalNodes>0 -1 1168 -0.00193354</internalNodes>
-          <leafValues>-0.21589935 0.059886515</leafValues></_>
+          <internalNodes>0 -1 455 -0.0007529539</internalNodes>
+          <leafValues>0.09857996 -0.13432921</leafValues></_>
         <_>
-          <internalNodes>0 -1 1187 -0.00038320114</internalNodes>
-          <leafValues>0.25144523 -0.06531177</leafValues></_>
+          <internalNodes>0 -1 656 -0.0026743242</internalNodes>
+          <leafValues>-0.41825962 0.03227167</leafValues></_>
         <_>
-          <internalNodes>0 -1 908 0.0053538484</internalNodes>
-          <leafValues>0.02778255 -0.52114165</leafValues></_>
+          <internalNodes>0 -1 969 4.270165e-05</internalNodes>
+          <leafValues>-0.08500178 0.15056278</leafValues></_>
         <_>
-          <internalNodes>0 -1 205 -0.0053221527</internalNodes>
-          <leafValues>-0.41215372 0.0289409</leafValues></_>
+          <internalNodes>0 -1 465 -0.046830617</internalNodes>
+          <leafValues>0.2514299 -0.055466108</leafValues></_>
         <_>
-          <internalNodes>0 -1 643 0.0035138282</internalNodes>
-          <leafValues>0.027050933 -0.4642904</leafValues></_>
+          <internalNodes>0 -1 551 -0.004582086</internalNodes>
+          <leafValues>0.083687805 -0.15180467</leafValues></_>
         <_>
-          <internalNodes>0 -1 1062 0.00043744082</internalNodes>
-          <leafValues>-0.053667534 0.24738893</leafValues></_>
+          <internalNodes>0 -1 893 -0.009821059</internalNodes>
+          <leafValues>0.2307776 -0.06331973</leafValues></_>
         <_>
-          <internalNodes>0 -1 1031 -0.027304132</internalNodes>
-          <leafValues>0.41542244 -0.029621042</leafValues></_>
+          <internalNodes>0 -1 48 0.51802087</internalNodes>
+          <leafValues>-0.020380557 0.572575</leafValues></_>
         <_>
-          <internalNodes>0 -1 992 0.011779064</internalNodes>
-          <leafValues>-0.12605774 0.1115241</leafValues></_>
+          <internalNodes>0 -1 168 0.0027120055</internalNodes>
+          <leafValues>-0.047769684 0.25337604</leafValues></_>
         <_>
-          <internalNodes>0 -1 607 0.0040794183</internalNodes>
-          <leafValues>0.019810649 -0.5629188</leafValues></_>
+          <internalNodes>0 -1 290 -0.5688559</internalNodes>
+          <leafValues>0.32663035 -0.03903906</leafValues></_>
         <_>
-          <internalNodes>0 -1 711 0.00052703486</internalNodes>
-          <leafValues>-0.05192755 0.24731995</leafValues></_>
+          <internalNodes>0 -1 871 0.00055033725</internalNodes>
+          <leafValues>-0.043512717 0.3010807</leafValues></_>
         <_>
-          <internalNodes>0 -1 629 0.008213036</internalNodes>
-          <leafValues>0.033473406 -0.38179404</leafValues></_>
+          <internalNodes>0 -1 891 -0.014126851</internalNodes>
+          <leafValues>0.31869328 -0.034750674</leafValues></_>
         <_>
-          <internalNodes>0 -1 504 -0.018886961</internalNodes>
-          <leafValues>-0.7324384 0.015988784</leafValues></_>
+          <internalNodes>0 -1 1009 0.0040161563</internalNodes>
+          <leafValues>0.054065354 -0.3036556</leafValues></_>
         <_>
-          <internalNodes>0 -1 390 -0.00807929</internalNodes>
-          <leafValues>0.17875087 -0.07033409</leafValues></_>
+          <internalNodes>0 -1 398 -0.035821777</internalNodes>
+          <leafValues>0.21917675 -0.05639433</leafValues></_>
         <_>
-          <internalNodes>0 -1 165 0.018187776</internalNodes>
-          <leafValues>-0.06496372 0.20165105</leafValues></_>
+          <internalNodes>0 -1 1047 3.2674376e-05</internalNodes>
+          <leafValues>-0.11627264 0.11292896</leafValues></_>
         <_>
-          <internalNodes>0 -1 0 0.0042994004</internalNodes>
-          <leafValues>0.06547592 -0.23036753</leafValues></_>
+          <internalNodes>0 -1 347 0.0044361623</internalNodes>
+          <leafValues>0.025240244 -0.5344138</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 0.00049739354</internalNodes>
-          <leafValues>-0.0512902 0.2619609</leafValues></_>
+          <internalNodes>0 -1 117 -0.004564169</internalNodes>
+          <leafValues>0.18024877 -0.06401827</leafValues></_>
         <_>
-          <internalNodes>0 -1 1141 -0.0014061008</internalNodes>
-          <leafValues>-0.5147023 0.027063092</leafValues></_>
+          <internalNodes>0 -1 826 0.0030686418</internalNodes>
+          <leafValues>0.038113177 -0.29811847</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 -0.01721262</internalNodes>
-          <leafValues>0.15911353 -0.07748356</leafValues></_>
+          <internalNodes>0 -1 189 0.00052874594</internalNodes>
+          <leafValues>-0.045838833 0.25158983</leafValues></_>
         <_>
-          <internalNodes>0 -1 490 0.0036811759</internalNodes>
-          <leafValues>-0.06938123 0.19188723</leafValues></_>
+          <internalNodes>0 -1 102 0.006753776</internalNodes>
+          <leafValues>0.026809199 -0.4528919</leafValues></_>
         <_>
-          <internalNodes>0 -1 545 -0.008218763</internalNodes>
-          <leafValues>0.114886306 -0.12960744</leafValues></_>
+          <internalNodes>0 -1 89 0.00065433956</internalNodes>
+          <leafValues>-0.066222265 0.16911526</leafValues></_>
         <_>
-          <internalNodes>0 -1 1204 -0.023015328</internalNodes>
-          <leafValues>-0.28090057 0.045421228</leafValues></_>
+          <internalNodes>0 -1 803 0.0057007917</internalNodes>
+          <leafValues>0.02975804 -0.39875433</leafValues></_>
         <_>
-          <internalNodes>0 -1 19 -0.18136466</internalNodes>
-          <leafValues>-0.5428587 0.02092381</leafValues></_>
+          <internalNodes>0 -1 959 -0.015559544</internalNodes>
+          <leafValues>0.47070548 -0.026318787</leafValues></_>
         <_>
-          <internalNodes>0 -1 988 -0.005118635</internalNodes>
-          <leafValues>-0.5927092 0.019479556</leafValues></_>
+          <internalNodes>0 -1 1046 0.027135402</internalNodes>
+          <leafValues>-0.13761254 0.11461007</leafValues></_>
         <_>
-          <internalNodes>0 -1 1170 0.0042359466</internalNodes>
-          <leafValues>0.028674554 -0.40849853</leafValues></_>
+          <internalNodes>0 -1 532 -0.004361868</internalNodes>
+          <leafValues>-0.31738716 0.034175955</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 -0.00042816688</internalNodes>
-          <leafValues>0.23620282 -0.057890385</leafValues></_>
+          <internalNodes>0 -1 131 -0.0136501575</internalNodes>
+          <leafValues>-0.43958473 0.025193391</leafValues></_>
         <_>
-          <internalNodes>0 -1 1159 -0.0010736629</internalNodes>
-          <leafValues>-0.116218865 0.110537834</leafValues></_>
+          <internalNodes>0 -1 1050 -0.0068794033</internalNodes>
+          <leafValues>-0.055368103 0.21473646</leafValues></_>
         <_>
-          <internalNodes>0 -1 651 0.045890737</internalNodes>
-          <leafValues>-0.119828336 0.11451577</leafValues></_>
+          <internalNodes>0 -1 438 -0.0061807493</internalNodes>
+          <leafValues>-0.8953319 0.016028795</leafValues></_>
         <_>
-          <internalNodes>0 -1 1088 0.014274723</internalNodes>
-          <leafValues>0.020505596 -0.6017656</leafValues></_>
+          <internalNodes>0 -1 139 -0.00867482</internalNodes>
+          <leafValues>0.31891367 -0.039334837</leafValues></_>
         <_>
-          <internalNodes>0 -1 1186 -0.00051194115</internalNodes>
-          <leafValues>0.22746208 -0.057120845</leafValues></_>
+          <internalNodes>0 -1 872 0.0037848637</internalNodes>
+          <leafValues>0.015755862 -0.7804062</leafValues></_>
         <_>
-          <internalNodes>0 -1 958 0.0036066142</internalNodes>
-          <leafValues>0.025251364 -0.56173867</leafValues></_>
+          <internalNodes>0 -1 508 0.11900064</internalNodes>
+          <leafValues>-0.02416573 0.55851465</leafValues></_>
         <_>
-          <internalNodes>0 -1 641 -0.0034651577</internalNodes>
-          <leafValues>-0.37340444 0.031441577</leafValues></_>
+          <internalNodes>0 -1 425 -0.012664197</internalNodes>
+          <leafValues>0.07983296 -0.1512515</leafValues></_>
         <_>
-          <internalNodes>0 -1 1183 7.413988e-05</internalNodes>
-          <leafValues>-0.08524949 0.14763021</leafValues></_>
+          <internalNodes>0 -1 562 0.00034643622</internalNodes>
+          <leafValues>-0.060520142 0.22100127</leafValues></_>
         <_>
-          <internalNodes>0 -1 1058 0.005156911</internalNodes>
-          <leafValues>0.01789621 -0.79538053</leafValues></_>
+          <internalNodes>0 -1 0 0.0007408548</internalNodes>
+          <leafValues>0.087431684 -0.13800688</leafValues></_>
         <_>
-          <internalNodes>0 -1 1176 -0.00049699144</internalNodes>
-          <leafValues>0.1916463 -0.065465756</leafValues></_>
+          <internalNodes>0 -1 367 0.0009084522</internalNodes>
+          <leafValues>-0.073228545 0.15842544</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 5.8865662e-05</internalNodes>
-          <leafValues>0.12087167 -0.10469064</leafValues></_>
+          <internalNodes>0 -1 916 -0.00019793151</internalNodes>
+          <leafValues>0.055430908 -0.20674457</leafValues></_>
         <_>
-          <internalNodes>0 -1 924 -0.0027322555</internalNodes>
-          <leafValues>-0.38955846 0.032763164</leafValues></_>
+          <internalNodes>0 -1 390 -0.4989705</internalNodes>
+          <leafValues>0.41566613 -0.030313974</leafValues></_>
         <_>
-          <internalNodes>0 -1 943 -0.0026851906</internalNodes>
-          <leafValues>-0.6566723 0.014540912</leafValues></_>
+          <internalNodes>0 -1 55 -0.012359114</internalNodes>
+          <leafValues>0.18592899 -0.06823534</leafValues></_>
         <_>
-          <internalNodes>0 -1 995 0.00046285123</internalNodes>
-          <leafValues>-0.054312777 0.24460503</leafValues></_>
+          <internalNodes>0 -1 586 0.0005022447</internalNodes>
+          <leafValues>-0.044579122 0.2658865</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 0.007640539</internalNodes>
-          <leafValues>-0.08710366 0.13889018</leafValues></_>
+          <internalNodes>0 -1 24 0.02034071</internalNodes>
+          <leafValues>-0.060479037 0.194971</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 0.0027340655</internalNodes>
-          <leafValues>0.06932131 -0.18807374</leafValues></_>
+          <internalNodes>0 -1 608 3.5441673e-05</internalNodes>
+          <leafValues>-0.12723823 0.10212625</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 0.010257857</internalNodes>
-          <leafValues>-0.064209096 0.19876115</leafValues></_>
+          <internalNodes>0 -1 312 0.005927909</internalNodes>
+          <leafValues>0.016319657 -0.7885026</leafValues></_>
         <_>
-          <internalNodes>0 -1 1037 0.0058650877</internalNodes>
-          <leafValues>-0.09533088 0.13039905</leafValues></_>
+          <internalNodes>0 -1 14 -0.21870446</internalNodes>
+          <leafValues>0.40857998 -0.032526437</leafValues></_>
         <_>
-          <internalNodes>0 -1 422 -0.00040000543</internalNodes>
-          <leafValues>-0.16552034 0.08626518</leafValues></_>
+          <internalNodes>0 -1 774 -0.004615265</internalNodes>
+          <leafValues>-0.71398324 0.018466955</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 0.0588089</internalNodes>
-          <leafValues>-0.021919047 0.651693</leafValues></_>
+          <internalNodes>0 -1 921 4.411531e-05</internalNodes>
+          <leafValues>-0.112427086 0.09858791</leafValues></_>
         <_>
-          <internalNodes>0 -1 824 -0.00057523744</internalNodes>
-          <leafValues>0.30890915 -0.036964566</leafValues></_>
-        <_>
-          <internalNodes>0 -1 824 0.000424878</internalNodes>
-          <leafValues>-0.049407057 0.28766346</leafValues></_>
-        <_>
-          <internalNodes>0 -1 362 0.005581602</internalNodes>
-          <leafValues>0.022230329 -0.6076693</leafValues></_>
+          <internalNodes>0 -1 535 -0.004913603</internalNodes>
+          <leafValues>-0.72626996 0.016053239</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 15 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.0847603</stageThreshold>
+      <stageThreshold>-1.1638536</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 458 0.09087233</internalNodes>
-          <leafValues>-0.24102871 0.2275574</leafValues></_>
+          <internalNodes>0 -1 366 -0.01686945</internalNodes>
+          <leafValues>0.22096986 -0.2846839</leafValues></_>
         <_>
-          <internalNodes>0 -1 436 -0.01204066</internalNodes>
-          <leafValues>0.1258053 -0.3001848</leafValues></_>
+          <internalNodes>0 -1 329 -0.0064182524</internalNodes>
+          <leafValues>0.12041763 -0.36817953</leafValues></_>
         <_>
-          <internalNodes>0 -1 898 0.02208482</internalNodes>
-          <leafValues>-0.11431042 0.20506038</leafValues></_>
+          <internalNodes>0 -1 304 -0.0057555754</internalNodes>
+          <leafValues>-0.19021517 0.20628957</leafValues></_>
         <_>
-          <internalNodes>0 -1 616 0.004836734</internalNodes>
-          <leafValues>0.111523576 -0.34873047</leafValues></_>
+          <internalNodes>0 -1 277 0.12864771</internalNodes>
+          <leafValues>-0.28777525 0.084507346</leafValues></_>
         <_>
-          <internalNodes>0 -1 127 -0.013165049</internalNodes>
-          <leafValues>0.13725534 -0.1846683</leafValues></_>
+          <internalNodes>0 -1 607 0.013399366</internalNodes>
+          <leafValues>0.11061346 -0.31610233</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 0.004376067</internalNodes>
-          <leafValues>-0.12917781 0.13709272</leafValues></_>
+          <internalNodes>0 -1 693 0.0038798852</internalNodes>
+          <leafValues>-0.22766297 0.12496017</leafValues></_>
         <_>
-          <internalNodes>0 -1 677 -0.0011653937</internalNodes>
-          <leafValues>0.11292037 -0.18187006</leafValues></_>
+          <internalNodes>0 -1 1118 -0.034516193</internalNodes>
+          <leafValues>-0.39607957 0.06658694</leafValues></_>
         <_>
-          <internalNodes>0 -1 569 -0.013893752</internalNodes>
-          <leafValues>0.2524549 -0.07179028</leafValues></_>
+          <internalNodes>0 -1 326 3.3549608e-05</internalNodes>
+          <leafValues>-0.14762843 0.13204284</leafValues></_>
         <_>
-          <internalNodes>0 -1 399 -0.06003151</internalNodes>
-          <leafValues>0.34259385 -0.036120996</leafValues></_>
+          <internalNodes>0 -1 1099 -0.005312193</internalNodes>
+          <leafValues>0.21499723 -0.09167906</leafValues></_>
         <_>
-          <internalNodes>0 -1 520 0.019801125</internalNodes>
-          <leafValues>-0.07297069 0.29774693</leafValues></_>
+          <internalNodes>0 -1 490 -0.0051543517</internalNodes>
+          <leafValues>0.1714944 -0.10433167</leafValues></_>
         <_>
-          <internalNodes>0 -1 623 -0.0070576696</internalNodes>
-          <leafValues>-0.46898174 0.013870722</leafValues></_>
+          <internalNodes>0 -1 497 -0.00345613</internalNodes>
+          <leafValues>-0.21300274 0.10646127</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 0.0052972427</internalNodes>
-          <leafValues>0.065876134 -0.27011955</leafValues></_>
+          <internalNodes>0 -1 439 0.00053608255</internalNodes>
+          <leafValues>-0.113138 0.14760837</leafValues></_>
         <_>
-          <internalNodes>0 -1 965 0.013494445</internalNodes>
-          <leafValues>-0.11018982 0.17934087</leafValues></_>
+          <internalNodes>0 -1 66 0.043588534</internalNodes>
+          <leafValues>-0.0104138125 0.6091276</leafValues></_>
         <_>
-          <internalNodes>0 -1 920 0.0004299128</internalNodes>
-          <leafValues>-0.064814836 0.23091042</leafValues></_>
+          <internalNodes>0 -1 866 -0.00095308333</internalNodes>
+          <leafValues>0.044632673 -0.38653523</leafValues></_>
         <_>
-          <internalNodes>0 -1 460 -0.02857631</internalNodes>
-          <leafValues>0.24315788 -0.056083668</leafValues></_>
+          <internalNodes>0 -1 335 0.012107539</internalNodes>
+          <leafValues>-0.05154515 0.31871244</leafValues></_>
         <_>
-          <internalNodes>0 -1 459 0.42089272</internalNodes>
-          <leafValues>-0.019024488 0.8155648</leafValues></_>
+          <internalNodes>0 -1 156 -0.0010077804</internalNodes>
+          <leafValues>-0.11787515 0.13279758</leafValues></_>
         <_>
-          <internalNodes>0 -1 1021 -0.0007935177</internalNodes>
-          <leafValues>-0.1558303 0.102239855</leafValues></_>
+          <internalNodes>0 -1 580 0.0018826907</internalNodes>
+          <leafValues>-0.17648433 0.077258445</leafValues></_>
         <_>
-          <internalNodes>0 -1 975 -0.00052861683</internalNodes>
-          <leafValues>0.3000553 -0.04481047</leafValues></_>
+          <internalNodes>0 -1 443 0.0500152</internalNodes>
+          <leafValues>0.038373455 -0.32829234</leafValues></_>
         <_>
-          <internalNodes>0 -1 1023 0.0028029804</internalNodes>
-          <leafValues>0.028103331 -0.47292173</leafValues></_>
+          <internalNodes>0 -1 545 -0.003111309</internalNodes>
+          <leafValues>-0.36862776 0.0391269</leafValues></_>
         <_>
-          <internalNodes>0 -1 884 0.0040704785</internalNodes>
-          <leafValues>0.043419957 -0.33044904</leafValues></_>
+          <internalNodes>0 -1 3 0.0018164236</internalNodes>
+          <leafValues>0.058396187 -0.21210036</leafValues></_>
         <_>
-          <internalNodes>0 -1 967 0.0055623213</internalNodes>
-          <leafValues>0.024310686 -0.5404517</leafValues></_>
+          <internalNodes>0 -1 8 -0.0029206388</internalNodes>
+          <leafValues>-0.3567434 0.037925713</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 -0.576698</internalNodes>
-          <leafValues>0.4070521 -0.040697813</leafValues></_>
+          <internalNodes>0 -1 1064 -0.0004057852</internalNodes>
+          <leafValues>0.2891792 -0.050251693</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 -0.00046527348</internalNodes>
-          <leafValues>0.25948632 -0.05642009</leafValues></_>
+          <internalNodes>0 -1 691 -0.004348643</internalNodes>
+          <leafValues>-0.40401235 0.03656776</leafValues></_>
         <_>
-          <internalNodes>0 -1 1010 0.005799886</internalNodes>
-          <leafValues>0.02582704 -0.50293285</leafValues></_>
+          <internalNodes>0 -1 544 -0.00038464012</internalNodes>
+          <leafValues>0.22237274 -0.05784865</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 0.008997727</internalNodes>
-          <leafValues>0.03948247 -0.32643056</leafValues></_>
+          <internalNodes>0 -1 548 0.004831249</internalNodes>
+          <leafValues>0.026860472 -0.50444597</leafValues></_>
         <_>
-          <internalNodes>0 -1 731 -0.00039340474</internalNodes>
-          <leafValues>0.16656357 -0.08400292</leafValues></_>
+          <internalNodes>0 -1 201 0.0009840379</internalNodes>
+          <leafValues>0.103710465 -0.114528425</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 -0.009497107</internalNodes>
-          <leafValues>0.16028787 -0.08960141</leafValues></_>
+          <internalNodes>0 -1 428 0.0035583018</internalNodes>
+          <leafValues>-0.101635635 0.11164012</leafValues></_>
         <_>
-          <internalNodes>0 -1 919 -0.011546614</internalNodes>
-          <leafValues>0.21906006 -0.065337755</leafValues></_>
+          <internalNodes>0 -1 522 -0.002020083</internalNodes>
+          <leafValues>0.12339356 -0.11161171</leafValues></_>
         <_>
-          <internalNodes>0 -1 383 0.029793752</internalNodes>
-          <leafValues>-0.099590294 0.17126293</leafValues></_>
+          <internalNodes>0 -1 930 0.0005644943</internalNodes>
+          <leafValues>-0.04088535 0.29016083</leafValues></_>
         <_>
-          <internalNodes>0 -1 1151 3.6131372e-05</internalNodes>
-          <leafValues>-0.09665648 0.1331065</leafValues></_>
+          <internalNodes>0 -1 1082 0.0040742825</internalNodes>
+          <leafValues>0.017463362 -0.804818</leafValues></_>
         <_>
-          <internalNodes>0 -1 1170 -0.002514312</internalNodes>
-          <leafValues>-0.32601938 0.042104688</leafValues></_>
+          <internalNodes>0 -1 298 -0.0038476903</internalNodes>
+          <leafValues>-0.29400843 0.036354367</leafValues></_>
         <_>
-          <internalNodes>0 -1 1131 0.016405765</internalNodes>
-          <leafValues>-0.052819867 0.284434</leafValues></_>
+          <internalNodes>0 -1 982 0.0063602296</internalNodes>
+          <leafValues>-0.06794869 0.18222846</leafValues></_>
         <_>
-          <internalNodes>0 -1 160 -0.0076014455</internalNodes>
-          <leafValues>-0.64127904 0.024010086</leafValues></_>
+          <internalNodes>0 -1 1197 1.2510548e-05</internalNodes>
+          <leafValues>-0.091797054 0.13866508</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 0.000698044</internalNodes>
-          <leafValues>-0.049972776 0.29332086</leafValues></_>
+          <internalNodes>0 -1 828 -0.0009054672</internalNodes>
+          <leafValues>-0.17026646 0.07902113</leafValues></_>
         <_>
-          <internalNodes>0 -1 1200 0.0064383587</internalNodes>
-          <leafValues>0.023370188 -0.6505417</leafValues></_>
+          <internalNodes>0 -1 938 -0.03395518</internalNodes>
+          <leafValues>-0.29932195 0.036638062</leafValues></_>
         <_>
-          <internalNodes>0 -1 1126 -0.020363757</internalNodes>
-          <leafValues>0.21742888 -0.063302256</leafValues></_>
+          <internalNodes>0 -1 840 -0.009993654</internalNodes>
+          <leafValues>0.1442837 -0.102294035</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 -0.14088793</internalNodes>
-          <leafValues>0.936337 -0.011834707</leafValues></_>
+          <internalNodes>0 -1 1090 -0.00045834098</internalNodes>
+          <leafValues>0.26775032 -0.043152157</leafValues></_>
         <_>
-          <internalNodes>0 -1 461 -0.011242051</internalNodes>
-          <leafValues>-0.6455281 0.025721436</leafValues></_>
+          <internalNodes>0 -1 1162 -0.010203044</internalNodes>
+          <leafValues>-0.7961442 0.015464717</leafValues></_>
         <_>
-          <internalNodes>0 -1 98 -0.004816054</internalNodes>
-          <leafValues>0.10173809 -0.12009881</leafValues></_>
+          <internalNodes>0 -1 1144 -0.00094271824</internalNodes>
+          <leafValues>-0.20540878 0.05142328</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 0.025311226</internalNodes>
-          <leafValues>-0.051381677 0.3071892</leafValues></_>
+          <internalNodes>0 -1 997 0.014045348</internalNodes>
+          <leafValues>-0.06906628 0.20487455</leafValues></_>
         <_>
-          <internalNodes>0 -1 537 0.022274574</internalNodes>
-          <leafValues>0.03345723 -0.4646547</leafValues></_>
+          <internalNodes>0 -1 1156 -0.0011165016</internalNodes>
+          <leafValues>-0.11707128 0.09599932</leafValues></_>
         <_>
-          <internalNodes>0 -1 444 0.00036487693</internalNodes>
-          <leafValues>-0.065494396 0.19092068</leafValues></_>
+          <internalNodes>0 -1 1020 -0.002096332</internalNodes>
+          <leafValues>0.063616656 -0.20649073</leafValues></_>
         <_>
-          <internalNodes>0 -1 782 0.0037888915</internalNodes>
-          <leafValues>0.027680213 -0.44264868</leafValues></_>
+          <internalNodes>0 -1 519 0.014524602</internalNodes>
+          <leafValues>-0.029109092 0.4254126</leafValues></_>
         <_>
-          <internalNodes>0 -1 866 0.04710675</internalNodes>
-          <leafValues>0.015413475 -0.82759535</leafValues></_>
+          <internalNodes>0 -1 467 -0.0026359642</internalNodes>
+          <leafValues>-0.32709858 0.037755605</leafValues></_>
         <_>
-          <internalNodes>0 -1 454 0.046734564</internalNodes>
-          <leafValues>0.024596622 -0.43932185</leafValues></_>
+          <internalNodes>0 -1 793 -0.0005825645</internalNodes>
+          <leafValues>0.048385017 -0.22718196</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 -0.00036962616</internalNodes>
-          <leafValues>0.20687015 -0.058749724</leafValues></_>
+          <internalNodes>0 -1 663 -0.004167501</internalNodes>
+          <leafValues>-0.11180909 0.10561257</leafValues></_>
         <_>
-          <internalNodes>0 -1 222 -0.003506733</internalNodes>
-          <leafValues>-0.43037018 0.029273285</leafValues></_>
+          <internalNodes>0 -1 228 -0.2883434</internalNodes>
+          <leafValues>0.5787281 -0.026132314</leafValues></_>
         <_>
-          <internalNodes>0 -1 418 0.009296406</internalNodes>
-          <leafValues>0.01811114 -0.64050376</leafValues></_>
+          <internalNodes>0 -1 995 -0.008180555</internalNodes>
+          <leafValues>0.055657953 -0.21250689</leafValues></_>
         <_>
-          <internalNodes>0 -1 22 -0.61225677</internalNodes>
-          <leafValues>-0.48078743 0.021297326</leafValues></_>
+          <internalNodes>0 -1 823 0.00025290635</internalNodes>
+          <leafValues>-0.0833891 0.16300073</leafValues></_>
         <_>
-          <internalNodes>0 -1 208 -0.007579423</internalNodes>
-          <leafValues>-0.61126196 0.016715853</leafValues></_>
+          <internalNodes>0 -1 1071 0.0029245347</internalNodes>
+          <leafValues>0.026502408 -0.5233787</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 -0.0006272398</internalNodes>
-          <leafValues>0.2670097 -0.048541855</leafValues></_>
+          <internalNodes>0 -1 736 -0.0056632794</internalNodes>
+          <leafValues>-0.89425176 0.00897041</leafValues></_>
         <_>
-          <internalNodes>0 -1 1208 0.0085325735</internalNodes>
-          <leafValues>0.022470692 -0.5620048</leafValues></_>
+          <internalNodes>0 -1 723 0.00031573942</internalNodes>
+          <leafValues>-0.054094102 0.21306929</leafValues></_>
         <_>
-          <internalNodes>0 -1 1002 0.002428263</internalNodes>
-          <leafValues>0.044717878 -0.24930829</leafValues></_>
+          <internalNodes>0 -1 1036 0.0025868632</internalNodes>
+          <leafValues>0.01719142 -0.70362777</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 0.17070353</internalNodes>
-          <leafValues>-0.01830714 0.70031893</leafValues></_>
+          <internalNodes>0 -1 923 0.0068993038</internalNodes>
+          <leafValues>0.01543332 -0.62013596</leafValues></_>
         <_>
-          <internalNodes>0 -1 969 -0.000519224</internalNodes>
-          <leafValues>0.28622273 -0.036765464</leafValues></_>
+          <internalNodes>0 -1 930 -0.00049804774</internalNodes>
+          <leafValues>0.2747909 -0.043731194</leafValues></_>
         <_>
-          <internalNodes>0 -1 1082 0.008365848</internalNodes>
-          <leafValues>0.0151411295 -0.76974416</leafValues></_>
+          <internalNodes>0 -1 124 0.00027711433</internalNodes>
+          <leafValues>0.07492923 -0.156282</leafValues></_>
         <_>
-          <internalNodes>0 -1 7 0.0024616467</internalNodes>
-          <leafValues>0.058293328 -0.19330145</leafValues></_>
+          <internalNodes>0 -1 1097 0.010564454</internalNodes>
+          <leafValues>-0.05168475 0.22032033</leafValues></_>
         <_>
-          <internalNodes>0 -1 163 -0.007329219</internalNodes>
-          <leafValues>-0.22852713 0.052186236</leafValues></_>
+          <internalNodes>0 -1 199 -0.0029310265</internalNodes>
+          <leafValues>-0.39770597 0.030308975</leafValues></_>
         <_>
-          <internalNodes>0 -1 969 0.00040367898</internalNodes>
-          <leafValues>-0.056936346 0.2202768</leafValues></_>
+          <internalNodes>0 -1 1122 -0.0059776194</internalNodes>
+          <leafValues>0.13151476 -0.087005295</leafValues></_>
         <_>
-          <internalNodes>0 -1 493 0.0040488644</internalNodes>
-          <leafValues>0.038118254 -0.34942645</leafValues></_>
+          <internalNodes>0 -1 1035 0.0012830258</internalNodes>
+          <leafValues>0.046816055 -0.21952604</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 0.013006909</internalNodes>
-          <leafValues>0.010528532 -0.95338076</leafValues></_>
+          <internalNodes>0 -1 1130 3.964755e-05</internalNodes>
+          <leafValues>-0.093612745 0.116473794</leafValues></_>
         <_>
-          <internalNodes>0 -1 337 0.0017848461</internalNodes>
-          <leafValues>0.10760771 -0.107967004</leafValues></_>
+          <internalNodes>0 -1 820 -0.016777854</internalNodes>
+          <leafValues>0.17763142 -0.067103304</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 0.0056626555</internalNodes>
-          <leafValues>0.018223533 -0.6698708</leafValues></_>
+          <internalNodes>0 -1 986 -3.229828e-05</internalNodes>
+          <leafValues>0.1149286 -0.09602895</leafValues></_>
         <_>
-          <internalNodes>0 -1 948 -0.0013525955</internalNodes>
-          <leafValues>0.07136678 -0.16544385</leafValues></_>
+          <internalNodes>0 -1 112 -3.4309305e-05</internalNodes>
+          <leafValues>0.113685265 -0.095795475</leafValues></_>
         <_>
-          <internalNodes>0 -1 204 0.002592205</internalNodes>
-          <leafValues>-0.061378926 0.2087862</leafValues></_>
+          <internalNodes>0 -1 61 0.009613757</internalNodes>
+          <leafValues>-0.031406667 0.36713183</leafValues></_>
         <_>
-          <internalNodes>0 -1 6 -0.0085639</internalNodes>
-          <leafValues>-0.22138096 0.054199114</leafValues></_>
+          <internalNodes>0 -1 69 -0.008199075</internalNodes>
+          <leafValues>0.15337427 -0.07375335</leafValues></_>
         <_>
-          <internalNodes>0 -1 973 0.0003225078</internalNodes>
-          <leafValues>-0.06554556 0.19788297</leafValues></_>
+          <internalNodes>0 -1 282 0.008577375</internalNodes>
+          <leafValues>0.01758605 -0.6307112</leafValues></_>
         <_>
-          <internalNodes>0 -1 487 -0.0043861372</internalNodes>
-          <leafValues>-0.29192087 0.0440349</leafValues></_>
+          <internalNodes>0 -1 839 -0.00012766483</internalNodes>
+          <leafValues>0.13605432 -0.0798921</leafValues></_>
         <_>
-          <internalNodes>0 -1 820 0.0039367247</internalNodes>
-          <leafValues>-0.025771832 0.5246574</leafValues></_>
+          <internalNodes>0 -1 289 -0.2639175</internalNodes>
+          <leafValues>0.5464809 -0.019208651</leafValues></_>
         <_>
-          <internalNodes>0 -1 1188 -0.002080668</internalNodes>
-          <leafValues>-0.9025339 0.016716182</leafValues></_>
+          <internalNodes>0 -1 1080 -0.00066370715</internalNodes>
+          <leafValues>0.27137613 -0.04147194</leafValues></_>
         <_>
-          <internalNodes>0 -1 1080 0.0003977082</internalNodes>
-          <leafValues>-0.062701434 0.19778591</leafValues></_>
+          <internalNodes>0 -1 1145 0.0024863726</internalNodes>
+          <leafValues>0.039809268 -0.28416148</leafValues></_>
         <_>
-          <internalNodes>0 -1 782 -0.002550282</internalNodes>
-          <leafValues>-0.2710248 0.04540164</leafValues></_>
+          <internalNodes>0 -1 575 0.21095677</internalNodes>
+          <leafValues>-0.014789223 0.83263063</leafValues></_>
         <_>
-          <internalNodes>0 -1 75 0.59434825</internalNodes>
-          <leafValues>-0.014974044 0.85505664</leafValues></_>
+          <internalNodes>0 -1 837 0.04184778</internalNodes>
+          <leafValues>0.021609137 -0.63467205</leafValues></_>
         <_>
-          <internalNodes>0 -1 1094 0.00021715289</internalNodes>
-          <leafValues>-0.05876508 0.19033852</leafValues></_>
+          <internalNodes>0 -1 846 -0.014471183</internalNodes>
+          <leafValues>0.12161404 -0.08802042</leafValues></_>
         <_>
-          <internalNodes>0 -1 725 0.017060079</internalNodes>
-          <leafValues>-0.05085553 0.22333737</leafValues></_>
+          <internalNodes>0 -1 851 -0.0027177949</internalNodes>
+          <leafValues>-0.18101841 0.07280386</leafValues></_>
         <_>
-          <internalNodes>0 -1 1032 -0.006602429</internalNodes>
-          <leafValues>0.17521739 -0.080356844</leafValues></_>
+          <internalNodes>0 -1 159 -0.025587495</internalNodes>
+          <leafValues>0.2702368 -0.045319825</leafValues></_>
         <_>
-          <internalNodes>0 -1 598 -0.002328212</internalNodes>
-          <leafValues>0.10333226 -0.1276622</leafValues></_>
+          <internalNodes>0 -1 357 0.0064701755</internalNodes>
+          <leafValues>0.015241792 -0.8904298</leafValues></_>
         <_>
-          <internalNodes>0 -1 678 -0.0026571811</internalNodes>
-          <leafValues>-0.29813442 0.04196708</leafValues></_>
+          <internalNodes>0 -1 210 0.017807823</internalNodes>
+          <leafValues>-0.0600776 0.18074945</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 -0.013989113</internalNodes>
-          <leafValues>-1. 0.010626443</leafValues></_>
+          <internalNodes>0 -1 134 0.034311306</internalNodes>
+          <leafValues>-0.077879205 0.18542463</leafValues></_>
         <_>
-          <internalNodes>0 -1 786 -0.023516368</internalNodes>
-          <leafValues>0.35760963 -0.03528972</leafValues></_>
+          <internalNodes>0 -1 460 0.08421085</internalNodes>
+          <leafValues>0.018926006 -0.5698404</leafValues></_>
         <_>
-          <internalNodes>0 -1 1012 -0.0002626243</internalNodes>
-          <leafValues>0.10919408 -0.10200265</leafValues></_>
+          <internalNodes>0 -1 128 -3.386906e-05</internalNodes>
+          <leafValues>0.11899414 -0.08851298</leafValues></_>
         <_>
-          <internalNodes>0 -1 542 -0.00048407735</internalNodes>
-          <leafValues>0.22219092 -0.052566648</leafValues></_>
+          <internalNodes>0 -1 767 -0.0008800834</internalNodes>
+          <leafValues>-0.14180775 0.0735863</leafValues></_>
         <_>
-          <internalNodes>0 -1 36 8.1604754e-05</internalNodes>
-          <leafValues>0.10066567 -0.11644129</leafValues></_>
+          <internalNodes>0 -1 286 -0.0023678811</internalNodes>
+          <leafValues>-0.20631732 0.050849278</leafValues></_>
         <_>
-          <internalNodes>0 -1 359 0.0042429445</internalNodes>
-          <leafValues>0.021392282 -0.5122322</leafValues></_>
+          <internalNodes>0 -1 953 -0.00039992522</internalNodes>
+          <leafValues>0.21312305 -0.04847287</leafValues></_>
         <_>
-          <internalNodes>0 -1 48 -0.023341369</internalNodes>
-          <leafValues>0.22880954 -0.050608244</leafValues></_>
+          <internalNodes>0 -1 980 0.0081505235</internalNodes>
+          <leafValues>0.012674722 -0.8149839</leafValues></_>
         <_>
-          <internalNodes>0 -1 437 0.00093710044</internalNodes>
-          <leafValues>-0.044205282 0.26413667</leafValues></_>
+          <internalNodes>0 -1 670 -0.008509984</internalNodes>
+          <leafValues>-0.5210039 0.015776828</leafValues></_>
         <_>
-          <internalNodes>0 -1 326 -0.064213365</internalNodes>
-          <leafValues>-0.27779412 0.04850029</leafValues></_>
+          <internalNodes>0 -1 432 0.007847611</internalNodes>
+          <leafValues>-0.047520798 0.2132273</leafValues></_>
         <_>
-          <internalNodes>0 -1 37 0.005345321</internalNodes>
-          <leafValues>0.035903376 -0.31190458</leafValues></_>
+          <internalNodes>0 -1 248 -0.00892721</internalNodes>
+          <leafValues>0.15521352 -0.09101188</leafValues></_>
         <_>
-          <internalNodes>0 -1 511 -0.06932402</internalNodes>
-          <leafValues>0.4610052 -0.026921839</leafValues></_>
+          <internalNodes>0 -1 191 -0.015861265</internalNodes>
+          <leafValues>-0.4463166 0.022566125</leafValues></_>
         <_>
-          <internalNodes>0 -1 646 0.0052944752</internalNodes>
-          <leafValues>0.019545496 -0.64506227</leafValues></_>
+          <internalNodes>0 -1 1031 0.00058984617</internalNodes>
+          <leafValues>-0.0488471 0.2142033</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 0.0003749181</internalNodes>
-          <leafValues>-0.057486795 0.20687208</leafValues></_>
+          <internalNodes>0 -1 711 -0.0027095939</internalNodes>
+          <leafValues>-0.5788501 0.019342514</leafValues></_>
         <_>
-          <internalNodes>0 -1 1034 0.0061566173</internalNodes>
-          <leafValues>0.017127171 -0.64115226</leafValues></_>
+          <internalNodes>0 -1 586 -0.00062245125</internalNodes>
+          <leafValues>0.3125032 -0.037809625</leafValues></_>
         <_>
-          <internalNodes>0 -1 449 -0.00082107657</internalNodes>
-          <leafValues>-0.13200447 0.08483436</leafValues></_>
+          <internalNodes>0 -1 196 0.0021157628</internalNodes>
+          <leafValues>0.053653892 -0.2171621</leafValues></_>
         <_>
-          <internalNodes>0 -1 783 -0.002737014</internalNodes>
-          <leafValues>0.23098668 -0.05136286</leafValues></_>
+          <internalNodes>0 -1 1138 -0.060946297</internalNodes>
+          <leafValues>0.84075016 -0.011934612</leafValues></_>
         <_>
-          <internalNodes>0 -1 573 0.008988617</internalNodes>
-          <leafValues>0.01802576 -0.74387884</leafValues></_>
+          <internalNodes>0 -1 912 -0.0051936475</internalNodes>
+          <leafValues>-0.3527487 0.034440883</leafValues></_>
         <_>
-          <internalNodes>0 -1 126 0.012458399</internalNodes>
-          <leafValues>-0.07795335 0.17158885</leafValues></_>
+          <internalNodes>0 -1 321 0.07101207</internalNodes>
+          <leafValues>0.008214072 -1.</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 0.03440682</internalNodes>
-          <leafValues>-0.14370546 0.08850296</leafValues></_>
+          <internalNodes>0 -1 252 0.0032655855</internalNodes>
+          <leafValues>0.014789946 -0.5002773</leafValues></_>
         <_>
-          <internalNodes>0 -1 869 -0.006349321</internalNodes>
-          <leafValues>0.21545497 -0.0644125</leafValues></_>
+          <internalNodes>0 -1 380 0.5943649</internalNodes>
+          <leafValues>0.030524226 -0.28790477</leafValues></_>
         <_>
-          <internalNodes>0 -1 788 -0.08116242</internalNodes>
-          <leafValues>-0.24929632 0.055530604</leafValues></_>
+          <internalNodes>0 -1 1175 0.0032755355</internalNodes>
+          <leafValues>-0.081246056 0.1492643</leafValues></_>
         <_>
-          <internalNodes>0 -1 625 0.0036789058</internalNodes>
-          <leafValues>0.021291755 -0.5068627</leafValues></_>
+          <internalNodes>0 -1 998 -0.018548833</internalNodes>
+          <leafValues>0.17875046 -0.07081558</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 16 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.0925707</stageThreshold>
+      <stageThreshold>-1.1327617</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 338 0.07129995</internalNodes>
-          <leafValues>-0.2889706 0.17389864</leafValues></_>
+          <internalNodes>0 -1 881 -0.003585416</internalNodes>
+          <leafValues>0.24337205 -0.22912966</leafValues></_>
         <_>
-          <internalNodes>0 -1 664 0.012240707</internalNodes>
-          <leafValues>-0.1640188 0.20974389</leafValues></_>
+          <internalNodes>0 -1 470 -0.016767608</internalNodes>
+          <leafValues>0.27095556 -0.16023652</leafValues></_>
         <_>
-          <internalNodes>0 -1 956 -0.010016976</internalNodes>
-          <leafValues>0.105676726 -0.2597888</leafValues></_>
+          <internalNodes>0 -1 78 0.008005157</internalNodes>
+          <leafValues>-0.25564498 0.1320254</leafValues></_>
         <_>
-          <internalNodes>0 -1 883 -0.003458377</internalNodes>
-          <leafValues>-0.18662013 0.17395847</leafValues></_>
+          <internalNodes>0 -1 960 -0.0007876911</internalNodes>
+          <leafValues>0.07140745 -0.3549221</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 -0.0046896534</internalNodes>
-          <leafValues>-0.2959384 0.04073782</leafValues></_>
+          <internalNodes>0 -1 542 0.0053243674</internalNodes>
+          <leafValues>0.077615544 -0.33040833</leafValues></_>
         <_>
-          <internalNodes>0 -1 814 -0.008201338</internalNodes>
-          <leafValues>0.1218875 -0.16431007</leafValues></_>
+          <internalNodes>0 -1 314 0.019130457</internalNodes>
+          <leafValues>-0.16668335 0.17395736</leafValues></_>
         <_>
-          <internalNodes>0 -1 914 -0.028172059</internalNodes>
-          <leafValues>0.22528669 -0.12788936</leafValues></_>
+          <internalNodes>0 -1 1205 -0.00857171</internalNodes>
+          <leafValues>-0.29773512 0.053930044</leafValues></_>
         <_>
-          <internalNodes>0 -1 709 0.017700944</internalNodes>
-          <leafValues>-0.016281148 0.32255775</leafValues></_>
+          <internalNodes>0 -1 54 -4.8426147e-05</internalNodes>
+          <leafValues>0.20991303 -0.088767774</leafValues></_>
         <_>
-          <internalNodes>0 -1 720 0.019065488</internalNodes>
-          <leafValues>-0.08109593 0.2795519</leafValues></_>
+          <internalNodes>0 -1 58 0.028555015</internalNodes>
+          <leafValues>-0.095491156 0.25207332</leafValues></_>
         <_>
-          <internalNodes>0 -1 392 0.0019655982</internalNodes>
-          <leafValues>0.13319962 -0.14180134</leafValues></_>
+          <internalNodes>0 -1 325 0.010610988</internalNodes>
+          <leafValues>-0.059473526 0.23068209</leafValues></_>
         <_>
-          <internalNodes>0 -1 212 -0.019042233</internalNodes>
-          <leafValues>0.18595077 -0.09927402</leafValues></_>
+          <internalNodes>0 -1 859 -0.00450207</internalNodes>
+          <leafValues>-0.28214654 0.076095425</leafValues></_>
         <_>
-          <internalNodes>0 -1 896 -0.0034417834</internalNodes>
-          <leafValues>-0.3749619 0.054899316</leafValues></_>
+          <internalNodes>0 -1 604 0.0065354137</internalNodes>
+          <leafValues>0.035841465 -0.35008055</leafValues></_>
         <_>
-          <internalNodes>0 -1 946 -0.00032335066</internalNodes>
-          <leafValues>0.24777137 -0.06825306</leafValues></_>
+          <internalNodes>0 -1 972 0.006087291</internalNodes>
+          <leafValues>-0.094461724 0.18265328</leafValues></_>
         <_>
-          <internalNodes>0 -1 982 -0.0023124928</internalNodes>
-          <leafValues>-0.17532426 0.080085106</leafValues></_>
+          <internalNodes>0 -1 683 -0.0082069</internalNodes>
+          <leafValues>0.0949192 -0.19417398</leafValues></_>
         <_>
-          <internalNodes>0 -1 941 -0.001632537</internalNodes>
-          <leafValues>0.1311573 -0.13400048</leafValues></_>
+          <internalNodes>0 -1 745 -0.0017547037</internalNodes>
+          <leafValues>-0.19959137 0.09256967</leafValues></_>
         <_>
-          <internalNodes>0 -1 546 -0.0068705836</internalNodes>
-          <leafValues>-0.41838196 0.03146117</leafValues></_>
+          <internalNodes>0 -1 17 0.007354173</internalNodes>
+          <leafValues>0.07626312 -0.19841462</leafValues></_>
         <_>
-          <internalNodes>0 -1 206 0.009659844</internalNodes>
-          <leafValues>-0.03911227 0.4614164</leafValues></_>
+          <internalNodes>0 -1 13 0.0021083974</internalNodes>
+          <leafValues>0.11442781 -0.163682</leafValues></_>
         <_>
-          <internalNodes>0 -1 343 0.0005010267</internalNodes>
-          <leafValues>-0.0546029 0.25478655</leafValues></_>
+          <internalNodes>0 -1 479 -0.01031938</internalNodes>
+          <leafValues>-0.32823977 0.05462739</leafValues></_>
         <_>
-          <internalNodes>0 -1 369 0.07652082</internalNodes>
-          <leafValues>0.045871943 -0.32707992</leafValues></_>
+          <internalNodes>0 -1 815 -0.00043260277</internalNodes>
+          <leafValues>0.27630606 -0.051766045</leafValues></_>
         <_>
-          <internalNodes>0 -1 90 -0.12936842</internalNodes>
-          <leafValues>-0.26898244 0.04811228</leafValues></_>
+          <internalNodes>0 -1 815 0.00037668552</internalNodes>
+          <leafValues>-0.05679053 0.25820738</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 -0.005324386</internalNodes>
-          <leafValues>-0.47891158 0.022964228</leafValues></_>
+          <internalNodes>0 -1 6 -0.0032232832</internalNodes>
+          <leafValues>-0.22845161 0.064764045</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 0.0006766821</internalNodes>
-          <leafValues>-0.04019526 0.33760533</leafValues></_>
+          <internalNodes>0 -1 1194 2.509284e-05</internalNodes>
+          <leafValues>-0.09850471 0.14494552</leafValues></_>
         <_>
-          <internalNodes>0 -1 1202 0.0033681523</internalNodes>
-          <leafValues>0.036350813 -0.39577267</leafValues></_>
+          <internalNodes>0 -1 349 0.17700714</internalNodes>
+          <leafValues>-0.04690349 0.34127933</leafValues></_>
         <_>
-          <internalNodes>0 -1 917 0.00031879582</internalNodes>
-          <leafValues>-0.06640474 0.20648268</leafValues></_>
+          <internalNodes>0 -1 238 -3.8622813e-05</internalNodes>
+          <leafValues>0.11442254 -0.13075295</leafValues></_>
         <_>
-          <internalNodes>0 -1 928 0.022455895</internalNodes>
-          <leafValues>-0.039702725 0.35240462</leafValues></_>
+          <internalNodes>0 -1 265 -0.014388396</internalNodes>
+          <leafValues>0.14807707 -0.091117874</leafValues></_>
         <_>
-          <internalNodes>0 -1 1102 -0.009259891</internalNodes>
-          <leafValues>0.15668108 -0.09452464</leafValues></_>
+          <internalNodes>0 -1 462 0.0013058165</internalNodes>
+          <leafValues>-0.16816865 0.092613526</leafValues></_>
         <_>
-          <internalNodes>0 -1 1119 0.0063223336</internalNodes>
-          <leafValues>0.053992312 -0.28269696</leafValues></_>
+          <internalNodes>0 -1 348 -0.0020535234</internalNodes>
+          <leafValues>0.26846898 -0.05629361</leafValues></_>
         <_>
-          <internalNodes>0 -1 1033 -0.043806925</internalNodes>
-          <leafValues>0.2402081 -0.053687103</leafValues></_>
+          <internalNodes>0 -1 1184 0.0003937207</internalNodes>
+          <leafValues>-0.05260382 0.21539435</leafValues></_>
         <_>
-          <internalNodes>0 -1 213 -0.2502548</internalNodes>
-          <leafValues>0.38439944 -0.034014747</leafValues></_>
+          <internalNodes>0 -1 946 -0.000353617</internalNodes>
+          <leafValues>-0.1489993 0.07880898</leafValues></_>
         <_>
-          <internalNodes>0 -1 556 0.0056436546</internalNodes>
-          <leafValues>0.054999694 -0.29995003</leafValues></_>
+          <internalNodes>0 -1 689 0.0037446485</internalNodes>
+          <leafValues>0.038465757 -0.30531847</leafValues></_>
         <_>
-          <internalNodes>0 -1 1020 -0.00024636753</internalNodes>
-          <leafValues>0.1822582 -0.07540448</leafValues></_>
+          <internalNodes>0 -1 19 0.014374511</internalNodes>
+          <leafValues>0.04634837 -0.23448765</leafValues></_>
         <_>
-          <internalNodes>0 -1 847 -0.004021328</internalNodes>
-          <leafValues>-0.73096865 0.017095232</leafValues></_>
+          <internalNodes>0 -1 50 -0.0021104668</internalNodes>
+          <leafValues>-0.16402626 0.069245756</leafValues></_>
         <_>
-          <internalNodes>0 -1 227 0.0032333904</internalNodes>
-          <leafValues>-0.075266615 0.19003914</leafValues></_>
+          <internalNodes>0 -1 529 0.003512437</internalNodes>
+          <leafValues>0.062266648 -0.20076823</leafValues></_>
         <_>
-          <internalNodes>0 -1 873 -0.0034938871</internalNodes>
-          <leafValues>-0.3776153 0.034491036</leafValues></_>
+          <internalNodes>0 -1 84 0.00031038755</internalNodes>
+          <leafValues>-0.058252487 0.22133736</leafValues></_>
         <_>
-          <internalNodes>0 -1 874 0.10986504</internalNodes>
-          <leafValues>-0.014642385 0.9144703</leafValues></_>
+          <internalNodes>0 -1 1034 4.755961e-05</internalNodes>
+          <leafValues>-0.1061717 0.11672152</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 0.006660278</internalNodes>
-          <leafValues>0.018124001 -0.89049286</leafValues></_>
+          <internalNodes>0 -1 115 -0.00273795</internalNodes>
+          <leafValues>-0.25083798 0.04270297</leafValues></_>
         <_>
-          <internalNodes>0 -1 1173 0.00016281346</internalNodes>
-          <leafValues>-0.07570295 0.15955162</leafValues></_>
+          <internalNodes>0 -1 1172 -0.008603499</internalNodes>
+          <leafValues>0.10982594 -0.10150363</leafValues></_>
         <_>
-          <internalNodes>0 -1 560 0.008484026</internalNodes>
-          <leafValues>0.025211267 -0.4759465</leafValues></_>
+          <internalNodes>0 -1 700 0.0031754002</internalNodes>
+          <leafValues>-0.07011301 0.20549369</leafValues></_>
         <_>
-          <internalNodes>0 -1 1173 -0.00041355117</internalNodes>
-          <leafValues>0.21425799 -0.059888784</leafValues></_>
+          <internalNodes>0 -1 1164 -0.0087609235</internalNodes>
+          <leafValues>-0.6682901 0.023775347</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 0.019469</internalNodes>
-          <leafValues>-0.06534248 0.20899259</leafValues></_>
+          <internalNodes>0 -1 166 0.0002713683</internalNodes>
+          <leafValues>-0.06502544 0.18146682</leafValues></_>
         <_>
-          <internalNodes>0 -1 936 -0.0028774163</internalNodes>
-          <leafValues>-0.46974897 0.025003465</leafValues></_>
+          <internalNodes>0 -1 172 0.006918231</internalNodes>
+          <leafValues>0.027783323 -0.47915906</leafValues></_>
         <_>
-          <internalNodes>0 -1 81 -0.05956798</internalNodes>
-          <leafValues>0.7851573 -0.017290609</leafValues></_>
+          <internalNodes>0 -1 261 -3.957718e-05</internalNodes>
+          <leafValues>0.106738016 -0.10121642</leafValues></_>
         <_>
-          <internalNodes>0 -1 325 -0.0033803063</internalNodes>
-          <leafValues>-0.7453877 0.022592552</leafValues></_>
+          <internalNodes>0 -1 141 0.007655179</internalNodes>
+          <leafValues>-0.07031447 0.15738574</leafValues></_>
         <_>
-          <internalNodes>0 -1 1066 -0.00039286434</internalNodes>
-          <leafValues>-0.13459128 0.08386952</leafValues></_>
+          <internalNodes>0 -1 333 0.014791068</internalNodes>
+          <leafValues>-0.042773776 0.25378984</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 0.00027468195</internalNodes>
-          <leafValues>-0.05558499 0.20427449</leafValues></_>
+          <internalNodes>0 -1 572 -0.0040544546</internalNodes>
+          <leafValues>-0.36722425 0.032898605</leafValues></_>
         <_>
-          <internalNodes>0 -1 858 0.0033011986</internalNodes>
-          <leafValues>0.027360372 -0.39932823</leafValues></_>
+          <internalNodes>0 -1 814 0.0143064875</internalNodes>
+          <leafValues>-0.08218315 0.15353516</leafValues></_>
         <_>
-          <internalNodes>0 -1 373 1.0299863e-05</internalNodes>
-          <leafValues>-0.090470575 0.13144022</leafValues></_>
+          <internalNodes>0 -1 397 -0.0071760556</internalNodes>
+          <leafValues>-0.55327755 0.0214646</leafValues></_>
         <_>
-          <internalNodes>0 -1 853 0.010974715</internalNodes>
-          <leafValues>0.014418195 -0.84566104</leafValues></_>
+          <internalNodes>0 -1 60 0.013686181</internalNodes>
+          <leafValues>-0.055046685 0.21547773</leafValues></_>
         <_>
-          <internalNodes>0 -1 322 -0.014234338</internalNodes>
-          <leafValues>-0.28841498 0.037979394</leafValues></_>
+          <internalNodes>0 -1 469 0.291171</internalNodes>
+          <leafValues>0.016847596 -0.7211138</leafValues></_>
         <_>
-          <internalNodes>0 -1 428 -0.0005346335</internalNodes>
-          <leafValues>0.09459525 -0.14029686</leafValues></_>
+          <internalNodes>0 -1 808 -0.005125014</internalNodes>
+          <leafValues>-0.40620482 0.025026217</leafValues></_>
         <_>
-          <internalNodes>0 -1 1201 -0.0057804137</internalNodes>
-          <leafValues>0.26720867 -0.046120074</leafValues></_>
+          <internalNodes>0 -1 1058 -0.008949406</internalNodes>
+          <leafValues>-0.7620618 0.012018638</leafValues></_>
         <_>
-          <internalNodes>0 -1 1163 -0.0017217465</internalNodes>
-          <leafValues>-0.14961225 0.09606556</leafValues></_>
+          <internalNodes>0 -1 1022 -0.00053333736</internalNodes>
+          <leafValues>0.30840126 -0.04003874</leafValues></_>
         <_>
-          <internalNodes>0 -1 466 0.0040208893</internalNodes>
-          <leafValues>-0.15238573 0.07822895</leafValues></_>
+          <internalNodes>0 -1 1021 -3.7199803e-05</internalNodes>
+          <leafValues>0.058281727 -0.19007978</leafValues></_>
         <_>
-          <internalNodes>0 -1 56 0.010229287</internalNodes>
-          <leafValues>-0.062142164 0.20889823</leafValues></_>
+          <internalNodes>0 -1 747 0.0041549494</internalNodes>
+          <leafValues>-0.06213577 0.20609969</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 0.08049576</internalNodes>
-          <leafValues>-0.024632385 0.52494603</leafValues></_>
+          <internalNodes>0 -1 221 -0.0057023736</internalNodes>
+          <leafValues>-0.6141092 0.019075437</leafValues></_>
         <_>
-          <internalNodes>0 -1 1115 0.004175181</internalNodes>
-          <leafValues>0.041053962 -0.32192528</leafValues></_>
+          <internalNodes>0 -1 567 0.0021024076</internalNodes>
+          <leafValues>-0.126661 0.08149189</leafValues></_>
         <_>
-          <internalNodes>0 -1 881 -0.16075924</internalNodes>
-          <leafValues>0.3624042 -0.03473153</leafValues></_>
+          <internalNodes>0 -1 718 -0.01983277</internalNodes>
+          <leafValues>0.21263033 -0.061398134</leafValues></_>
         <_>
-          <internalNodes>0 -1 868 -0.00051370915</internalNodes>
-          <leafValues>0.15246597 -0.08883282</leafValues></_>
+          <internalNodes>0 -1 458 0.00393375</internalNodes>
+          <leafValues>-0.13143243 0.10333912</leafValues></_>
         <_>
-          <internalNodes>0 -1 84 -0.04339403</internalNodes>
-          <leafValues>0.2580428 -0.05237078</leafValues></_>
+          <internalNodes>0 -1 1110 -0.0753613</internalNodes>
+          <leafValues>0.8169657 -0.0147463</leafValues></_>
         <_>
-          <internalNodes>0 -1 402 0.061156813</internalNodes>
-          <leafValues>0.055952203 -0.2448762</leafValues></_>
+          <internalNodes>0 -1 450 0.025806917</internalNodes>
+          <leafValues>0.048190508 -0.26277012</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 0.36051518</internalNodes>
-          <leafValues>-0.016910564 0.8163784</leafValues></_>
+          <internalNodes>0 -1 779 0.0004613946</internalNodes>
+          <leafValues>-0.05455348 0.23266223</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 -0.008268455</internalNodes>
-          <leafValues>-0.69919205 0.022012264</leafValues></_>
+          <internalNodes>0 -1 849 -0.0034828954</internalNodes>
+          <leafValues>-0.6467003 0.021645477</leafValues></_>
         <_>
-          <internalNodes>0 -1 40 -0.017308157</internalNodes>
-          <leafValues>0.17730336 -0.06489068</leafValues></_>
+          <internalNodes>0 -1 219 0.12051427</internalNodes>
+          <leafValues>-0.02873698 0.4820712</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 -0.0076989597</internalNodes>
-          <leafValues>-0.58759665 0.020302312</leafValues></_>
+          <internalNodes>0 -1 940 0.0129502565</internalNodes>
+          <leafValues>-0.02644792 0.39292884</leafValues></_>
         <_>
-          <internalNodes>0 -1 514 -0.0069095483</internalNodes>
-          <leafValues>-0.69479877 0.013539807</leafValues></_>
+          <internalNodes>0 -1 777 -0.0037767235</internalNodes>
+          <leafValues>-0.24785265 0.04682457</leafValues></_>
         <_>
-          <internalNodes>0 -1 789 -0.0025699404</internalNodes>
-          <leafValues>-0.44728974 0.02211308</leafValues></_>
+          <internalNodes>0 -1 1148 0.0018606831</internalNodes>
+          <leafValues>0.069851756 -0.15840109</leafValues></_>
         <_>
-          <internalNodes>0 -1 952 -0.00033978943</internalNodes>
-          <leafValues>0.21834376 -0.055849</leafValues></_>
+          <internalNodes>0 -1 1074 0.003844901</internalNodes>
+          <leafValues>0.039513435 -0.29751098</leafValues></_>
         <_>
-          <internalNodes>0 -1 1029 -0.013564527</internalNodes>
-          <leafValues>0.2222239 -0.05485695</leafValues></_>
+          <internalNodes>0 -1 80 0.002601338</internalNodes>
+          <leafValues>0.048476387 -0.21338466</leafValues></_>
         <_>
-          <internalNodes>0 -1 817 -0.004668439</internalNodes>
-          <leafValues>-0.3446371 0.038560715</leafValues></_>
+          <internalNodes>0 -1 299 -0.005394031</internalNodes>
+          <leafValues>-0.26887017 0.04022444</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 -0.0013736812</internalNodes>
-          <leafValues>0.07607473 -0.16110659</leafValues></_>
+          <internalNodes>0 -1 188 0.012359688</internalNodes>
+          <leafValues>-0.04483699 0.25341496</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 0.025611</internalNodes>
-          <leafValues>-0.04371803 0.2807128</leafValues></_>
+          <internalNodes>0 -1 704 -0.003840621</internalNodes>
+          <leafValues>-0.24699412 0.051507175</leafValues></_>
         <_>
-          <internalNodes>0 -1 920 -0.00037863152</internalNodes>
-          <leafValues>0.19481173 -0.062141288</leafValues></_>
+          <internalNodes>0 -1 391 -0.03975875</internalNodes>
+          <leafValues>0.50278383 -0.025772661</leafValues></_>
         <_>
-          <internalNodes>0 -1 829 0.00399692</internalNodes>
-          <leafValues>0.027394816 -0.47883007</leafValues></_>
+          <internalNodes>0 -1 515 -0.004123199</internalNodes>
+          <leafValues>-0.36681163 0.034367662</leafValues></_>
         <_>
-          <internalNodes>0 -1 319 0.016676104</internalNodes>
-          <leafValues>0.010803873 -0.83530796</leafValues></_>
+          <internalNodes>0 -1 813 0.0004315023</internalNodes>
+          <leafValues>-0.05615644 0.21224043</leafValues></_>
         <_>
-          <internalNodes>0 -1 54 0.0035445723</internalNodes>
-          <leafValues>0.09226915 -0.11940296</leafValues></_>
+          <internalNodes>0 -1 920 -0.0027942546</internalNodes>
+          <leafValues>-0.1847773 0.05684888</leafValues></_>
         <_>
-          <internalNodes>0 -1 164 0.41821793</internalNodes>
-          <leafValues>0.023716133 -0.49202117</leafValues></_>
+          <internalNodes>0 -1 285 -0.4042691</internalNodes>
+          <leafValues>0.2848667 -0.0435264</leafValues></_>
         <_>
-          <internalNodes>0 -1 14 -0.012889013</internalNodes>
-          <leafValues>-0.21563022 0.053242765</leafValues></_>
+          <internalNodes>0 -1 507 -0.17738706</internalNodes>
+          <leafValues>-0.13873944 0.085362464</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 0.00047447745</internalNodes>
-          <leafValues>-0.047579467 0.24630724</leafValues></_>
+          <internalNodes>0 -1 786 -0.00018790399</internalNodes>
+          <leafValues>0.0790131 -0.14814858</leafValues></_>
         <_>
-          <internalNodes>0 -1 851 -0.019117784</internalNodes>
-          <leafValues>0.22690451 -0.05052694</leafValues></_>
+          <internalNodes>0 -1 135 -0.018038828</internalNodes>
+          <leafValues>0.26894888 -0.043215256</leafValues></_>
         <_>
-          <internalNodes>0 -1 1122 -0.001973674</internalNodes>
-          <leafValues>-0.29872376 0.043306172</leafValues></_>
+          <internalNodes>0 -1 838 0.045441188</internalNodes>
+          <leafValues>0.018766642 -0.701872</leafValues></_>
         <_>
-          <internalNodes>0 -1 26 -0.018493894</internalNodes>
-          <leafValues>0.15007026 -0.07611527</leafValues></_>
+          <internalNodes>0 -1 1160 0.0004401385</internalNodes>
+          <leafValues>-0.05279837 0.20673001</leafValues></_>
         <_>
-          <internalNodes>0 -1 785 -0.0060896077</internalNodes>
-          <leafValues>-0.72692275 0.016661525</leafValues></_>
+          <internalNodes>0 -1 1211 2.9489356e-05</internalNodes>
+          <leafValues>-0.09425708 0.1103933</leafValues></_>
         <_>
-          <internalNodes>0 -1 389 -0.00500793</internalNodes>
-          <leafValues>0.25356674 -0.04837003</leafValues></_>
+          <internalNodes>0 -1 759 0.0034115934</internalNodes>
+          <leafValues>0.02615425 -0.36732343</leafValues></_>
         <_>
-          <internalNodes>0 -1 488 0.0035643876</internalNodes>
-          <leafValues>0.03677887 -0.30880997</leafValues></_>
+          <internalNodes>0 -1 433 -0.00021003532</internalNodes>
+          <leafValues>-0.08918976 0.10883173</leafValues></_>
         <_>
-          <internalNodes>0 -1 867 0.047171697</internalNodes>
-          <leafValues>0.013741227 -0.6593279</leafValues></_>
+          <internalNodes>0 -1 373 -0.066785514</internalNodes>
+          <leafValues>0.712863 -0.013428158</leafValues></_>
         <_>
-          <internalNodes>0 -1 572 0.004402684</internalNodes>
-          <leafValues>0.025349211 -0.39043167</leafValues></_>
+          <internalNodes>0 -1 1006 -0.036556687</internalNodes>
+          <leafValues>0.20873365 -0.044411656</leafValues></_>
         <_>
-          <internalNodes>0 -1 845 0.00045802264</internalNodes>
-          <leafValues>-0.050128154 0.2425635</leafValues></_>
+          <internalNodes>0 -1 1063 -0.013169316</internalNodes>
+          <leafValues>-0.4540369 0.026010366</leafValues></_>
         <_>
-          <internalNodes>0 -1 810 0.0023210929</internalNodes>
-          <leafValues>0.039478377 -0.31227297</leafValues></_>
+          <internalNodes>0 -1 1198 -0.0015477987</internalNodes>
+          <leafValues>0.27384755 -0.039352715</leafValues></_>
         <_>
-          <internalNodes>0 -1 371 -0.023397043</internalNodes>
-          <leafValues>0.2353569 -0.05059967</leafValues></_>
+          <internalNodes>0 -1 82 0.0015044119</internalNodes>
+          <leafValues>0.04888521 -0.21865125</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 0.0012784398</internalNodes>
-          <leafValues>-0.13159445 0.085279085</leafValues></_>
+          <internalNodes>0 -1 307 -0.010097792</internalNodes>
+          <leafValues>0.11451069 -0.09009894</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 0.35485426</internalNodes>
-          <leafValues>-0.018693656 0.704236</leafValues></_>
+          <internalNodes>0 -1 95 -0.0021014647</internalNodes>
+          <leafValues>-0.13735785 0.08425402</leafValues></_>
         <_>
-          <internalNodes>0 -1 737 -0.00037587463</internalNodes>
-          <leafValues>0.09715072 -0.14527015</leafValues></_>
+          <internalNodes>0 -1 229 2.7722594e-05</internalNodes>
+          <leafValues>-0.06767587 0.15730348</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 0.00454459</internalNodes>
-          <leafValues>-0.08418729 0.16026658</leafValues></_>
+          <internalNodes>0 -1 1173 -0.0037600368</internalNodes>
+          <leafValues>-0.6465372 0.016628355</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 -0.0005403028</internalNodes>
-          <leafValues>0.25878304 -0.05554496</leafValues></_>
+          <internalNodes>0 -1 1195 -0.00029466941</internalNodes>
+          <leafValues>-0.08884725 0.10767497</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 0.006910398</internalNodes>
-          <leafValues>0.025988823 -0.5261234</leafValues></_>
+          <internalNodes>0 -1 843 0.005891128</internalNodes>
+          <leafValues>-0.079908215 0.15108293</leafValues></_>
         <_>
-          <internalNodes>0 -1 790 -0.044446148</internalNodes>
-          <leafValues>0.64671546 -0.022230158</leafValues></_>
+          <internalNodes>0 -1 897 -0.0019185778</internalNodes>
+          <leafValues>0.10486021 -0.0999344</leafValues></_>
         <_>
-          <internalNodes>0 -1 1145 -0.00072932104</internalNodes>
-          <leafValues>0.29950696 -0.039252702</leafValues></_>
+          <internalNodes>0 -1 381 0.34424925</internalNodes>
+          <leafValues>0.02162391 -0.48821163</leafValues></_>
         <_>
-          <internalNodes>0 -1 519 -0.3827713</internalNodes>
-          <leafValues>0.62742466 -0.01887632</leafValues></_>
+          <internalNodes>0 -1 848 9.073197e-05</internalNodes>
+          <leafValues>-0.08359122 0.14320183</leafValues></_>
         <_>
-          <internalNodes>0 -1 728 -0.05058971</internalNodes>
-          <leafValues>-0.43088096 0.032366745</leafValues></_>
+          <internalNodes>0 -1 362 -0.021770462</internalNodes>
+          <leafValues>-0.72265965 0.016200176</leafValues></_>
         <_>
-          <internalNodes>0 -1 1199 0.004156423</internalNodes>
-          <leafValues>0.017954169 -0.5553934</leafValues></_>
+          <internalNodes>0 -1 392 -0.0002797222</internalNodes>
+          <leafValues>0.17834364 -0.060677767</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 17 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.144218</stageThreshold>
+      <stageThreshold>-1.2042459</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 981 -0.010174349</internalNodes>
-          <leafValues>0.18824893 -0.23730965</leafValues></_>
+          <internalNodes>0 -1 483 -0.031497955</internalNodes>
+          <leafValues>0.22576901 -0.22230375</leafValues></_>
         <_>
-          <internalNodes>0 -1 435 -0.029077686</internalNodes>
-          <leafValues>0.14442565 -0.2088186</leafValues></_>
+          <internalNodes>0 -1 526 -0.014617076</internalNodes>
+          <leafValues>0.247226 -0.1438626</leafValues></_>
         <_>
-          <internalNodes>0 -1 734 -0.0023632501</internalNodes>
-          <leafValues>0.182207 -0.15071757</leafValues></_>
+          <internalNodes>0 -1 279 0.09601051</internalNodes>
+          <leafValues>-0.26008594 0.104569204</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 -0.005610766</internalNodes>
-          <leafValues>-0.2465918 0.12496664</leafValues></_>
+          <internalNodes>0 -1 477 0.016547862</internalNodes>
+          <leafValues>0.122948356 -0.29596606</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 -0.019417271</internalNodes>
-          <leafValues>0.16191806 -0.13242356</leafValues></_>
+          <internalNodes>0 -1 327 0.00456212</internalNodes>
+          <leafValues>-0.13169208 0.20106971</leafValues></_>
         <_>
-          <internalNodes>0 -1 467 0.17283563</internalNodes>
-          <leafValues>-0.05011496 0.54550475</leafValues></_>
+          <internalNodes>0 -1 339 0.012183659</internalNodes>
+          <leafValues>-0.07984728 0.28992203</leafValues></_>
         <_>
-          <internalNodes>0 -1 712 -0.012967462</internalNodes>
-          <leafValues>0.28710666 -0.061727166</leafValues></_>
+          <internalNodes>0 -1 150 0.2733919</internalNodes>
+          <leafValues>-0.08289691 0.3728003</leafValues></_>
         <_>
-          <internalNodes>0 -1 955 -0.0035249353</internalNodes>
-          <leafValues>0.121705644 -0.16081926</leafValues></_>
+          <internalNodes>0 -1 587 -0.0028002644</internalNodes>
+          <leafValues>0.39498532 0.0022065695</leafValues></_>
         <_>
-          <internalNodes>0 -1 246 0.18747658</internalNodes>
-          <leafValues>-0.0646875 0.4219254</leafValues></_>
+          <internalNodes>0 -1 447 -0.028237306</internalNodes>
+          <leafValues>0.27070308 -0.07403715</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 0.01939398</internalNodes>
-          <leafValues>-0.15234585 0.10804749</leafValues></_>
+          <internalNodes>0 -1 525 -0.009423151</internalNodes>
+          <leafValues>-0.36875778 0.03466492</leafValues></_>
         <_>
-          <internalNodes>0 -1 859 0.012424604</internalNodes>
-          <leafValues>-0.025993004 0.39362445</leafValues></_>
+          <internalNodes>0 -1 1010 0.009031812</internalNodes>
+          <leafValues>0.08796727 -0.2445042</leafValues></_>
         <_>
-          <internalNodes>0 -1 221 0.018320702</internalNodes>
-          <leafValues>-0.072170205 0.21469404</leafValues></_>
+          <internalNodes>0 -1 318 0.014818043</internalNodes>
+          <leafValues>-0.13312791 0.12525637</leafValues></_>
         <_>
-          <internalNodes>0 -1 913 0.010552037</internalNodes>
-          <leafValues>-0.08723866 0.1781141</leafValues></_>
+          <internalNodes>0 -1 473 -0.007665897</internalNodes>
+          <leafValues>0.112250544 -0.14755253</leafValues></_>
         <_>
-          <internalNodes>0 -1 1042 0.013304999</internalNodes>
-          <leafValues>-0.10377232 0.14409482</leafValues></_>
+          <internalNodes>0 -1 363 0.004371191</internalNodes>
+          <leafValues>0.05333233 -0.29826257</leafValues></_>
         <_>
-          <internalNodes>0 -1 963 0.0026180875</internalNodes>
-          <leafValues>0.039037712 -0.38904473</leafValues></_>
+          <internalNodes>0 -1 1146 -0.0013446326</internalNodes>
+          <leafValues>-0.14598615 0.101639695</leafValues></_>
         <_>
-          <internalNodes>0 -1 51 -0.21620591</internalNodes>
-          <leafValues>0.7765585 -0.030337743</leafValues></_>
+          <internalNodes>0 -1 1147 -0.029341001</internalNodes>
+          <leafValues>0.25654358 -0.07301849</leafValues></_>
         <_>
-          <internalNodes>0 -1 670 -0.00042268436</internalNodes>
-          <leafValues>0.25324687 -0.042671025</leafValues></_>
+          <internalNodes>0 -1 1014 -0.018092722</internalNodes>
+          <leafValues>0.19293076 -0.06591357</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 -0.0010850241</internalNodes>
-          <leafValues>0.0656965 -0.23333539</leafValues></_>
+          <internalNodes>0 -1 553 -0.00032147017</internalNodes>
+          <leafValues>0.20215324 -0.065212265</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 -0.0021877333</internalNodes>
-          <leafValues>-0.37034225 0.028602472</leafValues></_>
+          <internalNodes>0 -1 889 -0.014824383</internalNodes>
+          <leafValues>-0.28626597 0.048684075</leafValues></_>
         <_>
-          <internalNodes>0 -1 861 0.007204379</internalNodes>
-          <leafValues>0.009039467 -0.8036377</leafValues></_>
+          <internalNodes>0 -1 719 -4.18446e-05</internalNodes>
+          <leafValues>0.107298 -0.12107083</leafValues></_>
         <_>
-          <internalNodes>0 -1 1123 0.00036761718</internalNodes>
-          <leafValues>-0.059067972 0.21662529</leafValues></_>
+          <internalNodes>0 -1 226 3.779211e-05</internalNodes>
+          <leafValues>-0.10368108 0.13382421</leafValues></_>
         <_>
-          <internalNodes>0 -1 1122 -0.0027718404</internalNodes>
-          <leafValues>-0.34362987 0.046000917</leafValues></_>
+          <internalNodes>0 -1 841 -0.040874034</internalNodes>
+          <leafValues>0.62481195 -0.01830389</leafValues></_>
         <_>
-          <internalNodes>0 -1 1181 -0.008454416</internalNodes>
-          <leafValues>-0.18257493 0.066750266</leafValues></_>
+          <internalNodes>0 -1 328 -3.6440873e-05</internalNodes>
+          <leafValues>0.11542618 -0.09617305</leafValues></_>
         <_>
-          <internalNodes>0 -1 597 -0.002942786</internalNodes>
-          <leafValues>-0.47585812 0.025341695</leafValues></_>
+          <internalNodes>0 -1 3 -0.0045549376</internalNodes>
+          <leafValues>-0.4109736 0.023755135</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.00050398184</internalNodes>
-          <leafValues>-0.052566383 0.26239848</leafValues></_>
+          <internalNodes>0 -1 977 0.0049728067</internalNodes>
+          <leafValues>-0.079751015 0.13699247</leafValues></_>
         <_>
-          <internalNodes>0 -1 1195 -0.0048578843</internalNodes>
-          <leafValues>-0.3127537 0.04938793</leafValues></_>
+          <internalNodes>0 -1 1206 -0.020867068</internalNodes>
+          <leafValues>-0.23933494 0.05135068</leafValues></_>
         <_>
-          <internalNodes>0 -1 1124 -0.023344228</internalNodes>
-          <leafValues>0.24804327 -0.05359333</leafValues></_>
+          <internalNodes>0 -1 429 0.06251413</internalNodes>
+          <leafValues>0.012604245 -0.6833331</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 0.0066175144</internalNodes>
-          <leafValues>0.019656824 -0.5885915</leafValues></_>
+          <internalNodes>0 -1 140 -3.5773468e-05</internalNodes>
+          <leafValues>0.122978546 -0.088816814</leafValues></_>
         <_>
-          <internalNodes>0 -1 49 0.018263716</internalNodes>
-          <leafValues>-0.06388986 0.19240648</leafValues></_>
+          <internalNodes>0 -1 120 0.0062960368</internalNodes>
+          <leafValues>0.026896942 -0.46743307</leafValues></_>
         <_>
-          <internalNodes>0 -1 31 0.0019113659</internalNodes>
-          <leafValues>0.092120975 -0.13886677</leafValues></_>
+          <internalNodes>0 -1 198 3.619461e-05</internalNodes>
+          <leafValues>-0.117592596 0.09577221</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 0.01792044</internalNodes>
-          <leafValues>0.01763228 -0.8183673</leafValues></_>
+          <internalNodes>0 -1 732 0.0005261958</internalNodes>
+          <leafValues>-0.042616874 0.27115828</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 -0.00035057272</internalNodes>
-          <leafValues>0.20953296 -0.06076797</leafValues></_>
+          <internalNodes>0 -1 509 0.02846594</internalNodes>
+          <leafValues>0.033603515 -0.37909603</leafValues></_>
         <_>
-          <internalNodes>0 -1 615 -0.0025263033</internalNodes>
-          <leafValues>-0.33174437 0.039255384</leafValues></_>
+          <internalNodes>0 -1 655 8.491088e-05</internalNodes>
+          <leafValues>-0.12768674 0.11067056</leafValues></_>
         <_>
-          <internalNodes>0 -1 1078 0.013991008</internalNodes>
-          <leafValues>0.022910934 -0.47323883</leafValues></_>
+          <internalNodes>0 -1 301 -0.0024696358</internalNodes>
+          <leafValues>-0.36122775 0.031170947</leafValues></_>
         <_>
-          <internalNodes>0 -1 978 -0.0050221467</internalNodes>
-          <leafValues>-0.30844417 0.035317227</leafValues></_>
+          <internalNodes>0 -1 543 -0.0009595508</internalNodes>
+          <leafValues>0.033329587 -0.34292084</leafValues></_>
         <_>
-          <internalNodes>0 -1 34 -0.41736132</internalNodes>
-          <leafValues>-0.4394318 0.026851548</leafValues></_>
+          <internalNodes>0 -1 40 0.07336779</internalNodes>
+          <leafValues>-0.021901235 0.59460294</leafValues></_>
         <_>
-          <internalNodes>0 -1 808 -9.5125e-05</internalNodes>
-          <leafValues>0.077453226 -0.15572403</leafValues></_>
+          <internalNodes>0 -1 56 0.017513324</internalNodes>
+          <leafValues>-0.034169417 0.30756783</leafValues></_>
         <_>
-          <internalNodes>0 -1 604 0.00041227118</internalNodes>
-          <leafValues>-0.057168454 0.24624214</leafValues></_>
+          <internalNodes>0 -1 154 -0.0005041044</internalNodes>
+          <leafValues>0.17398751 -0.06660105</leafValues></_>
         <_>
-          <internalNodes>0 -1 1019 0.009329896</internalNodes>
-          <leafValues>0.025680864 -0.5174495</leafValues></_>
+          <internalNodes>0 -1 825 -0.0030214423</internalNodes>
+          <leafValues>-0.46289688 0.026576288</leafValues></_>
         <_>
-          <internalNodes>0 -1 1136 0.0040852046</internalNodes>
-          <leafValues>-0.06541325 0.18536796</leafValues></_>
+          <internalNodes>0 -1 1037 -4.121389e-05</internalNodes>
+          <leafValues>0.107584834 -0.10230962</leafValues></_>
         <_>
-          <internalNodes>0 -1 215 -0.011302652</internalNodes>
-          <leafValues>0.16039333 -0.0678359</leafValues></_>
+          <internalNodes>0 -1 136 -0.006055562</internalNodes>
+          <leafValues>-0.43766764 0.02338689</leafValues></_>
         <_>
-          <internalNodes>0 -1 1030 -0.00658529</internalNodes>
-          <leafValues>-0.5434209 0.018316166</leafValues></_>
+          <internalNodes>0 -1 878 -0.0008004112</internalNodes>
+          <leafValues>0.38748616 -0.030054418</leafValues></_>
         <_>
-          <internalNodes>0 -1 983 0.0012173593</internalNodes>
-          <leafValues>0.1364396 -0.085396856</leafValues></_>
+          <internalNodes>0 -1 1171 0.0019868338</internalNodes>
+          <leafValues>0.036472276 -0.3020827</leafValues></_>
         <_>
-          <internalNodes>0 -1 524 0.100786775</internalNodes>
-          <leafValues>-0.038154166 0.37219483</leafValues></_>
+          <internalNodes>0 -1 762 0.0016144507</internalNodes>
+          <leafValues>0.029921575 -0.3649452</leafValues></_>
         <_>
-          <internalNodes>0 -1 398 0.0140656065</internalNodes>
-          <leafValues>-0.047746893 0.27920178</leafValues></_>
+          <internalNodes>0 -1 187 -0.0063335756</internalNodes>
+          <leafValues>-0.18360035 0.057132192</leafValues></_>
         <_>
-          <internalNodes>0 -1 1175 -0.00037632108</internalNodes>
-          <leafValues>0.18810073 -0.058219362</leafValues></_>
+          <internalNodes>0 -1 109 0.00276053</internalNodes>
+          <leafValues>0.04552498 -0.27000618</leafValues></_>
         <_>
-          <internalNodes>0 -1 927 -0.008183149</internalNodes>
-          <leafValues>-0.8323628 0.012329012</leafValues></_>
+          <internalNodes>0 -1 886 -0.00046923163</internalNodes>
+          <leafValues>0.24336646 -0.042571764</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.0021876101</internalNodes>
-          <leafValues>-0.20589139 0.050072253</leafValues></_>
+          <internalNodes>0 -1 855 -3.9241513e-05</internalNodes>
+          <leafValues>0.11095697 -0.09716817</leafValues></_>
         <_>
-          <internalNodes>0 -1 1162 0.007113186</internalNodes>
-          <leafValues>0.012411012 -0.9407267</leafValues></_>
+          <internalNodes>0 -1 730 0.0039030004</internalNodes>
+          <leafValues>0.038036693 -0.32853764</leafValues></_>
         <_>
-          <internalNodes>0 -1 532 -0.051435217</internalNodes>
-          <leafValues>-0.7872724 0.010025499</leafValues></_>
+          <internalNodes>0 -1 1144 -0.0013007924</internalNodes>
+          <leafValues>-0.23224527 0.04510914</leafValues></_>
         <_>
-          <internalNodes>0 -1 1107 0.004077712</internalNodes>
-          <leafValues>0.015735911 -0.6113215</leafValues></_>
+          <internalNodes>0 -1 275 -0.006079262</internalNodes>
+          <leafValues>0.22752509 -0.044598233</leafValues></_>
         <_>
-          <internalNodes>0 -1 907 0.00071954855</internalNodes>
-          <leafValues>-0.035928763 0.30645365</leafValues></_>
+          <internalNodes>0 -1 79 -0.00058208534</internalNodes>
+          <leafValues>0.07051898 -0.1608296</leafValues></_>
         <_>
-          <internalNodes>0 -1 429 0.0031481772</internalNodes>
-          <leafValues>0.018870924 -0.58950084</leafValues></_>
+          <internalNodes>0 -1 1049 -0.00019604672</internalNodes>
+          <leafValues>0.07692248 -0.12624551</leafValues></_>
         <_>
-          <internalNodes>0 -1 465 -0.017812416</internalNodes>
-          <leafValues>0.19422624 -0.055165328</leafValues></_>
+          <internalNodes>0 -1 990 -0.025902878</internalNodes>
+          <leafValues>-0.20618631 0.05950848</leafValues></_>
         <_>
-          <internalNodes>0 -1 472 -0.00046013674</internalNodes>
-          <leafValues>0.21683414 -0.05301837</leafValues></_>
+          <internalNodes>0 -1 898 -0.12495778</internalNodes>
+          <leafValues>0.45532438 -0.024915997</leafValues></_>
         <_>
-          <internalNodes>0 -1 510 -0.005059028</internalNodes>
-          <leafValues>-0.39128777 0.030979866</leafValues></_>
+          <internalNodes>0 -1 800 0.0003661496</internalNodes>
+          <leafValues>-0.043695964 0.21756355</leafValues></_>
         <_>
-          <internalNodes>0 -1 997 0.0023186286</internalNodes>
-          <leafValues>0.0366973 -0.30544975</leafValues></_>
+          <internalNodes>0 -1 206 0.10065871</internalNodes>
+          <leafValues>0.022119997 -0.45590267</leafValues></_>
         <_>
-          <internalNodes>0 -1 584 -0.008215796</internalNodes>
-          <leafValues>0.2624184 -0.04744004</leafValues></_>
+          <internalNodes>0 -1 266 0.011075925</internalNodes>
+          <leafValues>-0.064420484 0.16719586</leafValues></_>
         <_>
-          <internalNodes>0 -1 475 0.0008974145</internalNodes>
-          <leafValues>-0.054180663 0.21148613</leafValues></_>
+          <internalNodes>0 -1 771 0.014837535</internalNodes>
+          <leafValues>-0.030104786 0.32180458</leafValues></_>
         <_>
-          <internalNodes>0 -1 267 -0.018101614</internalNodes>
-          <leafValues>0.4052841 -0.02976857</leafValues></_>
+          <internalNodes>0 -1 760 0.005106363</internalNodes>
+          <leafValues>0.029682025 -0.34047642</leafValues></_>
         <_>
-          <internalNodes>0 -1 266 -0.0026624058</internalNodes>
-          <leafValues>-0.5309712 0.026314758</leafValues></_>
+          <internalNodes>0 -1 699 -0.012068871</internalNodes>
+          <leafValues>0.14111187 -0.078920394</leafValues></_>
         <_>
-          <internalNodes>0 -1 1160 -0.008268737</internalNodes>
-          <leafValues>-0.63168937 0.015501222</leafValues></_>
+          <internalNodes>0 -1 1165 -0.0028850134</internalNodes>
+          <leafValues>-0.1353373 0.097529955</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 0.03526108</internalNodes>
-          <leafValues>0.036137436 -0.29828447</leafValues></_>
+          <internalNodes>0 -1 1030 0.00012659817</internalNodes>
+          <leafValues>-0.073551044 0.14596859</leafValues></_>
         <_>
-          <internalNodes>0 -1 1046 -0.00042305377</internalNodes>
-          <leafValues>0.23397325 -0.04724234</leafValues></_>
+          <internalNodes>0 -1 647 -0.0026082732</internalNodes>
+          <leafValues>-0.27096435 0.040326584</leafValues></_>
         <_>
-          <internalNodes>0 -1 415 0.004897586</internalNodes>
-          <leafValues>0.024947768 -0.4918626</leafValues></_>
+          <internalNodes>0 -1 1183 0.0020913305</internalNodes>
+          <leafValues>-0.04824081 0.23252879</leafValues></_>
         <_>
-          <internalNodes>0 -1 10 0.019841278</internalNodes>
-          <leafValues>-0.1039719 0.11349432</leafValues></_>
+          <internalNodes>0 -1 1151 0.0066841505</internalNodes>
+          <leafValues>0.023638232 -0.48116925</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 7.105471e-05</internalNodes>
-          <leafValues>0.16004734 -0.086822785</leafValues></_>
+          <internalNodes>0 -1 1087 -0.0025837321</internalNodes>
+          <leafValues>-0.23940577 0.037258446</leafValues></_>
         <_>
-          <internalNodes>0 -1 590 0.0030848272</internalNodes>
-          <leafValues>0.017444778 -0.62832886</leafValues></_>
+          <internalNodes>0 -1 726 -0.011240518</internalNodes>
+          <leafValues>-0.97407496 0.0065340796</leafValues></_>
         <_>
-          <internalNodes>0 -1 410 -0.00042624254</internalNodes>
-          <leafValues>0.20117095 -0.056820225</leafValues></_>
+          <internalNodes>0 -1 18 -0.0045396327</internalNodes>
+          <leafValues>-0.14262058 0.06286558</leafValues></_>
         <_>
-          <internalNodes>0 -1 518 -0.08128827</internalNodes>
-          <leafValues>-0.77380186 0.015840018</leafValues></_>
+          <internalNodes>0 -1 15 0.014701108</internalNodes>
+          <leafValues>0.073016144 -0.14838928</leafValues></_>
         <_>
-          <internalNodes>0 -1 407 0.0017518061</internalNodes>
-          <leafValues>-0.07347886 0.14901252</leafValues></_>
+          <internalNodes>0 -1 88 -0.051113263</internalNodes>
+          <leafValues>-0.23466073 0.046563216</leafValues></_>
         <_>
-          <internalNodes>0 -1 1060 0.0050820634</internalNodes>
-          <leafValues>0.012880811 -0.7679659</leafValues></_>
+          <internalNodes>0 -1 351 -0.39002705</internalNodes>
+          <leafValues>0.68829536 -0.017699081</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 0.6106503</internalNodes>
-          <leafValues>-0.014006593 0.84929913</leafValues></_>
+          <internalNodes>0 -1 101 -0.0030928734</internalNodes>
+          <leafValues>0.050051697 -0.18243122</leafValues></_>
         <_>
-          <internalNodes>0 -1 94 0.0072951857</internalNodes>
-          <leafValues>0.021504357 -0.5997302</leafValues></_>
+          <internalNodes>0 -1 165 0.020069934</internalNodes>
+          <leafValues>-0.020529501 0.53001124</leafValues></_>
         <_>
-          <internalNodes>0 -1 264 0.00033325277</internalNodes>
-          <leafValues>-0.060812533 0.17723005</leafValues></_>
+          <internalNodes>0 -1 511 -0.009792524</internalNodes>
+          <leafValues>0.3725001 -0.023197053</leafValues></_>
         <_>
-          <internalNodes>0 -1 796 -0.0045016157</internalNodes>
-          <leafValues>-0.68098927 0.016147582</leafValues></_>
+          <internalNodes>0 -1 573 0.14072973</internalNodes>
+          <leafValues>-0.014504628 0.6096871</leafValues></_>
         <_>
-          <internalNodes>0 -1 1004 -0.0016411855</internalNodes>
-          <leafValues>-0.25750378 0.03722603</leafValues></_>
+          <internalNodes>0 -1 461 0.005675035</internalNodes>
+          <leafValues>0.021349048 -0.53843176</leafValues></_>
         <_>
-          <internalNodes>0 -1 1053 -0.0005061353</internalNodes>
-          <leafValues>0.2776029 -0.038550347</leafValues></_>
+          <internalNodes>0 -1 591 -0.0020105676</internalNodes>
+          <leafValues>0.11945529 -0.08391984</leafValues></_>
         <_>
-          <internalNodes>0 -1 482 -0.002855741</internalNodes>
-          <leafValues>-0.3197671 0.03063335</leafValues></_>
+          <internalNodes>0 -1 208 -0.5952708</internalNodes>
+          <leafValues>0.5486813 -0.020325014</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 0.029189387</internalNodes>
-          <leafValues>-0.0607863 0.16964248</leafValues></_>
+          <internalNodes>0 -1 590 -0.0019967058</internalNodes>
+          <leafValues>-0.36590457 0.030160869</leafValues></_>
         <_>
-          <internalNodes>0 -1 1050 -0.0004891845</internalNodes>
-          <leafValues>0.24397543 -0.040055264</leafValues></_>
+          <internalNodes>0 -1 233 -0.022787664</internalNodes>
+          <leafValues>0.2961686 -0.036990494</leafValues></_>
         <_>
-          <internalNodes>0 -1 904 -0.003549702</internalNodes>
-          <leafValues>-0.47591284 0.021391168</leafValues></_>
+          <internalNodes>0 -1 158 0.013043238</internalNodes>
+          <leafValues>-0.110469714 0.09976299</leafValues></_>
         <_>
-          <internalNodes>0 -1 29 -0.002831108</internalNodes>
-          <leafValues>-0.25005502 0.040689874</leafValues></_>
+          <internalNodes>0 -1 974 -0.0006203118</internalNodes>
+          <leafValues>0.2956966 -0.034126986</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 -0.08036867</internalNodes>
-          <leafValues>0.52109003 -0.022959461</leafValues></_>
+          <internalNodes>0 -1 1069 -3.8032966e-05</internalNodes>
+          <leafValues>0.071785636 -0.14016642</leafValues></_>
         <_>
-          <internalNodes>0 -1 324 -0.014912579</internalNodes>
-          <leafValues>0.047678445 -0.25199464</leafValues></_>
+          <internalNodes>0 -1 1140 0.02461055</internalNodes>
+          <leafValues>-0.020043192 0.57735294</leafValues></_>
         <_>
-          <internalNodes>0 -1 1112 0.02905614</internalNodes>
-          <leafValues>-0.023030184 0.4884737</leafValues></_>
+          <internalNodes>0 -1 25 -0.025640268</internalNodes>
+          <leafValues>0.11957606 -0.078049615</leafValues></_>
         <_>
-          <internalNodes>0 -1 169 0.006672982</internalNodes>
-          <leafValues>-0.07130297 0.1606986</leafValues></_>
+          <internalNodes>0 -1 103 -0.025322452</internalNodes>
+          <leafValues>0.17337127 -0.061538227</leafValues></_>
         <_>
-          <internalNodes>0 -1 386 0.009769114</internalNodes>
-          <leafValues>0.015553346 -0.61445963</leafValues></_>
+          <internalNodes>0 -1 658 0.0006954466</internalNodes>
+          <leafValues>-0.030337108 0.31428295</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 -0.0003933435</internalNodes>
-          <leafValues>0.21045738 -0.049759988</leafValues></_>
+          <internalNodes>0 -1 1096 0.0026745875</internalNodes>
+          <leafValues>0.028347267 -0.36339408</leafValues></_>
         <_>
-          <internalNodes>0 -1 772 -0.004019149</internalNodes>
-          <leafValues>-0.5531314 0.025882354</leafValues></_>
+          <internalNodes>0 -1 733 0.0025849745</internalNodes>
+          <leafValues>0.010781793 -0.82353014</leafValues></_>
         <_>
-          <internalNodes>0 -1 478 0.0027584499</internalNodes>
-          <leafValues>0.013057825 -0.624238</leafValues></_>
+          <internalNodes>0 -1 773 0.027422976</internalNodes>
+          <leafValues>-0.14638597 0.062429722</leafValues></_>
         <_>
-          <internalNodes>0 -1 1165 -0.015158167</internalNodes>
-          <leafValues>0.58696544 -0.01887349</leafValues></_>
+          <internalNodes>0 -1 659 0.0008768842</internalNodes>
+          <leafValues>0.11597542 -0.094047695</leafValues></_>
         <_>
-          <internalNodes>0 -1 931 0.02328359</internalNodes>
-          <leafValues>-0.0732529 0.14137942</leafValues></_>
+          <internalNodes>0 -1 1166 0.00021064535</internalNodes>
+          <leafValues>-0.05575944 0.16745457</leafValues></_>
         <_>
-          <internalNodes>0 -1 816 -0.0028729758</internalNodes>
-          <leafValues>-0.10704855 0.12556507</leafValues></_>
+          <internalNodes>0 -1 985 0.004873229</internalNodes>
+          <leafValues>0.030584518 -0.37126395</leafValues></_>
         <_>
-          <internalNodes>0 -1 836 0.004428901</internalNodes>
-          <leafValues>-0.048718534 0.2764446</leafValues></_>
+          <internalNodes>0 -1 633 -0.0018941107</internalNodes>
+          <leafValues>-0.36020952 0.024918621</leafValues></_>
         <_>
-          <internalNodes>0 -1 690 0.13485958</internalNodes>
-          <leafValues>0.025945012 -0.47539538</leafValues></_>
+          <internalNodes>0 -1 900 -4.5684166e-05</internalNodes>
+          <leafValues>0.093280114 -0.1031548</leafValues></_>
         <_>
-          <internalNodes>0 -1 1099 -0.057342507</internalNodes>
-          <leafValues>0.68781656 -0.019279072</leafValues></_>
+          <internalNodes>0 -1 444 -0.00020930119</internalNodes>
+          <leafValues>0.16297336 -0.061662745</leafValues></_>
         <_>
-          <internalNodes>0 -1 1134 0.0052275397</internalNodes>
-          <leafValues>-0.06654888 0.15761721</leafValues></_>
+          <internalNodes>0 -1 268 0.0046974057</internalNodes>
+          <leafValues>-0.081711434 0.13425213</leafValues></_>
         <_>
-          <internalNodes>0 -1 1148 0.0034682488</internalNodes>
-          <leafValues>0.013697877 -0.7245093</leafValues></_>
+          <internalNodes>0 -1 130 0.01189125</internalNodes>
+          <leafValues>0.010909082 -0.8013559</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 -0.5530239</internalNodes>
-          <leafValues>0.60743904 -0.020975139</leafValues></_>
+          <internalNodes>0 -1 210 0.02174713</internalNodes>
+          <leafValues>-0.05147817 0.19248803</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 18 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.1984415</stageThreshold>
+      <stageThreshold>-1.0929716</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 987 0.019281464</internalNodes>
-          <leafValues>-0.24654545 0.14064603</leafValues></_>
+          <internalNodes>0 -1 632 -0.020865768</internalNodes>
+          <leafValues>0.24934895 -0.1916129</leafValues></_>
         <_>
-          <internalNodes>0 -1 366 -0.010126008</internalNodes>
-          <leafValues>-0.3897643 0.06522607</leafValues></_>
+          <internalNodes>0 -1 474 -0.011621836</internalNodes>
+          <leafValues>0.110127755 -0.33358622</leafValues></_>
         <_>
-          <internalNodes>0 -1 122 -0.015770776</internalNodes>
-          <leafValues>0.18531989 -0.11456471</leafValues></_>
+          <internalNodes>0 -1 1115 0.016230896</internalNodes>
+          <leafValues>-0.16231062 0.16787305</leafValues></_>
         <_>
-          <internalNodes>0 -1 393 0.082550704</internalNodes>
-          <leafValues>-0.07544255 0.31713563</leafValues></_>
+          <internalNodes>0 -1 38 -0.0107487105</internalNodes>
+          <leafValues>0.24583176 -0.08082511</leafValues></_>
         <_>
-          <internalNodes>0 -1 727 -0.052110516</internalNodes>
-          <leafValues>0.29154655 -0.08275008</leafValues></_>
+          <internalNodes>0 -1 910 -0.02463014</internalNodes>
+          <leafValues>-0.4899935 -0.014480503</leafValues></_>
         <_>
-          <internalNodes>0 -1 970 -0.002665279</internalNodes>
-          <leafValues>0.08283411 -0.16794275</leafValues></_>
+          <internalNodes>0 -1 996 -0.008143378</internalNodes>
+          <leafValues>0.15432656 -0.16505335</leafValues></_>
         <_>
-          <internalNodes>0 -1 1002 0.0030110143</internalNodes>
-          <leafValues>0.039870214 -0.33396962</leafValues></_>
+          <internalNodes>0 -1 62 0.009593529</internalNodes>
+          <leafValues>-0.08201236 0.28438568</leafValues></_>
         <_>
-          <internalNodes>0 -1 1055 0.0003428192</internalNodes>
-          <leafValues>-0.06110665 0.23607159</leafValues></_>
+          <internalNodes>0 -1 284 0.3502187</internalNodes>
+          <leafValues>-0.06750601 0.5580849</leafValues></_>
         <_>
-          <internalNodes>0 -1 999 0.015192186</internalNodes>
-          <leafValues>-0.09753639 0.1681452</leafValues></_>
+          <internalNodes>0 -1 1051 0.0064039687</internalNodes>
+          <leafValues>0.09540345 -0.2711838</leafValues></_>
         <_>
-          <internalNodes>0 -1 170 -0.02932672</internalNodes>
-          <leafValues>0.14237455 -0.09985717</leafValues></_>
+          <internalNodes>0 -1 624 -0.012413672</internalNodes>
+          <leafValues>0.07327438 -0.17706665</leafValues></_>
         <_>
-          <internalNodes>0 -1 1054 -0.0070166625</internalNodes>
-          <leafValues>0.17179595 -0.0873474</leafValues></_>
+          <internalNodes>0 -1 21 -0.4769566</internalNodes>
+          <leafValues>-0.4470737 0.059568893</leafValues></_>
         <_>
-          <internalNodes>0 -1 1137 0.01276385</internalNodes>
-          <leafValues>-0.06879009 0.19138458</leafValues></_>
+          <internalNodes>0 -1 414 0.00372783</internalNodes>
+          <leafValues>0.07613547 -0.19028418</leafValues></_>
         <_>
-          <internalNodes>0 -1 492 -0.10509297</internalNodes>
-          <leafValues>0.17779422 -0.085532896</leafValues></_>
+          <internalNodes>0 -1 481 0.0040166155</internalNodes>
+          <leafValues>0.02442988 -0.5136024</leafValues></_>
         <_>
-          <internalNodes>0 -1 632 0.0075731184</internalNodes>
-          <leafValues>-0.04770196 0.24153738</leafValues></_>
+          <internalNodes>0 -1 8 0.0028228434</internalNodes>
+          <leafValues>0.05362766 -0.29618973</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 0.011898225</internalNodes>
-          <leafValues>0.015543561 -0.64847326</leafValues></_>
+          <internalNodes>0 -1 176 0.0014070631</internalNodes>
+          <leafValues>-0.16668049 0.08809675</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 -0.0097996155</internalNodes>
-          <leafValues>-0.47368672 0.024452308</leafValues></_>
+          <internalNodes>0 -1 817 0.0006244071</internalNodes>
+          <leafValues>-0.056006525 0.29278997</leafValues></_>
         <_>
-          <internalNodes>0 -1 513 3.3806922e-05</internalNodes>
-          <leafValues>-0.102732025 0.1223078</leafValues></_>
+          <internalNodes>0 -1 818 -0.00063972734</internalNodes>
+          <leafValues>0.22837752 -0.049139578</leafValues></_>
         <_>
-          <internalNodes>0 -1 451 -0.0005011067</internalNodes>
-          <leafValues>0.24735308 -0.06522967</leafValues></_>
+          <internalNodes>0 -1 729 -0.0069023687</internalNodes>
+          <leafValues>-0.59631056 0.024839751</leafValues></_>
         <_>
-          <internalNodes>0 -1 701 0.0060547628</internalNodes>
-          <leafValues>0.021586174 -0.8279665</leafValues></_>
+          <internalNodes>0 -1 566 4.0790037e-05</internalNodes>
+          <leafValues>-0.1140314 0.105118476</leafValues></_>
         <_>
-          <internalNodes>0 -1 706 -0.0051866705</internalNodes>
-          <leafValues>0.132991 -0.090827554</leafValues></_>
+          <internalNodes>0 -1 181 -0.006385072</internalNodes>
+          <leafValues>-0.5037918 0.018109836</leafValues></_>
         <_>
-          <internalNodes>0 -1 951 -0.0374163</internalNodes>
-          <leafValues>-0.07466778 0.17272475</leafValues></_>
+          <internalNodes>0 -1 431 0.034449574</internalNodes>
+          <leafValues>-0.056266066 0.18900333</leafValues></_>
         <_>
-          <internalNodes>0 -1 636 0.003743908</internalNodes>
-          <leafValues>0.031520426 -0.48333144</leafValues></_>
+          <internalNodes>0 -1 524 -0.004738949</internalNodes>
+          <leafValues>0.12740235 -0.11615711</leafValues></_>
         <_>
-          <internalNodes>0 -1 871 0.00021661146</internalNodes>
-          <leafValues>-0.07661587 0.16812058</leafValues></_>
+          <internalNodes>0 -1 466 -0.33647686</internalNodes>
+          <leafValues>0.52880025 -0.021720773</leafValues></_>
         <_>
-          <internalNodes>0 -1 849 0.0034251877</internalNodes>
-          <leafValues>0.053781614 -0.24243903</leafValues></_>
+          <internalNodes>0 -1 781 4.062031e-05</internalNodes>
+          <leafValues>-0.09677814 0.12745841</leafValues></_>
         <_>
-          <internalNodes>0 -1 871 -0.00030878332</internalNodes>
-          <leafValues>0.19410829 -0.06688959</leafValues></_>
+          <internalNodes>0 -1 816 0.003978772</internalNodes>
+          <leafValues>0.034900893 -0.31932434</leafValues></_>
         <_>
-          <internalNodes>0 -1 687 -0.0046575987</internalNodes>
-          <leafValues>-0.30265749 0.043672007</leafValues></_>
+          <internalNodes>0 -1 406 0.0006234613</internalNodes>
+          <leafValues>-0.03527788 0.31633428</leafValues></_>
         <_>
-          <internalNodes>0 -1 427 -0.010178309</internalNodes>
-          <leafValues>0.08442682 -0.1396861</leafValues></_>
+          <internalNodes>0 -1 267 0.0058660186</internalNodes>
+          <leafValues>0.062542155 -0.17455193</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 -0.04522611</internalNodes>
-          <leafValues>0.39757118 -0.03952495</leafValues></_>
+          <internalNodes>0 -1 575 0.19815387</internalNodes>
+          <leafValues>-0.020594334 0.55938107</leafValues></_>
         <_>
-          <internalNodes>0 -1 647 0.027603548</internalNodes>
-          <leafValues>0.03203903 -0.408856</leafValues></_>
+          <internalNodes>0 -1 588 -0.004525118</internalNodes>
+          <leafValues>-0.7412173 0.016573446</leafValues></_>
         <_>
-          <internalNodes>0 -1 254 0.31780523</internalNodes>
-          <leafValues>-0.014924817 0.8289448</leafValues></_>
+          <internalNodes>0 -1 934 -0.006280778</internalNodes>
+          <leafValues>-0.8873162 0.009445803</leafValues></_>
         <_>
-          <internalNodes>0 -1 761 -0.001071735</internalNodes>
-          <leafValues>-0.12693262 0.085306525</leafValues></_>
+          <internalNodes>0 -1 155 -0.0006715708</internalNodes>
+          <leafValues>0.19420157 -0.054647103</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 0.010611969</internalNodes>
-          <leafValues>-0.1336652 0.08136437</leafValues></_>
+          <internalNodes>0 -1 407 -0.0028170801</internalNodes>
+          <leafValues>-0.35486317 0.03418223</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 0.00074996904</internalNodes>
-          <leafValues>-0.03537863 0.32881203</leafValues></_>
+          <internalNodes>0 -1 1180 0.0009034703</internalNodes>
+          <leafValues>-0.060986318 0.16627261</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 -0.007838635</internalNodes>
-          <leafValues>-0.2876476 0.04212917</leafValues></_>
+          <internalNodes>0 -1 1174 -0.0030297744</internalNodes>
+          <leafValues>0.16616057 -0.06974022</leafValues></_>
         <_>
-          <internalNodes>0 -1 1117 0.0048571536</internalNodes>
-          <leafValues>0.012540746 -0.7171492</leafValues></_>
+          <internalNodes>0 -1 1150 0.010421221</internalNodes>
+          <leafValues>0.025280027 -0.38103887</leafValues></_>
         <_>
-          <internalNodes>0 -1 1185 0.022446467</internalNodes>
-          <leafValues>0.019581582 -0.45359913</leafValues></_>
+          <internalNodes>0 -1 705 0.008692044</internalNodes>
+          <leafValues>-0.066749245 0.16239202</leafValues></_>
         <_>
-          <internalNodes>0 -1 779 0.00046696136</internalNodes>
-          <leafValues>-0.051633295 0.20606059</leafValues></_>
+          <internalNodes>0 -1 948 -0.0042809923</internalNodes>
+          <leafValues>0.1668277 -0.066555165</leafValues></_>
         <_>
-          <internalNodes>0 -1 841 0.0029342687</internalNodes>
-          <leafValues>0.035861295 -0.3161637</leafValues></_>
+          <internalNodes>0 -1 873 0.010928624</internalNodes>
+          <leafValues>0.02831811 -0.39912656</leafValues></_>
         <_>
-          <internalNodes>0 -1 729 0.012192309</internalNodes>
-          <leafValues>0.01716143 -0.63216835</leafValues></_>
+          <internalNodes>0 -1 1092 -0.0006872005</internalNodes>
+          <leafValues>0.07715842 -0.15012532</leafValues></_>
         <_>
-          <internalNodes>0 -1 921 0.00067932863</internalNodes>
-          <leafValues>-0.037955746 0.28995776</leafValues></_>
+          <internalNodes>0 -1 36 -0.8828229</internalNodes>
+          <leafValues>-0.59327215 0.013946448</leafValues></_>
         <_>
-          <internalNodes>0 -1 558 0.0026946678</internalNodes>
-          <leafValues>0.021585228 -0.5462392</leafValues></_>
+          <internalNodes>0 -1 966 0.0005370267</internalNodes>
+          <leafValues>-0.04196675 0.23991778</leafValues></_>
         <_>
-          <internalNodes>0 -1 1093 -0.0022267355</internalNodes>
-          <leafValues>-0.16513726 0.061449252</leafValues></_>
+          <internalNodes>0 -1 1144 0.0014961138</internalNodes>
+          <leafValues>0.039542355 -0.27973917</leafValues></_>
         <_>
-          <internalNodes>0 -1 404 -0.040661708</internalNodes>
-          <leafValues>0.31067038 -0.036532793</leafValues></_>
+          <internalNodes>0 -1 1153 -0.001090992</internalNodes>
+          <leafValues>-0.11821197 0.09982381</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 0.009637244</internalNodes>
-          <leafValues>-0.085543424 0.123006284</leafValues></_>
+          <internalNodes>0 -1 860 0.006326888</internalNodes>
+          <leafValues>0.02605825 -0.39180893</leafValues></_>
         <_>
-          <internalNodes>0 -1 71 -0.18494263</internalNodes>
-          <leafValues>0.78874844 -0.01644152</leafValues></_>
+          <internalNodes>0 -1 904 -0.0029652778</internalNodes>
+          <leafValues>-0.2933989 0.0349981</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 0.016681077</internalNodes>
-          <leafValues>-0.06208073 0.1589528</leafValues></_>
+          <internalNodes>0 -1 634 0.01075498</internalNodes>
+          <leafValues>0.035377048 -0.29178146</leafValues></_>
         <_>
-          <internalNodes>0 -1 382 0.013866449</internalNodes>
-          <leafValues>0.017721867 -0.6442755</leafValues></_>
+          <internalNodes>0 -1 928 -0.0006655288</internalNodes>
+          <leafValues>0.24748011 -0.041327458</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 -0.021605866</internalNodes>
-          <leafValues>0.24680585 -0.05316807</leafValues></_>
+          <internalNodes>0 -1 376 -0.002958104</internalNodes>
+          <leafValues>-0.14480354 0.07076639</leafValues></_>
         <_>
-          <internalNodes>0 -1 328 -0.008804703</internalNodes>
-          <leafValues>-0.7739293 0.012689927</leafValues></_>
+          <internalNodes>0 -1 1136 -0.0021993928</internalNodes>
+          <leafValues>-0.7383661 0.010767254</leafValues></_>
         <_>
-          <internalNodes>0 -1 1152 -0.0003117542</internalNodes>
-          <leafValues>0.17902403 -0.058797553</leafValues></_>
+          <internalNodes>0 -1 177 -0.03172764</internalNodes>
+          <leafValues>0.27932099 -0.03626858</leafValues></_>
         <_>
-          <internalNodes>0 -1 455 0.27658337</internalNodes>
-          <leafValues>-0.011428778 0.83853185</leafValues></_>
+          <internalNodes>0 -1 501 0.025163652</internalNodes>
+          <leafValues>0.04286527 -0.24906127</leafValues></_>
         <_>
-          <internalNodes>0 -1 536 0.002930867</internalNodes>
-          <leafValues>0.019171104 -0.6545392</leafValues></_>
+          <internalNodes>0 -1 340 -0.01883067</internalNodes>
+          <leafValues>0.48780668 -0.021910172</leafValues></_>
         <_>
-          <internalNodes>0 -1 67 -0.002494392</internalNodes>
-          <leafValues>-0.23811032 0.038617484</leafValues></_>
+          <internalNodes>0 -1 225 -0.0012352356</internalNodes>
+          <leafValues>0.084572904 -0.13449617</leafValues></_>
         <_>
-          <internalNodes>0 -1 50 0.005293215</internalNodes>
-          <leafValues>0.096815296 -0.113082364</leafValues></_>
+          <internalNodes>0 -1 401 0.09869784</internalNodes>
+          <leafValues>-0.044285927 0.30831364</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 0.007570164</internalNodes>
-          <leafValues>-0.060261447 0.18030632</leafValues></_>
+          <internalNodes>0 -1 169 0.009513751</internalNodes>
+          <leafValues>-0.018800376 0.5277767</leafValues></_>
         <_>
-          <internalNodes>0 -1 1051 -0.00030132275</internalNodes>
-          <leafValues>0.05181057 -0.20977016</leafValues></_>
+          <internalNodes>0 -1 235 0.0031550676</internalNodes>
+          <leafValues>0.021980328 -0.53499126</leafValues></_>
         <_>
-          <internalNodes>0 -1 1008 0.0007407175</internalNodes>
-          <leafValues>-0.04381897 0.27397588</leafValues></_>
+          <internalNodes>0 -1 1187 0.0015352026</internalNodes>
+          <leafValues>0.016267512 -0.50687695</leafValues></_>
         <_>
-          <internalNodes>0 -1 822 0.005263926</internalNodes>
-          <leafValues>0.026712624 -0.43789</leafValues></_>
+          <internalNodes>0 -1 770 0.008938629</internalNodes>
+          <leafValues>-0.03601392 0.31606966</leafValues></_>
         <_>
-          <internalNodes>0 -1 471 0.08024656</internalNodes>
-          <leafValues>0.013467677 -0.68491197</leafValues></_>
+          <internalNodes>0 -1 212 0.08835505</internalNodes>
+          <leafValues>0.02494083 -0.44618967</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 0.010886328</internalNodes>
-          <leafValues>0.012229067 -0.7110526</leafValues></_>
+          <internalNodes>0 -1 364 0.049516603</internalNodes>
+          <leafValues>0.009809747 -0.90544033</leafValues></_>
         <_>
-          <internalNodes>0 -1 1156 -0.0026454013</internalNodes>
-          <leafValues>-0.61210144 0.014431289</leafValues></_>
+          <internalNodes>0 -1 918 0.00043632422</internalNodes>
+          <leafValues>-0.043995462 0.23132856</leafValues></_>
         <_>
-          <internalNodes>0 -1 979 -0.0005464663</internalNodes>
-          <leafValues>0.21921332 -0.047596537</leafValues></_>
+          <internalNodes>0 -1 361 -0.006101232</internalNodes>
+          <leafValues>-0.72016764 0.015894873</leafValues></_>
         <_>
-          <internalNodes>0 -1 856 0.039991308</internalNodes>
-          <leafValues>-0.079158105 0.12892982</leafValues></_>
+          <internalNodes>0 -1 42 -0.0048653204</internalNodes>
+          <leafValues>-0.45702875 0.018489562</leafValues></_>
         <_>
-          <internalNodes>0 -1 870 -0.021331582</internalNodes>
-          <leafValues>0.1872726 -0.07540619</leafValues></_>
+          <internalNodes>0 -1 241 -0.0070786932</internalNodes>
+          <leafValues>0.11504693 -0.08891624</leafValues></_>
         <_>
-          <internalNodes>0 -1 1171 -0.0019264277</internalNodes>
-          <leafValues>-0.809811 0.015271508</leafValues></_>
+          <internalNodes>0 -1 426 0.009807045</internalNodes>
+          <leafValues>-0.05441439 0.23296049</leafValues></_>
         <_>
-          <internalNodes>0 -1 525 0.17141853</internalNodes>
-          <leafValues>-0.025366388 0.49678317</leafValues></_>
+          <internalNodes>0 -1 987 1.2510548e-05</internalNodes>
+          <leafValues>-0.08645954 0.119284</leafValues></_>
         <_>
-          <internalNodes>0 -1 367 0.012742128</internalNodes>
-          <leafValues>0.013416056 -0.82822996</leafValues></_>
+          <internalNodes>0 -1 126 0.0045467876</internalNodes>
+          <leafValues>0.06539615 -0.15155281</leafValues></_>
         <_>
-          <internalNodes>0 -1 998 -0.00014479292</internalNodes>
-          <leafValues>-0.104000084 0.10343881</leafValues></_>
+          <internalNodes>0 -1 468 -0.020259514</internalNodes>
+          <leafValues>-0.907689 0.0073574167</leafValues></_>
         <_>
-          <internalNodes>0 -1 897 0.01738599</internalNodes>
-          <leafValues>0.022952488 -0.5487775</leafValues></_>
+          <internalNodes>0 -1 488 0.0035430354</internalNodes>
+          <leafValues>-0.10217548 0.09223567</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 0.020416673</internalNodes>
-          <leafValues>0.029355498 -0.32875708</leafValues></_>
+          <internalNodes>0 -1 253 0.008666161</internalNodes>
+          <leafValues>-0.057213698 0.21438478</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 -0.011078313</internalNodes>
-          <leafValues>0.28226724 -0.041895363</leafValues></_>
+          <internalNodes>0 -1 907 -0.00015501666</internalNodes>
+          <leafValues>0.074689984 -0.14737153</leafValues></_>
         <_>
-          <internalNodes>0 -1 344 0.0016113805</internalNodes>
-          <leafValues>-0.22179274 0.051882107</leafValues></_>
+          <internalNodes>0 -1 727 4.354264e-05</internalNodes>
+          <leafValues>-0.05265765 0.219645</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 0.0808977</internalNodes>
-          <leafValues>-0.017849455 0.6919172</leafValues></_>
+          <internalNodes>0 -1 875 0.005083716</internalNodes>
+          <leafValues>0.021603622 -0.50439286</leafValues></_>
         <_>
-          <internalNodes>0 -1 21 0.1429895</internalNodes>
-          <leafValues>0.06391797 -0.16807671</leafValues></_>
+          <internalNodes>0 -1 1196 3.999933e-05</internalNodes>
+          <leafValues>-0.09261877 0.10619822</leafValues></_>
         <_>
-          <internalNodes>0 -1 838 -0.023668524</internalNodes>
-          <leafValues>0.19178514 -0.05514018</leafValues></_>
+          <internalNodes>0 -1 77 0.10095216</internalNodes>
+          <leafValues>0.0138242645 -0.7153841</leafValues></_>
         <_>
-          <internalNodes>0 -1 453 0.097333185</internalNodes>
-          <leafValues>0.052225213 -0.21418004</leafValues></_>
+          <internalNodes>0 -1 223 0.07622914</internalNodes>
+          <leafValues>-0.024736833 0.41433054</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 0.040028</internalNodes>
-          <leafValues>-0.06592345 0.16850571</leafValues></_>
+          <internalNodes>0 -1 2 0.0019812202</internalNodes>
+          <leafValues>0.07622415 -0.15121688</leafValues></_>
         <_>
-          <internalNodes>0 -1 957 -0.0021374887</internalNodes>
-          <leafValues>-0.1489354 0.07440209</leafValues></_>
+          <internalNodes>0 -1 39 0.03205227</internalNodes>
+          <leafValues>-0.04379098 0.24948016</leafValues></_>
         <_>
-          <internalNodes>0 -1 498 0.0029546125</internalNodes>
-          <leafValues>0.027772829 -0.3732375</leafValues></_>
+          <internalNodes>0 -1 1042 -0.0030111477</internalNodes>
+          <leafValues>-0.42414197 0.024958204</leafValues></_>
         <_>
-          <internalNodes>0 -1 877 -0.08315705</internalNodes>
-          <leafValues>0.88880587 -0.014198199</leafValues></_>
+          <internalNodes>0 -1 695 0.00047612644</internalNodes>
+          <leafValues>-0.050081994 0.19554469</leafValues></_>
         <_>
-          <internalNodes>0 -1 209 -0.12771624</internalNodes>
-          <leafValues>0.67021716 -0.011481771</leafValues></_>
+          <internalNodes>0 -1 744 0.0005688085</internalNodes>
+          <leafValues>-0.0322619 0.28604007</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 0.0007338128</internalNodes>
-          <leafValues>-0.067042634 0.14622165</leafValues></_>
+          <internalNodes>0 -1 99 -0.018651064</internalNodes>
+          <leafValues>-0.27121237 0.040981833</leafValues></_>
         <_>
-          <internalNodes>0 -1 713 0.00047036714</internalNodes>
-          <leafValues>-0.04570415 0.22974981</leafValues></_>
+          <internalNodes>0 -1 485 -0.0029340452</internalNodes>
+          <leafValues>-0.47479635 0.020283613</leafValues></_>
         <_>
-          <internalNodes>0 -1 479 0.010247534</internalNodes>
-          <leafValues>0.01682684 -0.582455</leafValues></_>
+          <internalNodes>0 -1 1076 0.0018009103</internalNodes>
+          <leafValues>0.010549144 -0.7445808</leafValues></_>
         <_>
-          <internalNodes>0 -1 718 -0.009170642</internalNodes>
-          <leafValues>0.17557916 -0.062489912</leafValues></_>
+          <internalNodes>0 -1 359 -0.03173581</internalNodes>
+          <leafValues>0.23449278 -0.040390756</leafValues></_>
         <_>
-          <internalNodes>0 -1 669 -0.00081099203</internalNodes>
-          <leafValues>0.14593996 -0.09341609</leafValues></_>
+          <internalNodes>0 -1 851 -0.0032115402</internalNodes>
+          <leafValues>-0.183401 0.06361073</leafValues></_>
         <_>
-          <internalNodes>0 -1 11 0.026384313</internalNodes>
-          <leafValues>0.010568764 -0.9265575</leafValues></_>
+          <internalNodes>0 -1 716 0.005632884</internalNodes>
+          <leafValues>-0.1949275 0.052770033</leafValues></_>
         <_>
-          <internalNodes>0 -1 27 -0.91827965</internalNodes>
-          <leafValues>-0.56998354 0.015345858</leafValues></_>
+          <internalNodes>0 -1 35 -0.40712318</internalNodes>
+          <leafValues>0.64539844 -0.018313339</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.002980458</internalNodes>
-          <leafValues>-0.5541437 0.017552093</leafValues></_>
+          <internalNodes>0 -1 174 -3.7700804e-05</internalNodes>
+          <leafValues>0.09074809 -0.10174879</leafValues></_>
         <_>
-          <internalNodes>0 -1 700 0.004254042</internalNodes>
-          <leafValues>0.029722499 -0.3092628</leafValues></_>
+          <internalNodes>0 -1 809 0.003854096</internalNodes>
+          <leafValues>0.024333864 -0.39889026</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 -0.0005540033</internalNodes>
-          <leafValues>0.26086548 -0.038955186</leafValues></_>
+          <internalNodes>0 -1 323 -0.0027347063</internalNodes>
+          <leafValues>-0.48717448 0.016383624</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 0.00046259747</internalNodes>
-          <leafValues>-0.039977036 0.24621941</leafValues></_>
+          <internalNodes>0 -1 435 -0.00032247422</internalNodes>
+          <leafValues>0.18240869 -0.052977968</leafValues></_>
         <_>
-          <internalNodes>0 -1 445 -0.0029216642</internalNodes>
-          <leafValues>-0.445774 0.022511842</leafValues></_>
+          <internalNodes>0 -1 494 3.4033386e-05</internalNodes>
+          <leafValues>-0.081183285 0.11430079</leafValues></_>
         <_>
-          <internalNodes>0 -1 57 0.0054695774</internalNodes>
-          <leafValues>-0.07852121 0.13333268</leafValues></_>
+          <internalNodes>0 -1 132 0.07834443</internalNodes>
+          <leafValues>-0.15324154 0.06396135</leafValues></_>
         <_>
-          <internalNodes>0 -1 1116 0.004941903</internalNodes>
-          <leafValues>0.016032662 -0.6045603</leafValues></_>
+          <internalNodes>0 -1 119 0.00043761684</internalNodes>
+          <leafValues>0.066096954 -0.1602827</leafValues></_>
         <_>
-          <internalNodes>0 -1 20 0.3134461</internalNodes>
-          <leafValues>0.011254727 -0.7314281</leafValues></_>
+          <internalNodes>0 -1 65 0.040293947</internalNodes>
+          <leafValues>-0.021866571 0.5491272</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 0.0052466746</internalNodes>
-          <leafValues>-0.05083412 0.20814836</leafValues></_>
+          <internalNodes>0 -1 1154 -0.0007519046</internalNodes>
+          <leafValues>0.23489615 -0.042810317</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 0.0025301576</internalNodes>
-          <leafValues>0.062427316 -0.19333224</leafValues></_>
+          <internalNodes>0 -1 1039 -0.00315269</internalNodes>
+          <leafValues>-0.18270004 0.0589501</leafValues></_>
         <_>
-          <internalNodes>0 -1 158 -0.0025890018</internalNodes>
-          <leafValues>-0.429192 0.024619857</leafValues></_>
+          <internalNodes>0 -1 352 0.005221871</internalNodes>
+          <leafValues>0.010304951 -0.7931641</leafValues></_>
         <_>
-          <internalNodes>0 -1 944 -0.00335374</internalNodes>
-          <leafValues>-0.3192842 0.028922152</leafValues></_>
+          <internalNodes>0 -1 1081 0.001936288</internalNodes>
+          <leafValues>0.01476894 -0.54729134</leafValues></_>
       </weakClassifiers>
     </_>
     <!-- stage 19 -->
     <_>
       <maxWeakCount>100</maxWeakCount>
-      <stageThreshold>-1.0617149</stageThreshold>
+      <stageThreshold>-1.2102351</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 405 0.1740594</internalNodes>
-          <leafValues>-0.16534 0.3605547</leafValues></_>
+          <internalNodes>0 -1 489 -0.03303141</internalNodes>
+          <leafValues>0.21973094 -0.16907895</leafValues></_>
         <_>
-          <internalNodes>0 -1 430 -0.021892462</internalNodes>
-          <leafValues>0.1097587 -0.22500189</leafValues></_>
+          <internalNodes>0 -1 74 -0.004626394</internalNodes>
+          <leafValues>0.12771447 -0.30554095</leafValues></_>
         <_>
-          <internalNodes>0 -1 293 0.012603763</internalNodes>
-          <leafValues>-0.078094274 0.26602015</leafValues></_>
+          <internalNodes>0 -1 207 0.050165534</internalNodes>
+          <leafValues>-0.14367099 0.16925932</leafValues></_>
         <_>
-          <internalNodes>0 -1 1135 0.01434887</internalNodes>
-          <leafValues>-0.11881743 0.15408786</leafValues></_>
+          <internalNodes>0 -1 227 -0.0031209448</internalNodes>
+          <leafValues>0.25925744 -0.087953545</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 -0.0014358007</internalNodes>
-          <leafValues>-0.16387331 0.08826302</leafValues></_>
+          <internalNodes>0 -1 1056 -0.0013894166</internalNodes>
+          <leafValues>0.05179262 -0.26624024</leafValues></_>
         <_>
-          <internalNodes>0 -1 1015 0.0037803291</internalNodes>
-          <leafValues>-0.07171832 0.17986283</leafValues></_>
+          <internalNodes>0 -1 437 3.6765094e-05</internalNodes>
+          <leafValues>-0.13178585 0.14185911</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 -0.012287536</internalNodes>
-          <leafValues>-0.36587608 0.02989506</leafValues></_>
+          <internalNodes>0 -1 611 0.013694674</internalNodes>
+          <leafValues>0.051940195 -0.28864747</leafValues></_>
         <_>
-          <internalNodes>0 -1 1163 -0.0016085065</internalNodes>
-          <leafValues>-0.15657273 0.10433352</leafValues></_>
+          <internalNodes>0 -1 314 0.022828568</internalNodes>
+          <leafValues>-0.13566749 0.123641975</leafValues></_>
         <_>
-          <internalNodes>0 -1 448 -0.0006252588</internalNodes>
-          <leafValues>0.30794778 -0.054499984</leafValues></_>
+          <internalNodes>0 -1 1002 0.02890201</internalNodes>
+          <leafValues>-0.07919965 0.25270346</leafValues></_>
         <_>
-          <internalNodes>0 -1 1203 0.0014974036</internalNodes>
-          <leafValues>0.08076567 -0.19647346</leafValues></_>
+          <internalNodes>0 -1 685 -0.06871213</internalNodes>
+          <leafValues>0.3364286 -0.04142775</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 0.0048957737</internalNodes>
-          <leafValues>0.026618734 -0.34182808</leafValues></_>
+          <internalNodes>0 -1 688 -0.0020256238</internalNodes>
+          <leafValues>0.04956709 -0.27237722</leafValues></_>
         <_>
-          <internalNodes>0 -1 557 -0.00034129358</internalNodes>
-          <leafValues>0.21259916 -0.06007406</leafValues></_>
+          <internalNodes>0 -1 915 -0.000679984</internalNodes>
+          <leafValues>0.28869206 -0.04040961</leafValues></_>
         <_>
-          <internalNodes>0 -1 991 0.0020181725</internalNodes>
-          <leafValues>-0.15164484 0.09077403</leafValues></_>
+          <internalNodes>0 -1 263 -0.0016545535</internalNodes>
+          <leafValues>-0.10095392 0.1166042</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 0.036390692</internalNodes>
-          <leafValues>0.019924793 -0.72955483</leafValues></_>
+          <internalNodes>0 -1 2 0.002159101</internalNodes>
+          <leafValues>0.0830956 -0.17608622</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 0.018471247</internalNodes>
-          <leafValues>0.02111165 -0.62966216</leafValues></_>
+          <internalNodes>0 -1 319 0.0081378715</internalNodes>
+          <leafValues>-0.07014578 0.18040875</leafValues></_>
         <_>
-          <internalNodes>0 -1 173 0.0049887486</internalNodes>
-          <leafValues>-0.08513257 0.15627624</leafValues></_>
+          <internalNodes>0 -1 895 -0.005836583</internalNodes>
+          <leafValues>-0.2362704 0.050793417</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 -0.16604072</internalNodes>
-          <leafValues>0.73371273 -0.016079757</leafValues></_>
+          <internalNodes>0 -1 1191 3.28857e-05</internalNodes>
+          <leafValues>-0.08307601 0.14988574</leafValues></_>
         <_>
-          <internalNodes>0 -1 1153 0.0036932286</internalNodes>
-          <leafValues>0.048164222 -0.26039737</leafValues></_>
+          <internalNodes>0 -1 125 0.0003013977</internalNodes>
+          <leafValues>0.06856327 -0.15796848</leafValues></_>
         <_>
-          <internalNodes>0 -1 923 0.0004921538</internalNodes>
-          <leafValues>-0.05270124 0.23529863</leafValues></_>
+          <internalNodes>0 -1 877 0.011980031</internalNodes>
+          <leafValues>-0.0715108 0.15201841</leafValues></_>
         <_>
-          <internalNodes>0 -1 768 0.0033699942</internalNodes>
-          <leafValues>0.030048667 -0.3369853</leafValues></_>
+          <internalNodes>0 -1 430 0.08136174</internalNodes>
+          <leafValues>0.020279644 -0.6529444</leafValues></_>
         <_>
-          <internalNodes>0 -1 330 -0.04565209</internalNodes>
-          <leafValues>0.16585748 -0.07650399</leafValues></_>
+          <internalNodes>0 -1 856 -0.0005445911</internalNodes>
+          <leafValues>0.28493813 -0.04038877</leafValues></_>
         <_>
-          <internalNodes>0 -1 96 0.021703452</internalNodes>
-          <leafValues>-0.030656612 0.40881854</leafValues></_>
+          <internalNodes>0 -1 911 -0.0046768915</internalNodes>
+          <leafValues>-0.51671505 0.022517925</leafValues></_>
         <_>
-          <internalNodes>0 -1 124 0.009860536</internalNodes>
-          <leafValues>-0.028911024 0.39232326</leafValues></_>
+          <internalNodes>0 -1 905 0.011280071</internalNodes>
+          <leafValues>0.057388995 -0.1810716</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 0.0019823308</internalNodes>
-          <leafValues>0.048211087 -0.2586085</leafValues></_>
+          <internalNodes>0 -1 1054 -0.0068274527</internalNodes>
+          <leafValues>-0.25752762 0.045767233</leafValues></_>
         <_>
-          <internalNodes>0 -1 368 -0.009252315</internalNodes>
-          <leafValues>-0.37648627 0.032820135</leafValues></_>
+          <internalNodes>0 -1 583 -0.07253946</internalNodes>
+          <leafValues>0.45873794 -0.029447202</leafValues></_>
         <_>
-          <internalNodes>0 -1 374 0.0054149656</internalNodes>
-          <leafValues>0.03344455 -0.32643205</leafValues></_>
+          <internalNodes>0 -1 513 0.0022363341</internalNodes>
+          <leafValues>-0.1331973 0.110174276</leafValues></_>
         <_>
-          <internalNodes>0 -1 798 0.0004144921</internalNodes>
-          <leafValues>-0.056534603 0.21915537</leafValues></_>
+          <internalNodes>0 -1 593 -0.10363746</internalNodes>
+          <leafValues>0.2828004 -0.046402838</leafValues></_>
         <_>
-          <internalNodes>0 -1 15 0.07840808</internalNodes>
-          <leafValues>-0.12186773 0.09859979</leafValues></_>
+          <internalNodes>0 -1 512 0.0063357893</internalNodes>
+          <leafValues>-0.09052285 0.13938156</leafValues></_>
         <_>
-          <internalNodes>0 -1 28 -0.0037444786</internalNodes>
-          <leafValues>-0.46809477 0.0146859875</leafValues></_>
+          <internalNodes>0 -1 498 0.01453176</internalNodes>
+          <leafValues>0.051595144 -0.26224855</leafValues></_>
         <_>
-          <internalNodes>0 -1 798 -0.00036544108</internalNodes>
-          <leafValues>0.21730296 -0.05351879</leafValues></_>
+          <internalNodes>0 -1 499 0.1454896</internalNodes>
+          <leafValues>-0.025547618 0.42058724</leafValues></_>
         <_>
-          <internalNodes>0 -1 826 -0.0019711151</internalNodes>
-          <leafValues>-0.22079965 0.05067401</leafValues></_>
+          <internalNodes>0 -1 1131 -0.00018466025</internalNodes>
+          <leafValues>-0.13431887 0.08154698</leafValues></_>
         <_>
-          <internalNodes>0 -1 350 0.034716234</internalNodes>
-          <leafValues>0.016514521 -0.5503049</leafValues></_>
+          <internalNodes>0 -1 250 0.00020683213</internalNodes>
+          <leafValues>-0.061212864 0.17098999</leafValues></_>
         <_>
-          <internalNodes>0 -1 1142 -0.00066073326</internalNodes>
-          <leafValues>0.26667565 -0.04077134</leafValues></_>
+          <internalNodes>0 -1 715 -0.017757945</internalNodes>
+          <leafValues>-0.6545369 0.018546777</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.0694128</internalNodes>
-          <leafValues>0.8299484 -0.01158269</leafValues></_>
+          <internalNodes>0 -1 652 0.0053881668</internalNodes>
+          <leafValues>-0.0310947 0.3654621</leafValues></_>
         <_>
-          <internalNodes>0 -1 655 -0.0032787859</internalNodes>
-          <leafValues>0.180263 -0.057333097</leafValues></_>
+          <internalNodes>0 -1 9 0.0014086375</internalNodes>
+          <leafValues>0.07300261 -0.14398207</leafValues></_>
         <_>
-          <internalNodes>0 -1 457 0.008083262</internalNodes>
-          <leafValues>-0.054383747 0.24128637</leafValues></_>
+          <internalNodes>0 -1 184 0.015181785</internalNodes>
+          <leafValues>-0.06550675 0.15342608</leafValues></_>
         <_>
-          <internalNodes>0 -1 1025 -0.010533167</internalNodes>
-          <leafValues>-0.5315509 0.022008602</leafValues></_>
+          <internalNodes>0 -1 294 0.025754783</internalNodes>
+          <leafValues>0.057902284 -0.23442537</leafValues></_>
         <_>
-          <internalNodes>0 -1 39 0.0035939305</internalNodes>
-          <leafValues>0.08510379 -0.12654136</leafValues></_>
+          <internalNodes>0 -1 1200 0.0027593179</internalNodes>
+          <leafValues>0.02967658 -0.3580168</leafValues></_>
         <_>
-          <internalNodes>0 -1 686 -0.0035349266</internalNodes>
-          <leafValues>-0.44819966 0.027836442</leafValues></_>
+          <internalNodes>0 -1 287 0.014155036</internalNodes>
+          <leafValues>0.018236421 -0.5076848</leafValues></_>
         <_>
-          <internalNodes>0 -1 823 -0.0038253306</internalNodes>
-          <leafValues>0.0799144 -0.13239673</leafValues></_>
+          <internalNodes>0 -1 243 -0.049046278</internalNodes>
+          <leafValues>-0.32359606 0.030165276</leafValues></_>
         <_>
-          <internalNodes>0 -1 82 0.022932094</internalNodes>
-          <leafValues>-0.04494519 0.2750038</leafValues></_>
+          <internalNodes>0 -1 974 0.0006588233</internalNodes>
+          <leafValues>-0.035725772 0.31010622</leafValues></_>
         <_>
-          <internalNodes>0 -1 414 0.0061794026</internalNodes>
-          <leafValues>0.021327581 -0.52640945</leafValues></_>
+          <internalNodes>0 -1 832 0.016541148</internalNodes>
+          <leafValues>-0.026621656 0.3636679</leafValues></_>
         <_>
-          <internalNodes>0 -1 1075 -0.018651184</internalNodes>
-          <leafValues>0.22283879 -0.04634896</leafValues></_>
+          <internalNodes>0 -1 1079 0.0040158997</internalNodes>
+          <leafValues>0.03125714 -0.28883493</leafValues></_>
         <_>
-          <internalNodes>0 -1 1130 -0.013071364</internalNodes>
-          <leafValues>-0.6108601 0.018795377</leafValues></_>
+          <internalNodes>0 -1 1211 3.10276e-05</internalNodes>
+          <leafValues>-0.094110504 0.09767205</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 -0.038949993</internalNodes>
-          <leafValues>0.42748657 -0.025476597</leafValues></_>
+          <internalNodes>0 -1 1001 -0.0026464523</internalNodes>
+          <leafValues>-0.71234816 0.013295644</leafValues></_>
         <_>
-          <internalNodes>0 -1 973 0.0004084303</internalNodes>
-          <leafValues>-0.049051724 0.21249913</leafValues></_>
+          <internalNodes>0 -1 680 -0.00025645195</internalNodes>
+          <leafValues>0.16768001 -0.053227592</leafValues></_>
         <_>
-          <internalNodes>0 -1 1013 0.0028616395</internalNodes>
-          <leafValues>0.016708944 -0.63981116</leafValues></_>
+          <internalNodes>0 -1 1149 -0.0021230634</internalNodes>
+          <leafValues>-0.26652464 0.035953443</leafValues></_>
         <_>
-          <internalNodes>0 -1 784 0.0044512674</internalNodes>
-          <leafValues>0.01467805 -0.6146622</leafValues></_>
+          <internalNodes>0 -1 153 -0.0014209158</internalNodes>
+          <leafValues>0.13169675 -0.06816457</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 0.007735065</internalNodes>
-          <leafValues>0.012258275 -0.70040566</leafValues></_>
+          <internalNodes>0 -1 890 -0.00086864474</internalNodes>
+          <leafValues>0.05718037 -0.16662307</leafValues></_>
         <_>
-          <internalNodes>0 -1 1177 -0.00044511876</internalNodes>
-          <leafValues>0.18317837 -0.05613421</leafValues></_>
+          <internalNodes>0 -1 937 -0.02534043</internalNodes>
+          <leafValues>-0.24105781 0.047371846</leafValues></_>
         <_>
-          <internalNodes>0 -1 1067 -0.0014367397</internalNodes>
-          <leafValues>-0.16785373 0.060869668</leafValues></_>
+          <internalNodes>0 -1 412 -0.006392833</internalNodes>
+          <leafValues>-0.4064503 0.02068617</leafValues></_>
         <_>
-          <internalNodes>0 -1 644 -0.006598137</internalNodes>
-          <leafValues>0.31656176 -0.03479322</leafValues></_>
+          <internalNodes>0 -1 308 -0.017374886</internalNodes>
+          <leafValues>0.27896947 -0.035438444</leafValues></_>
         <_>
-          <internalNodes>0 -1 332 3.4080214e-05</internalNodes>
-          <leafValues>-0.08225806 0.1248219</leafValues></_>
+          <internalNodes>0 -1 486 -0.0050361548</internalNodes>
+          <leafValues>-0.29471865 0.036427233</leafValues></_>
         <_>
-          <internalNodes>0 -1 929 -0.027213778</internalNodes>
-          <leafValues>-0.6657008 0.016233752</leafValues></_>
+          <internalNodes>0 -1 355 -0.002021775</internalNodes>
+          <leafValues>-0.28224546 0.031041069</leafValues></_>
         <_>
-          <internalNodes>0 -1 654 -0.0036172327</internalNodes>
-          <leafValues>-0.40220618 0.0226296</leafValues></_>
+          <internalNodes>0 -1 592 -0.011791429</internalNodes>
+          <leafValues>0.16697997 -0.06672966</leafValues></_>
         <_>
-          <internalNodes>0 -1 716 0.007716519</internalNodes>
-          <leafValues>0.015928412 -0.60712326</leafValues></_>
+          <internalNodes>0 -1 766 -0.10935627</internalNodes>
+          <leafValues>-0.48966646 0.0206564</leafValues></_>
         <_>
-          <internalNodes>0 -1 799 -0.00058636814</internalNodes>
-          <leafValues>0.08326382 -0.12403084</leafValues></_>
+          <internalNodes>0 -1 749 0.0004802735</internalNodes>
+          <leafValues>-0.03893609 0.24149144</leafValues></_>
         <_>
-          <internalNodes>0 -1 23 -0.6798086</internalNodes>
-          <leafValues>-0.58423173 0.016782535</leafValues></_>
+          <internalNodes>0 -1 821 0.005553988</internalNodes>
+          <leafValues>0.01555898 -0.6670101</leafValues></_>
         <_>
-          <internalNodes>0 -1 1177 0.00038202395</internalNodes>
-          <leafValues>-0.055551752 0.20643151</leafValues></_>
+          <internalNodes>0 -1 978 -3.3424585e-05</internalNodes>
+          <leafValues>0.04634562 -0.1987221</leafValues></_>
         <_>
-          <internalNodes>0 -1 1110 -0.0020463883</internalNodes>
-          <leafValues>-0.34387627 0.03311653</leafValues></_>
+          <internalNodes>0 -1 1095 -0.0004109351</internalNodes>
+          <leafValues>0.2112333 -0.049578972</leafValues></_>
         <_>
-          <internalNodes>0 -1 922 -0.0026028014</internalNodes>
-          <leafValues>0.16408545 -0.065108225</leafValues></_>
+          <internalNodes>0 -1 1044 0.07295257</internalNodes>
+          <leafValues>-0.019642986 0.4369628</leafValues></_>
         <_>
-          <internalNodes>0 -1 1133 -0.0028022297</internalNodes>
-          <leafValues>-0.07040314 0.1629715</leafValues></_>
+          <internalNodes>0 -1 894 0.011365659</internalNodes>
+          <leafValues>-0.045470923 0.200542</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 -0.05737862</internalNodes>
-          <leafValues>0.6674486 -0.013875535</leafValues></_>
+          <internalNodes>0 -1 1202 0.004438446</internalNodes>
+          <leafValues>0.06237683 -0.17218052</leafValues></_>
         <_>
-          <internalNodes>0 -1 329 -0.0075762165</internalNodes>
-          <leafValues>-0.62853533 0.019947171</leafValues></_>
+          <internalNodes>0 -1 1114 -0.006407053</internalNodes>
+          <leafValues>0.1159366 -0.091186516</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 0.0067972564</internalNodes>
-          <leafValues>0.0107526025 -0.8284137</leafValues></_>
+          <internalNodes>0 -1 1100 0.008361493</internalNodes>
+          <leafValues>-0.051413007 0.20764722</leafValues></_>
         <_>
-          <internalNodes>0 -1 211 -0.0008566278</internalNodes>
-          <leafValues>0.15056702 -0.0737019</leafValues></_>
+          <internalNodes>0 -1 868 -0.0014494844</internalNodes>
+          <leafValues>0.099306405 -0.10797286</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 0.01628201</internalNodes>
-          <leafValues>-0.056329194 0.17999792</leafValues></_>
+          <internalNodes>0 -1 1161 -0.004577243</internalNodes>
+          <leafValues>-0.2583222 0.048665732</leafValues></_>
         <_>
-          <internalNodes>0 -1 351 -0.43349057</internalNodes>
-          <leafValues>0.26508024 -0.045921106</leafValues></_>
+          <internalNodes>0 -1 214 -0.46612775</internalNodes>
+          <leafValues>0.8048857 -0.013417566</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 -0.01167327</internalNodes>
-          <leafValues>-0.28522915 0.040226094</leafValues></_>
+          <internalNodes>0 -1 37 0.0027754153</internalNodes>
+          <leafValues>0.09283123 -0.113227576</leafValues></_>
         <_>
-          <internalNodes>0 -1 125 -0.0316692</internalNodes>
-          <leafValues>0.6882502 -0.018416526</leafValues></_>
+          <internalNodes>0 -1 393 -0.056904413</internalNodes>
+          <leafValues>0.15366969 -0.069290675</leafValues></_>
         <_>
-          <internalNodes>0 -1 432 0.0030697465</internalNodes>
-          <leafValues>0.029323155 -0.42558825</leafValues></_>
+          <internalNodes>0 -1 365 -0.0019032861</internalNodes>
+          <leafValues>-0.25254536 0.046581816</leafValues></_>
         <_>
-          <internalNodes>0 -1 377 -0.0004423436</internalNodes>
-          <leafValues>0.20984335 -0.05249871</leafValues></_>
+          <internalNodes>0 -1 87 0.010379022</internalNodes>
+          <leafValues>-0.062045515 0.14895493</leafValues></_>
         <_>
-          <internalNodes>0 -1 8 -0.010045158</internalNodes>
-          <leafValues>-0.22733857 0.049944475</leafValues></_>
+          <internalNodes>0 -1 631 0.00028778927</internalNodes>
+          <leafValues>-0.13012479 0.07719801</leafValues></_>
         <_>
-          <internalNodes>0 -1 74 0.38852283</internalNodes>
-          <leafValues>-0.0113682905 0.8517162</leafValues></_>
+          <internalNodes>0 -1 104 5.7465302e-05</internalNodes>
+          <leafValues>-0.08415768 0.13208257</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 -0.00017588187</internalNodes>
-          <leafValues>-0.12020812 0.08907168</leafValues></_>
+          <internalNodes>0 -1 753 0.00041233393</internalNodes>
+          <leafValues>-0.04186914 0.23452047</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.00065623026</internalNodes>
-          <leafValues>-0.035304617 0.3084058</leafValues></_>
+          <internalNodes>0 -1 1073 4.7834154e-05</internalNodes>
+          <leafValues>-0.10113011 0.095744945</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 -0.046181474</internalNodes>
-          <leafValues>-0.82482326 0.01436924</leafValues></_>
+          <internalNodes>0 -1 1094 -0.016553</internalNodes>
+          <leafValues>-0.567208 0.019405937</leafValues></_>
         <_>
-          <internalNodes>0 -1 551 -0.0011209376</internalNodes>
-          <leafValues>-0.28649047 0.034178935</leafValues></_>
+          <internalNodes>0 -1 331 -0.0073071076</internalNodes>
+          <leafValues>-0.68438977 0.012126251</leafValues></_>
         <_>
-          <internalNodes>0 -1 946 0.0003919253</internalNodes>
-          <leafValues>-0.04682561 0.2106583</leafValues></_>
+          <internalNodes>0 -1 202 -0.005468744</internalNodes>
+          <leafValues>0.24997218 -0.043909892</leafValues></_>
         <_>
-          <internalNodes>0 -1 848 0.0018348871</internalNodes>
-          <leafValues>0.05327671 -0.18660747</leafValues></_>
+          <internalNodes>0 -1 143 0.01612935</internalNodes>
+          <leafValues>-0.04826455 0.24314688</leafValues></_>
         <_>
-          <internalNodes>0 -1 585 -0.016579723</internalNodes>
-          <leafValues>0.33196405 -0.031969447</leafValues></_>
+          <internalNodes>0 -1 12 -0.009748225</internalNodes>
+          <leafValues>-0.42445198 0.023699671</leafValues></_>
         <_>
-          <internalNodes>0 -1 1040 -0.07654867</internalNodes>
-          <leafValues>0.13530469 -0.08319987</leafValues></_>
+          <internalNodes>0 -1 116 -3.6748075e-05</internalNodes>
+          <leafValues>0.09755885 -0.09855171</leafValues></_>
         <_>
-          <internalNodes>0 -1 939 -0.39129478</internalNodes>
-          <leafValues>-0.4719865 0.022294717</leafValues></_>
+          <internalNodes>0 -1 257 -0.0024240476</internalNodes>
+          <leafValues>-0.46429858 0.019534556</leafValues></_>
         <_>
-          <internalNodes>0 -1 434 -0.019139508</internalNodes>
-          <leafValues>0.17203435 -0.06723933</leafValues></_>
+          <internalNodes>0 -1 983 -0.010259064</internalNodes>
+          <leafValues>0.22009061 -0.04009208</leafValues></_>
         <_>
-          <internalNodes>0 -1 331 0.006198464</internalNodes>
-          <leafValues>-0.092642635 0.14629559</leafValues></_>
+          <internalNodes>0 -1 822 -0.0044265892</internalNodes>
+          <leafValues>0.14351186 -0.080349386</leafValues></_>
         <_>
-          <internalNodes>0 -1 1194 -0.00046097476</internalNodes>
-          <leafValues>-0.122154094 0.086860225</leafValues></_>
+          <internalNodes>0 -1 1032 0.0007823695</internalNodes>
+          <leafValues>-0.07922083 0.12832935</leafValues></_>
         <_>
-          <internalNodes>0 -1 795 -0.00016496136</internalNodes>
-          <leafValues>0.1185578 -0.09196192</leafValues></_>
+          <internalNodes>0 -1 1152 0.011890693</internalNodes>
+          <leafValues>0.014393752 -0.61065805</leafValues></_>
         <_>
-          <internalNodes>0 -1 724 0.09638642</internalNodes>
-          <leafValues>-0.0647327 0.1739814</leafValues></_>
+          <internalNodes>0 -1 1026 0.00070541655</internalNodes>
+          <leafValues>-0.03347725 0.27619</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 0.11217295</internalNodes>
-          <leafValues>0.08033947 -0.17413118</leafValues></_>
+          <internalNodes>0 -1 932 0.0023596324</internalNodes>
+          <leafValues>0.02248869 -0.46686077</leafValues></_>
         <_>
-          <internalNodes>0 -1 16 0.022976153</internalNodes>
-          <leafValues>0.07012238 -0.1726591</leafValues></_>
+          <internalNodes>0 -1 254 0.013023203</internalNodes>
+          <leafValues>-0.040768802 0.24875227</leafValues></_>
         <_>
-          <internalNodes>0 -1 1143 -0.020218235</internalNodes>
-          <leafValues>0.14934283 -0.08702304</leafValues></_>
+          <internalNodes>0 -1 418 -0.00011529436</internalNodes>
+          <leafValues>0.077813245 -0.13634071</leafValues></_>
         <_>
-          <internalNodes>0 -1 1026 -0.03540343</internalNodes>
-          <leafValues>0.19015811 -0.06414524</leafValues></_>
+          <internalNodes>0 -1 332 -0.0017547426</internalNodes>
+          <leafValues>-0.13556074 0.067293815</leafValues></_>
         <_>
-          <internalNodes>0 -1 339 0.40674892</internalNodes>
-          <leafValues>0.023068575 -0.48750943</leafValues></_>
+          <internalNodes>0 -1 562 -3.320796e-05</internalNodes>
+          <leafValues>0.10655208 -0.0848865</leafValues></_>
         <_>
-          <internalNodes>0 -1 463 -0.0008402741</internalNodes>
-          <leafValues>-0.2058268 0.054886986</leafValues></_>
+          <internalNodes>0 -1 595 -0.00020055278</internalNodes>
+          <leafValues>0.20028101 -0.04691632</leafValues></_>
         <_>
-          <internalNodes>0 -1 591 0.0063291313</internalNodes>
-          <leafValues>0.014248706 -0.6918647</leafValues></_>
+          <internalNodes>0 -1 1105 -0.00078008283</internalNodes>
+          <leafValues>-0.15004133 0.06789132</leafValues></_>
         <_>
-          <internalNodes>0 -1 1065 0.00041267494</internalNodes>
-          <leafValues>-0.056743465 0.21297066</leafValues></_>
+          <internalNodes>0 -1 303 0.008547467</internalNodes>
+          <leafValues>0.011938698 -0.64170146</leafValues></_>
         <_>
-          <internalNodes>0 -1 495 0.005200955</internalNodes>
-          <leafValues>0.035292998 -0.30577865</leafValues></_>
+          <internalNodes>0 -1 1141 -0.0003852506</internalNodes>
+          <leafValues>0.21017659 -0.043482956</leafValues></_>
         <_>
-          <internalNodes>0 -1 411 -0.014964519</internalNodes>
-          <leafValues>0.35732135 -0.029965062</leafValues></_>
+          <internalNodes>0 -1 457 -0.00045351317</internalNodes>
+          <leafValues>-0.12185862 0.07390525</leafValues></_>
         <_>
-          <internalNodes>0 -1 811 0.001918846</internalNodes>
-          <leafValues>0.028396348 -0.4046884</leafValues></_>
+          <internalNodes>0 -1 180 -0.0018275563</internalNodes>
+          <leafValues>-0.7487762 0.013264098</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 0.023816744</internalNodes>
-          <leafValues>-0.062311377 0.18512811</leafValues></_>
+          <internalNodes>0 -1 710 -3.5991296e-05</internalNodes>
+          <leafValues>0.117382646 -0.07634078</leafValues></_>
       </weakClassifiers>
     </_>
   </stages>
   <features>
     <_>
-      <rects><_>0 0 1 10 -1.</_><_>0 5 1 5 2.</_></rects>
+      <rects><_>0 0 1 8 -1.</_><_>0 4 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 4 4 -1.</_><_>2 0 2 4 2.</_></rects>
+      <rects><_>0 0 1 22 -1.</_><_>0 11 1 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 2 8 -1.</_><_>0 4 2 4 2.</_></rects>
+      <rects><_>0 0 1 24 -1.</_><_>0 12 1 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>0 0 4 2 -1.</_><_>2 0 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>0 0 2 4 -1.</_><_>0 2 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>0 0 4 3 -1.</_><_>2 0 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>0 0 2 6 -1.</_><_>0 3 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>0 0 6 13 -1.</_><_>2 0 2 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 0 6 1 -1.</_><_>3 0 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 3 6 -1.</_><_>0 3 3 3 2.</_></rects>
+      <rects><_>0 0 3 4 -1.</_><_>0 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 0 6 4 -1.</_><_>3 0 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 3 8 -1.</_><_>0 4 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
       <rects><_>0 0 8 1 -1.</_><_>4 0 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 4 8 -1.</_><_>0 4 4 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 8 12 -1.</_><_>0 0 4 6 2.</_><_>4 6 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 12 24 -1.</_><_>4 0 4 24 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 0 10 1 -1.</_><_>5 0 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 5 3 -1.</_><_>0 1 5 1 3.</_></rects>
+      <rects><_>0 0 12 1 -1.</_><_>6 0 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 15 23 -1.</_><_>5 0 5 23 3.</_></rects>
+      <rects><_>0 0 24 24 -1.</_><_>8 0 8 24 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 18 4 -1.</_><_>6 0 6 4 3.</_></rects>
+      <rects><_>0 0 20 2 -1.</_><_>10 0 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 18 24 -1.</_><_>6 0 6 24 3.</_></rects>
+      <rects><_>0 0 20 20 -1.</_><_>0 0 10 10 2.</_><_>10 10 10 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 21 2 -1.</_><_>7 0 7 2 3.</_></rects>
+      <rects><_>0 0 20 22 -1.</_><_>0 0 10 11 2.</_><_>10 11 10 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 24 1 -1.</_><_>8 0 8 1 3.</_></rects>
+      <rects><_>0 0 22 1 -1.</_><_>11 0 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 10 14 -1.</_><_>0 7 10 7 2.</_></rects>
+      <rects><_>0 0 24 1 -1.</_><_>12 0 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 24 5 -1.</_><_>12 0 12 5 2.</_></rects>
+      <rects><_>0 0 24 2 -1.</_><_>12 0 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 0 24 16 -1.</_><_>0 0 12 8 2.</_><_>12 8 12 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 13 12 -1.</_><_>0 6 13 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 15 24 -1.</_><_>0 12 15 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 16 24 -1.</_><_>0 12 16 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 17 8 -1.</_><_>0 4 17 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 23 24 -1.</_><_>0 12 23 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 0 24 6 -1.</_><_>0 2 24 2 3.</_></rects>
+      <rects><_>0 0 12 24 -1.</_><_>0 12 12 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 0 24 24 -1.</_><_>0 12 24 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 1 2 8 -1.</_><_>0 1 1 4 2.</_><_>1 5 1 4 2.</_></rects>
+      <rects><_>0 1 4 5 -1.</_><_>2 1 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 1 2 4 -1.</_><_>0 3 2 2 2.</_></rects>
+      <rects><_>0 1 9 16 -1.</_><_>3 1 3 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 1 6 1 -1.</_><_>3 1 3 1 2.</_></rects>
+      <rects><_>0 1 16 14 -1.</_><_>0 1 8 7 2.</_><_>8 8 8 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 1 10 1 -1.</_><_>5 1 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 1 12 14 -1.</_><_>6 1 6 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 1 24 11 -1.</_><_>8 1 8 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 1 13 20 -1.</_><_>0 11 13 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 1 24 9 -1.</_><_>0 4 24 3 3.</_></rects>
+      <rects><_>0 1 24 16 -1.</_><_>8 1 8 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 2 2 2 -1.</_><_>1 2 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 2 22 -1.</_><_>0 2 1 11 2.</_><_>1 13 1 11 2.</_></rects>
+      <rects><_>0 2 1 22 -1.</_><_>0 13 1 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 4 1 -1.</_><_>2 2 2 1 2.</_></rects>
+      <rects><_>0 2 6 16 -1.</_><_>2 2 2 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 4 7 -1.</_><_>2 2 2 7 2.</_></rects>
+      <rects><_>0 2 9 16 -1.</_><_>3 2 3 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 6 21 -1.</_><_>2 2 2 21 3.</_></rects>
+      <rects><_>0 2 9 17 -1.</_><_>3 2 3 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 24 11 -1.</_><_>8 2 8 11 3.</_></rects>
+      <rects><_>0 2 24 10 -1.</_><_>8 2 8 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 24 12 -1.</_><_>8 2 8 12 3.</_></rects>
+      <rects><_>0 2 24 16 -1.</_><_>8 2 8 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 24 21 -1.</_><_>12 2 12 21 2.</_></rects>
+      <rects><_>0 2 22 22 -1.</_><_>0 13 22 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 2 23 12 -1.</_><_>0 8 23 6 2.</_></rects>
+      <rects><_>0 2 24 14 -1.</_><_>0 9 24 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 4 2 -1.</_><_>2 3 2 2 2.</_></rects>
+      <rects><_>0 2 24 22 -1.</_><_>0 13 24 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 4 3 -1.</_><_>2 3 2 3 2.</_></rects>
+      <rects><_>0 3 4 4 -1.</_><_>2 3 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 4 6 -1.</_><_>2 3 2 6 2.</_></rects>
+      <rects><_>0 3 6 12 -1.</_><_>2 3 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 6 19 -1.</_><_>2 3 2 19 3.</_></rects>
+      <rects><_>0 3 9 12 -1.</_><_>3 3 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 9 11 -1.</_><_>3 3 3 11 3.</_></rects>
+      <rects><_>0 3 12 20 -1.</_><_>0 3 6 10 2.</_><_>6 13 6 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 8 2 -1.</_><_>4 3 4 2 2.</_></rects>
+      <rects><_>0 3 24 12 -1.</_><_>8 3 8 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 5 21 -1.</_><_>0 10 5 7 3.</_></rects>
+      <rects><_>0 4 3 4 -1.</_><_>1 4 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 24 7 -1.</_><_>8 3 8 7 3.</_></rects>
+      <rects><_>0 4 2 6 -1.</_><_>1 4 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 3 19 9 -1.</_><_>0 6 19 3 3.</_></rects>
+      <rects><_>0 4 6 12 -1.</_><_>2 4 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 4 6 -1.</_><_>2 4 2 6 2.</_></rects>
+      <rects><_>0 4 9 10 -1.</_><_>3 4 3 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 6 16 -1.</_><_>2 4 2 16 3.</_></rects>
+      <rects><_>0 4 8 20 -1.</_><_>0 4 4 10 2.</_><_>4 14 4 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 6 18 -1.</_><_>2 4 2 18 3.</_></rects>
+      <rects><_>0 4 12 13 -1.</_><_>4 4 4 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 6 8 -1.</_><_>0 4 3 4 2.</_><_>3 8 3 4 2.</_></rects>
+      <rects><_>0 4 22 16 -1.</_><_>11 4 11 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 5 4 -1.</_><_>0 6 5 2 2.</_></rects>
+      <rects><_>0 4 21 6 -1.</_><_>0 6 21 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 10 18 -1.</_><_>0 4 5 9 2.</_><_>5 13 5 9 2.</_></rects>
+      <rects><_>0 5 1 8 -1.</_><_>0 9 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 14 8 -1.</_><_>0 4 7 4 2.</_><_>7 8 7 4 2.</_></rects>
+      <rects><_>0 5 2 5 -1.</_><_>1 5 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 14 10 -1.</_><_>0 4 7 5 2.</_><_>7 9 7 5 2.</_></rects>
+      <rects><_>0 5 2 6 -1.</_><_>1 5 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 8 6 -1.</_><_>0 7 8 3 2.</_></rects>
+      <rects><_>0 5 1 12 -1.</_><_>0 11 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 24 3 -1.</_><_>8 4 8 3 3.</_></rects>
+      <rects><_>0 5 2 12 -1.</_><_>1 5 1 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 24 18 -1.</_><_>12 4 12 18 2.</_></rects>
+      <rects><_>0 5 6 12 -1.</_><_>2 5 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 4 24 18 -1.</_><_>0 10 24 6 3.</_></rects>
+      <rects><_>0 5 6 14 -1.</_><_>2 5 2 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 2 4 -1.</_><_>1 5 1 4 2.</_></rects>
+      <rects><_>0 5 6 18 -1.</_><_>0 5 3 9 2.</_><_>3 14 3 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 2 4 -1.</_><_>0 7 2 2 2.</_></rects>
+      <rects><_>0 5 9 16 -1.</_><_>3 5 3 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 6 16 -1.</_><_>2 5 2 16 3.</_></rects>
+      <rects><_>0 5 12 17 -1.</_><_>4 5 4 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 6 15 -1.</_><_>3 5 3 15 2.</_></rects>
+      <rects><_>0 5 10 6 -1.</_><_>0 5 5 3 2.</_><_>5 8 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 12 15 -1.</_><_>4 5 4 15 3.</_></rects>
+      <rects><_>0 6 2 16 -1.</_><_>1 6 1 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 7 15 -1.</_><_>0 10 7 5 3.</_></rects>
+      <rects><_>0 6 6 10 -1.</_><_>2 6 2 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 14 19 -1.</_><_>7 5 7 19 2.</_></rects>
+      <rects><_>0 6 6 12 -1.</_><_>2 6 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 16 16 -1.</_><_>0 5 8 8 2.</_><_>8 13 8 8 2.</_></rects>
+      <rects><_>0 6 9 10 -1.</_><_>3 6 3 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 16 12 -1.</_><_>8 5 8 12 2.</_></rects>
+      <rects><_>0 6 10 16 -1.</_><_>0 6 5 8 2.</_><_>5 14 5 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 22 16 -1.</_><_>11 5 11 16 2.</_></rects>
+      <rects><_>0 6 12 10 -1.</_><_>0 6 6 5 2.</_><_>6 11 6 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 24 8 -1.</_><_>12 5 12 8 2.</_></rects>
+      <rects><_>0 6 18 6 -1.</_><_>0 6 9 3 2.</_><_>9 9 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 5 24 3 -1.</_><_>0 6 24 1 3.</_></rects>
+      <rects><_>0 6 24 2 -1.</_><_>0 6 12 1 2.</_><_>12 7 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 6 1 12 -1.</_><_>0 12 1 6 2.</_></rects>
+      <rects><_>0 7 6 10 -1.</_><_>2 7 2 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 6 1 18 -1.</_><_>0 15 1 9 2.</_></rects>
+      <rects><_>0 7 6 14 -1.</_><_>2 7 2 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 6 2 18 -1.</_><_>0 6 1 9 2.</_><_>1 15 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 3 12 -1.</_><_>0 10 3 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 9 5 -1.</_><_>3 6 3 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 9 9 -1.</_><_>3 6 3 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 9 16 -1.</_><_>3 6 3 16 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 6 8 -1.</_><_>0 10 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 12 18 -1.</_><_>0 6 6 9 2.</_><_>6 15 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 14 6 -1.</_><_>0 6 7 3 2.</_><_>7 9 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 9 14 -1.</_><_>0 13 9 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 20 10 -1.</_><_>0 6 10 5 2.</_><_>10 11 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 24 18 -1.</_><_>0 6 12 9 2.</_><_>12 15 12 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 6 18 3 -1.</_><_>0 7 18 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 2 1 -1.</_><_>1 7 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 1 8 -1.</_><_>0 11 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 2 10 -1.</_><_>0 7 1 5 2.</_><_>1 12 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 8 12 -1.</_><_>0 7 4 6 2.</_><_>4 13 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 12 12 -1.</_><_>0 7 6 6 2.</_><_>6 13 6 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 14 6 -1.</_><_>0 7 7 3 2.</_><_>7 10 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 7 16 4 -1.</_><_>0 7 8 2 2.</_><_>8 9 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 8 6 4 -1.</_><_>2 8 2 4 3.</_></rects>
+      <rects><_>0 7 9 9 -1.</_><_>3 7 3 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 8 6 9 -1.</_><_>2 8 2 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 8 24 8 -1.</_><_>8 8 8 8 3.</_></rects>
+      <rects><_>0 8 12 16 -1.</_><_>4 8 4 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 8 23 12 -1.</_><_>0 12 23 4 3.</_></rects>
+      <rects><_>0 8 14 6 -1.</_><_>0 8 7 3 2.</_><_>7 11 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 1 10 -1.</_><_>0 14 1 5 2.</_></rects>
+      <rects><_>0 9 3 1 -1.</_><_>1 9 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 9 15 -1.</_><_>3 9 3 15 3.</_></rects>
+      <rects><_>0 9 6 12 -1.</_><_>0 9 3 6 2.</_><_>3 15 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 12 12 -1.</_><_>4 9 4 12 3.</_></rects>
+      <rects><_>0 9 6 15 -1.</_><_>3 9 3 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 21 14 -1.</_><_>7 9 7 14 3.</_></rects>
+      <rects><_>0 9 8 3 -1.</_><_>4 9 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 24 7 -1.</_><_>8 9 8 7 3.</_></rects>
+      <rects><_>0 9 5 6 -1.</_><_>0 12 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 24 13 -1.</_><_>8 9 8 13 3.</_></rects>
+      <rects><_>0 9 6 4 -1.</_><_>0 11 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 9 3 -1.</_><_>0 10 9 1 3.</_></rects>
+      <rects><_>0 9 10 8 -1.</_><_>0 13 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 18 4 -1.</_><_>0 9 9 2 2.</_><_>9 11 9 2 2.</_></rects>
+      <rects><_>0 10 6 4 -1.</_><_>0 10 3 2 2.</_><_>3 12 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 9 24 14 -1.</_><_>0 9 12 7 2.</_><_>12 16 12 7 2.</_></rects>
+      <rects><_>0 10 24 8 -1.</_><_>8 10 8 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 6 6 -1.</_><_>2 10 2 6 3.</_></rects>
+      <rects><_>0 11 2 2 -1.</_><_>0 11 1 1 2.</_><_>1 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 8 14 -1.</_><_>0 10 4 7 2.</_><_>4 17 4 7 2.</_></rects>
+      <rects><_>0 11 1 12 -1.</_><_>0 17 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 15 12 -1.</_><_>5 10 5 12 3.</_></rects>
+      <rects><_>0 11 4 6 -1.</_><_>0 11 2 3 2.</_><_>2 14 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 21 4 -1.</_><_>7 10 7 4 3.</_></rects>
+      <rects><_>0 11 9 13 -1.</_><_>3 11 3 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 21 13 -1.</_><_>7 10 7 13 3.</_></rects>
+      <rects><_>0 11 13 6 -1.</_><_>0 14 13 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 10 8 8 -1.</_><_>0 14 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 11 18 13 -1.</_><_>6 11 6 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 11 18 13 -1.</_><_>9 11 9 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 12 9 6 -1.</_><_>3 12 3 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 12 9 10 -1.</_><_>3 12 3 10 3.</_></rects>
+      <rects><_>0 12 2 8 -1.</_><_>0 12 1 4 2.</_><_>1 16 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 12 8 10 -1.</_><_>0 12 4 5 2.</_><_>4 17 4 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 12 10 10 -1.</_><_>5 12 5 10 2.</_></rects>
+      <rects><_>0 12 12 11 -1.</_><_>4 12 4 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 12 7 4 -1.</_><_>0 14 7 2 2.</_></rects>
+      <rects><_>0 12 24 12 -1.</_><_>8 12 8 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 12 8 4 -1.</_><_>0 14 8 2 2.</_></rects>
+      <rects><_>0 12 24 3 -1.</_><_>12 12 12 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 13 9 9 -1.</_><_>3 13 3 9 3.</_></rects>
+      <rects><_>0 13 3 2 -1.</_><_>1 13 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 13 10 8 -1.</_><_>0 13 5 4 2.</_><_>5 17 5 4 2.</_></rects>
+      <rects><_>0 13 2 6 -1.</_><_>0 16 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 14 3 1 -1.</_><_>1 14 1 1 3.</_></rects>
+      <rects><_>0 13 9 7 -1.</_><_>3 13 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 14 1 10 -1.</_><_>0 19 1 5 2.</_></rects>
+      <rects><_>0 13 8 10 -1.</_><_>0 13 4 5 2.</_><_>4 18 4 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 14 4 4 -1.</_><_>0 14 2 2 2.</_><_>2 16 2 2 2.</_></rects>
+      <rects><_>0 13 6 4 -1.</_><_>0 15 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 14 12 5 -1.</_><_>4 14 4 5 3.</_></rects>
+      <rects><_>0 13 10 4 -1.</_><_>0 15 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 14 12 8 -1.</_><_>4 14 4 8 3.</_></rects>
+      <rects><_>0 13 20 6 -1.</_><_>10 13 10 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 15 6 4 -1.</_><_>0 15 3 2 2.</_><_>3 17 3 2 2.</_></rects>
+      <rects><_>0 13 22 2 -1.</_><_>0 14 22 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 15 12 7 -1.</_><_>4 15 4 7 3.</_></rects>
+      <rects><_>0 14 3 10 -1.</_><_>1 14 1 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 16 12 4 -1.</_><_>0 16 6 2 2.</_><_>6 18 6 2 2.</_></rects>
+      <rects><_>0 14 12 10 -1.</_><_>4 14 4 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 16 14 3 -1.</_><_>7 16 7 3 2.</_></rects>
+      <rects><_>0 15 1 2 -1.</_><_>0 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 16 16 1 -1.</_><_>8 16 8 1 2.</_></rects>
+      <rects><_>0 15 12 5 -1.</_><_>4 15 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 16 16 8 -1.</_><_>0 16 8 4 2.</_><_>8 20 8 4 2.</_></rects>
+      <rects><_>0 15 10 5 -1.</_><_>5 15 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 16 24 6 -1.</_><_>0 18 24 2 3.</_></rects>
+      <rects><_>0 15 19 6 -1.</_><_>0 17 19 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 17 2 2 -1.</_><_>0 17 1 1 2.</_><_>1 18 1 1 2.</_></rects>
+      <rects><_>0 16 18 4 -1.</_><_>9 16 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 17 12 5 -1.</_><_>4 17 4 5 3.</_></rects>
+      <rects><_>0 18 1 6 -1.</_><_>0 21 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 17 14 1 -1.</_><_>7 17 7 1 2.</_></rects>
+      <rects><_>0 18 3 6 -1.</_><_>0 20 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 18 2 6 -1.</_><_>1 18 1 6 2.</_></rects>
+      <rects><_>0 18 12 6 -1.</_><_>0 21 12 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 18 2 6 -1.</_><_>0 21 2 3 2.</_></rects>
+      <rects><_>0 19 2 1 -1.</_><_>1 19 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 18 19 6 -1.</_><_>0 20 19 2 3.</_></rects>
+      <rects><_>0 19 1 4 -1.</_><_>0 21 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 18 24 6 -1.</_><_>0 20 24 2 3.</_></rects>
+      <rects><_>0 19 6 4 -1.</_><_>0 21 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 19 4 5 -1.</_><_>2 19 2 5 2.</_></rects>
+      <rects><_>0 20 2 4 -1.</_><_>0 22 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 19 6 5 -1.</_><_>2 19 2 5 3.</_></rects>
+      <rects><_>0 21 2 1 -1.</_><_>1 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 20 4 4 -1.</_><_>0 22 4 2 2.</_></rects>
+      <rects><_>0 21 24 3 -1.</_><_>0 22 24 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 21 4 1 -1.</_><_>2 21 2 1 2.</_></rects>
+      <rects><_>0 22 2 1 -1.</_><_>1 22 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 21 4 2 -1.</_><_>2 21 2 2 2.</_></rects>
+      <rects><_>0 22 6 1 -1.</_><_>3 22 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 21 6 3 -1.</_><_>2 21 2 3 3.</_></rects>
+      <rects><_>0 22 6 2 -1.</_><_>0 23 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 22 4 2 -1.</_><_>2 22 2 2 2.</_></rects>
+      <rects><_>0 22 10 2 -1.</_><_>0 23 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 22 6 2 -1.</_><_>3 22 3 2 2.</_></rects>
+      <rects><_>0 22 21 2 -1.</_><_>0 23 21 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>0 22 8 2 -1.</_><_>4 22 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 22 8 2 -1.</_><_>0 23 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>0 22 9 2 -1.</_><_>0 23 9 1 2.</_></rects>
+      <rects><_>0 22 24 2 -1.</_><_>0 23 24 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>0 23 4 1 -1.</_><_>2 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 1 6 -1.</_><_>1 3 1 3 2.</_></rects>
+      <rects><_>0 23 6 1 -1.</_><_>3 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 3 7 -1.</_><_>2 0 1 7 3.</_></rects>
+      <rects><_>0 23 22 1 -1.</_><_>11 23 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 8 8 -1.</_><_>1 0 4 4 2.</_><_>5 4 4 4 2.</_></rects>
+      <rects><_>0 23 24 1 -1.</_><_>12 23 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 12 8 -1.</_><_>7 0 6 8 2.</_></rects>
+      <rects><_>1 0 1 2 -1.</_><_>1 1 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 14 5 -1.</_><_>8 0 7 5 2.</_></rects>
+      <rects><_>1 0 4 2 -1.</_><_>3 0 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 21 11 -1.</_><_>8 0 7 11 3.</_></rects>
+      <rects><_>1 0 9 1 -1.</_><_>4 0 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 23 6 -1.</_><_>1 2 23 2 3.</_></rects>
+      <rects><_>1 0 9 2 -1.</_><_>4 0 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 23 9 -1.</_><_>1 3 23 3 3.</_></rects>
+      <rects><_>1 0 18 18 -1.</_><_>7 0 6 18 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 0 23 12 -1.</_><_>1 4 23 4 3.</_></rects>
+      <rects><_>1 0 7 3 -1.</_><_>1 1 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 1 6 13 -1.</_><_>4 1 3 13 2.</_></rects>
+      <rects><_>1 0 13 9 -1.</_><_>1 3 13 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 1 8 4 -1.</_><_>1 1 4 2 2.</_><_>5 3 4 2 2.</_></rects>
+      <rects><_>1 0 13 12 -1.</_><_>1 4 13 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 1 16 14 -1.</_><_>1 1 8 7 2.</_><_>9 8 8 7 2.</_></rects>
+      <rects><_>1 1 3 7 -1.</_><_>2 1 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 1 18 1 -1.</_><_>10 1 9 1 2.</_></rects>
+      <rects><_>1 1 8 6 -1.</_><_>1 1 4 3 2.</_><_>5 4 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 2 14 -1.</_><_>2 2 1 14 2.</_></rects>
+      <rects><_>1 1 8 14 -1.</_><_>1 1 4 7 2.</_><_>5 8 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 4 8 -1.</_><_>1 2 2 4 2.</_><_>3 6 2 4 2.</_></rects>
+      <rects><_>1 1 12 4 -1.</_><_>1 1 6 2 2.</_><_>7 3 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 6 14 -1.</_><_>1 2 3 7 2.</_><_>4 9 3 7 2.</_></rects>
+      <rects><_>1 2 2 1 -1.</_><_>2 2 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 3 16 -1.</_><_>1 10 3 8 2.</_></rects>
+      <rects><_>1 2 6 6 -1.</_><_>1 2 3 3 2.</_><_>4 5 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 12 19 -1.</_><_>5 2 4 19 3.</_></rects>
+      <rects><_>1 2 8 12 -1.</_><_>1 2 4 6 2.</_><_>5 8 4 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 14 4 -1.</_><_>1 2 7 2 2.</_><_>8 4 7 2 2.</_></rects>
+      <rects><_>1 2 10 4 -1.</_><_>1 2 5 2 2.</_><_>6 4 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 12 6 -1.</_><_>1 4 12 2 3.</_></rects>
+      <rects><_>1 2 21 9 -1.</_><_>8 2 7 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 20 12 -1.</_><_>1 6 20 4 3.</_></rects>
+      <rects><_>1 2 23 9 -1.</_><_>1 5 23 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 2 23 12 -1.</_><_>1 6 23 4 3.</_></rects>
+      <rects><_>1 3 2 6 -1.</_><_>1 6 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 2 4 -1.</_><_>1 5 2 2 2.</_></rects>
+      <rects><_>1 3 21 4 -1.</_><_>1 5 21 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 6 16 -1.</_><_>3 3 2 16 3.</_></rects>
+      <rects><_>1 5 12 5 -1.</_><_>7 5 6 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 6 18 -1.</_><_>3 3 2 18 3.</_></rects>
+      <rects><_>1 5 14 10 -1.</_><_>1 5 7 5 2.</_><_>8 10 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 9 8 -1.</_><_>4 3 3 8 3.</_></rects>
+      <rects><_>1 6 18 10 -1.</_><_>10 6 9 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 8 10 -1.</_><_>1 3 4 5 2.</_><_>5 8 4 5 2.</_></rects>
+      <rects><_>1 6 20 4 -1.</_><_>11 6 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 12 11 -1.</_><_>5 3 4 11 3.</_></rects>
+      <rects><_>1 7 3 1 -1.</_><_>2 7 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 3 21 20 -1.</_><_>1 13 21 10 2.</_></rects>
+      <rects><_>1 7 3 6 -1.</_><_>2 7 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 4 5 12 -1.</_><_>1 10 5 6 2.</_></rects>
+      <rects><_>1 8 3 1 -1.</_><_>2 8 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 5 2 18 -1.</_><_>1 5 1 9 2.</_><_>2 14 1 9 2.</_></rects>
+      <rects><_>1 9 3 1 -1.</_><_>2 9 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 5 3 10 -1.</_><_>2 5 1 10 3.</_></rects>
+      <rects><_>1 9 1 12 -1.</_><_>1 15 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 5 9 5 -1.</_><_>4 5 3 5 3.</_></rects>
+      <rects><_>1 9 6 11 -1.</_><_>4 9 3 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 5 14 14 -1.</_><_>8 5 7 14 2.</_></rects>
+      <rects><_>1 9 6 12 -1.</_><_>4 9 3 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 5 16 14 -1.</_><_>1 5 8 7 2.</_><_>9 12 8 7 2.</_></rects>
+      <rects><_>1 9 12 6 -1.</_><_>5 9 4 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 6 9 15 -1.</_><_>4 6 3 15 3.</_></rects>
+      <rects><_>1 9 10 11 -1.</_><_>6 9 5 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 6 21 8 -1.</_><_>1 10 21 4 2.</_></rects>
+      <rects><_>1 9 6 8 -1.</_><_>1 13 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 7 2 8 -1.</_><_>1 7 1 4 2.</_><_>2 11 1 4 2.</_></rects>
+      <rects><_>1 9 7 6 -1.</_><_>1 12 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 7 12 2 -1.</_><_>5 7 4 2 3.</_></rects>
+      <rects><_>1 9 22 2 -1.</_><_>1 9 11 1 2.</_><_>12 10 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 7 7 10 -1.</_><_>1 12 7 5 2.</_></rects>
+      <rects><_>1 10 3 7 -1.</_><_>2 10 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 8 16 10 -1.</_><_>1 8 8 5 2.</_><_>9 13 8 5 2.</_></rects>
+      <rects><_>1 10 8 6 -1.</_><_>1 13 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 8 11 3 -1.</_><_>1 9 11 1 3.</_></rects>
+      <rects><_>1 11 2 2 -1.</_><_>1 11 1 1 2.</_><_>2 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 9 2 10 -1.</_><_>1 9 1 5 2.</_><_>2 14 1 5 2.</_></rects>
+      <rects><_>1 11 6 5 -1.</_><_>4 11 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 9 4 4 -1.</_><_>1 11 4 2 2.</_></rects>
+      <rects><_>1 11 6 10 -1.</_><_>1 11 3 5 2.</_><_>4 16 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 10 2 2 -1.</_><_>2 10 1 2 2.</_></rects>
+      <rects><_>1 11 9 4 -1.</_><_>1 13 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 10 2 5 -1.</_><_>2 10 1 5 2.</_></rects>
+      <rects><_>1 11 21 12 -1.</_><_>1 17 21 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 10 4 4 -1.</_><_>1 10 2 2 2.</_><_>3 12 2 2 2.</_></rects>
+      <rects><_>1 12 3 5 -1.</_><_>2 12 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 11 4 4 -1.</_><_>1 13 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>1 12 3 8 -1.</_><_>2 12 1 8 3.</_></rects>
+      <rects><_>1 12 3 11 -1.</_><_>2 12 1 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>1 12 4 4 -1.</_><_>1 12 2 2 2.</_><_>3 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 12 11 8 -1.</_><_>1 16 11 4 2.</_></rects>
+      <rects><_>1 13 2 4 -1.</_><_>1 13 1 2 2.</_><_>2 15 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 12 21 8 -1.</_><_>1 16 21 4 2.</_></rects>
+      <rects><_>1 13 9 7 -1.</_><_>4 13 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 13 2 6 -1.</_><_>1 13 1 3 2.</_><_>2 16 1 3 2.</_></rects>
+      <rects><_>1 13 15 1 -1.</_><_>6 13 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 13 8 10 -1.</_><_>1 13 4 5 2.</_><_>5 18 4 5 2.</_></rects>
+      <rects><_>1 13 12 6 -1.</_><_>1 13 6 3 2.</_><_>7 16 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 13 22 10 -1.</_><_>1 18 22 5 2.</_></rects>
+      <rects><_>1 13 18 8 -1.</_><_>7 13 6 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 14 15 10 -1.</_><_>6 14 5 10 3.</_></rects>
+      <rects><_>1 13 18 9 -1.</_><_>7 13 6 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 15 10 6 -1.</_><_>1 15 5 3 2.</_><_>6 18 5 3 2.</_></rects>
+      <rects><_>1 14 2 2 -1.</_><_>1 14 1 1 2.</_><_>2 15 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 15 18 3 -1.</_><_>1 16 18 1 3.</_></rects>
+      <rects><_>1 14 3 7 -1.</_><_>2 14 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 15 19 8 -1.</_><_>1 19 19 4 2.</_></rects>
+      <rects><_>1 14 6 1 -1.</_><_>4 14 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 16 2 2 -1.</_><_>1 16 1 1 2.</_><_>2 17 1 1 2.</_></rects>
+      <rects><_>1 14 12 3 -1.</_><_>5 14 4 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>1 14 12 7 -1.</_><_>5 14 4 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>1 14 8 9 -1.</_><_>5 14 4 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>1 15 8 7 -1.</_><_>5 15 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>1 16 2 8 -1.</_><_>1 20 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>1 16 8 8 -1.</_><_>1 16 4 4 2.</_><_>5 20 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 16 10 8 -1.</_><_>1 16 5 4 2.</_><_>6 20 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>1 16 12 8 -1.</_><_>1 16 6 4 2.</_><_>7 20 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>1 19 3 5 -1.</_><_>2 19 1 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
       <rects><_>1 20 2 2 -1.</_><_>1 20 1 1 2.</_><_>2 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 22 22 2 -1.</_><_>1 23 22 1 2.</_></rects>
+      <rects><_>1 20 7 4 -1.</_><_>1 22 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>1 22 23 2 -1.</_><_>1 23 23 1 2.</_></rects>
+      <rects><_>1 20 23 3 -1.</_><_>1 21 23 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 8 13 -1.</_><_>6 0 4 13 2.</_></rects>
+      <rects><_>1 21 3 3 -1.</_><_>2 21 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 12 2 -1.</_><_>2 0 6 1 2.</_><_>8 1 6 1 2.</_></rects>
+      <rects><_>1 21 12 2 -1.</_><_>1 22 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 12 24 -1.</_><_>2 0 6 12 2.</_><_>8 12 6 12 2.</_></rects>
+      <rects><_>1 21 12 3 -1.</_><_>1 22 12 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 18 18 -1.</_><_>2 0 9 9 2.</_><_>11 9 9 9 2.</_></rects>
+      <rects><_>1 22 6 1 -1.</_><_>3 22 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 11 10 -1.</_><_>2 5 11 5 2.</_></rects>
+      <rects><_>1 22 6 2 -1.</_><_>3 22 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 15 6 -1.</_><_>2 2 15 2 3.</_></rects>
+      <rects><_>1 22 3 2 -1.</_><_>1 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 17 9 -1.</_><_>2 3 17 3 3.</_></rects>
+      <rects><_>1 22 4 2 -1.</_><_>1 23 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 0 19 18 -1.</_><_>2 6 19 6 3.</_></rects>
+      <rects><_>1 23 4 1 -1.</_><_>3 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 8 6 -1.</_><_>2 1 4 3 2.</_><_>6 4 4 3 2.</_></rects>
+      <rects><_>2 0 4 2 -1.</_><_>4 0 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 12 17 -1.</_><_>6 1 4 17 3.</_></rects>
+      <rects><_>2 0 6 2 -1.</_><_>5 0 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 5 3 -1.</_><_>2 2 5 1 3.</_></rects>
+      <rects><_>2 0 6 8 -1.</_><_>2 0 3 4 2.</_><_>5 4 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 7 15 -1.</_><_>2 6 7 5 3.</_></rects>
+      <rects><_>2 0 6 24 -1.</_><_>2 0 3 12 2.</_><_>5 12 3 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 21 20 -1.</_><_>9 1 7 20 3.</_></rects>
+      <rects><_>2 0 4 16 -1.</_><_>2 8 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 19 15 -1.</_><_>2 6 19 5 3.</_></rects>
+      <rects><_>2 0 16 1 -1.</_><_>10 0 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 1 21 6 -1.</_><_>2 3 21 2 3.</_></rects>
+      <rects><_>2 0 18 8 -1.</_><_>2 0 9 4 2.</_><_>11 4 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 6 10 -1.</_><_>4 2 2 10 3.</_></rects>
+      <rects><_>2 0 10 12 -1.</_><_>2 4 10 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 6 6 -1.</_><_>2 2 3 3 2.</_><_>5 5 3 3 2.</_></rects>
+      <rects><_>2 0 20 23 -1.</_><_>12 0 10 23 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 6 8 -1.</_><_>2 2 3 4 2.</_><_>5 6 3 4 2.</_></rects>
+      <rects><_>2 0 19 15 -1.</_><_>2 5 19 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 14 22 -1.</_><_>9 2 7 22 2.</_></rects>
+      <rects><_>2 1 6 14 -1.</_><_>2 1 3 7 2.</_><_>5 8 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 12 2 -1.</_><_>2 3 12 1 2.</_></rects>
+      <rects><_>2 1 6 16 -1.</_><_>2 1 3 8 2.</_><_>5 9 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 18 22 -1.</_><_>2 13 18 11 2.</_></rects>
+      <rects><_>2 1 22 8 -1.</_><_>2 1 11 4 2.</_><_>13 5 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 21 18 -1.</_><_>2 11 21 9 2.</_></rects>
+      <rects><_>2 2 21 16 -1.</_><_>9 2 7 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 2 21 20 -1.</_><_>2 12 21 10 2.</_></rects>
+      <rects><_>2 2 20 14 -1.</_><_>12 2 10 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 3 3 6 -1.</_><_>3 3 1 6 3.</_></rects>
+      <rects><_>2 2 20 19 -1.</_><_>12 2 10 19 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 3 4 21 -1.</_><_>2 10 4 7 3.</_></rects>
+      <rects><_>2 3 2 18 -1.</_><_>2 9 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 3 8 9 -1.</_><_>2 6 8 3 3.</_></rects>
+      <rects><_>2 4 2 2 -1.</_><_>2 4 1 1 2.</_><_>3 5 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 3 20 16 -1.</_><_>2 11 20 8 2.</_></rects>
+      <rects><_>2 4 3 9 -1.</_><_>3 4 1 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 4 4 10 -1.</_><_>2 9 4 5 2.</_></rects>
+      <rects><_>2 4 10 6 -1.</_><_>7 4 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 4 12 15 -1.</_><_>8 4 6 15 2.</_></rects>
+      <rects><_>2 4 19 9 -1.</_><_>2 7 19 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 4 22 12 -1.</_><_>2 10 22 6 2.</_></rects>
+      <rects><_>2 5 3 4 -1.</_><_>3 5 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 5 2 2 -1.</_><_>2 5 1 1 2.</_><_>3 6 1 1 2.</_></rects>
+      <rects><_>2 5 8 8 -1.</_><_>2 5 4 4 2.</_><_>6 9 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 5 5 8 -1.</_><_>2 9 5 4 2.</_></rects>
+      <rects><_>2 5 8 5 -1.</_><_>6 5 4 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 5 22 19 -1.</_><_>13 5 11 19 2.</_></rects>
+      <rects><_>2 5 20 18 -1.</_><_>2 11 20 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 6 3 1 -1.</_><_>3 6 1 1 3.</_></rects>
+      <rects><_>2 6 14 6 -1.</_><_>2 6 7 3 2.</_><_>9 9 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 6 12 3 -1.</_><_>6 6 4 3 3.</_></rects>
+      <rects><_>2 7 1 2 -1.</_><_>2 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 6 5 9 -1.</_><_>2 9 5 3 3.</_></rects>
+      <rects><_>2 7 1 15 -1.</_><_>2 12 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 6 19 18 -1.</_><_>2 15 19 9 2.</_></rects>
+      <rects><_>2 7 22 15 -1.</_><_>2 12 22 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 7 22 16 -1.</_><_>2 15 22 8 2.</_></rects>
+      <rects><_>2 8 2 12 -1.</_><_>2 8 1 6 2.</_><_>3 14 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 8 2 2 -1.</_><_>2 8 1 1 2.</_><_>3 9 1 1 2.</_></rects>
+      <rects><_>2 8 15 12 -1.</_><_>7 8 5 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 8 10 5 -1.</_><_>7 8 5 5 2.</_></rects>
+      <rects><_>2 8 9 6 -1.</_><_>2 10 9 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 9 2 4 -1.</_><_>2 9 1 2 2.</_><_>3 11 1 2 2.</_></rects>
+      <rects><_>2 9 6 5 -1.</_><_>5 9 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 9 4 10 -1.</_><_>4 9 2 10 2.</_></rects>
+      <rects><_>2 9 9 7 -1.</_><_>5 9 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 9 18 14 -1.</_><_>2 16 18 7 2.</_></rects>
+      <rects><_>2 9 8 4 -1.</_><_>2 11 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 9 21 14 -1.</_><_>2 16 21 7 2.</_></rects>
+      <rects><_>2 10 2 6 -1.</_><_>2 10 1 3 2.</_><_>3 13 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 10 3 12 -1.</_><_>3 10 1 12 3.</_></rects>
+      <rects><_>2 10 3 4 -1.</_><_>2 12 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 10 4 6 -1.</_><_>2 10 2 3 2.</_><_>4 13 2 3 2.</_></rects>
+      <rects><_>2 10 16 2 -1.</_><_>2 10 8 1 2.</_><_>10 11 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 10 6 8 -1.</_><_>2 10 3 4 2.</_><_>5 14 3 4 2.</_></rects>
+      <rects><_>2 11 1 2 -1.</_><_>2 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 10 21 5 -1.</_><_>9 10 7 5 3.</_></rects>
+      <rects><_>2 11 3 4 -1.</_><_>2 13 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 12 2 2 -1.</_><_>2 12 1 1 2.</_><_>3 13 1 1 2.</_></rects>
+      <rects><_>2 11 21 8 -1.</_><_>2 15 21 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 12 5 4 -1.</_><_>2 14 5 2 2.</_></rects>
+      <rects><_>2 12 3 12 -1.</_><_>2 16 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 13 19 2 -1.</_><_>2 14 19 1 2.</_></rects>
+      <rects><_>2 12 21 3 -1.</_><_>9 12 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 14 4 10 -1.</_><_>2 14 2 5 2.</_><_>4 19 2 5 2.</_></rects>
+      <rects><_>2 12 20 8 -1.</_><_>2 12 10 4 2.</_><_>12 16 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 14 16 3 -1.</_><_>2 15 16 1 3.</_></rects>
+      <rects><_>2 12 21 10 -1.</_><_>2 17 21 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 15 3 8 -1.</_><_>3 15 1 8 3.</_></rects>
+      <rects><_>2 14 3 10 -1.</_><_>3 14 1 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 15 21 4 -1.</_><_>9 15 7 4 3.</_></rects>
+      <rects><_>2 14 8 2 -1.</_><_>2 14 4 1 2.</_><_>6 15 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 16 2 2 -1.</_><_>2 16 1 1 2.</_><_>3 17 1 1 2.</_></rects>
+      <rects><_>2 14 21 1 -1.</_><_>9 14 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 18 22 6 -1.</_><_>2 20 22 2 3.</_></rects>
+      <rects><_>2 15 5 9 -1.</_><_>2 18 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>2 20 6 4 -1.</_><_>2 22 6 2 2.</_></rects>
+      <rects><_>2 15 18 3 -1.</_><_>8 15 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 3 24 -1.</_><_>4 0 1 24 3.</_></rects>
+      <rects><_>2 17 2 2 -1.</_><_>2 17 1 1 2.</_><_>3 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 6 15 -1.</_><_>6 0 3 15 2.</_></rects>
+      <rects><_>2 17 22 4 -1.</_><_>13 17 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 5 15 -1.</_><_>3 5 5 5 3.</_></rects>
+      <rects><_>2 18 6 2 -1.</_><_>2 18 3 1 2.</_><_>5 19 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 7 18 -1.</_><_>3 6 7 6 3.</_></rects>
+      <rects><_>2 18 10 6 -1.</_><_>2 18 5 3 2.</_><_>7 21 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 8 3 -1.</_><_>3 1 8 1 3.</_></rects>
+      <rects><_>2 18 20 6 -1.</_><_>2 20 20 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 16 15 -1.</_><_>3 5 16 5 3.</_></rects>
+      <rects><_>2 19 2 2 -1.</_><_>2 19 1 1 2.</_><_>3 20 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 18 24 -1.</_><_>3 12 18 12 2.</_></rects>
+      <rects><_>2 20 1 4 -1.</_><_>2 22 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 0 21 12 -1.</_><_>3 4 21 4 3.</_></rects>
+      <rects><_>2 20 3 2 -1.</_><_>3 20 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 1 18 8 -1.</_><_>9 1 6 8 3.</_></rects>
+      <rects><_>2 20 3 4 -1.</_><_>3 20 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 1 16 2 -1.</_><_>3 2 16 1 2.</_></rects>
+      <rects><_>2 20 20 2 -1.</_><_>2 21 20 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 1 17 22 -1.</_><_>3 12 17 11 2.</_></rects>
+      <rects><_>2 21 21 2 -1.</_><_>9 21 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 1 6 -1.</_><_>3 4 1 2 3.</_></rects>
+      <rects><_>2 22 2 1 -1.</_><_>3 22 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 3 3 -1.</_><_>3 3 3 1 3.</_></rects>
+      <rects><_>2 22 20 2 -1.</_><_>2 23 20 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 4 3 -1.</_><_>3 3 4 1 3.</_></rects>
+      <rects><_>3 0 1 18 -1.</_><_>3 9 1 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 12 8 -1.</_><_>7 2 4 8 3.</_></rects>
+      <rects><_>3 0 6 14 -1.</_><_>6 0 3 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 10 6 -1.</_><_>3 2 5 3 2.</_><_>8 5 5 3 2.</_></rects>
+      <rects><_>3 0 8 16 -1.</_><_>3 0 4 8 2.</_><_>7 8 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 12 6 -1.</_><_>3 2 6 3 2.</_><_>9 5 6 3 2.</_></rects>
+      <rects><_>3 0 12 4 -1.</_><_>3 0 6 2 2.</_><_>9 2 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 20 22 -1.</_><_>13 2 10 22 2.</_></rects>
+      <rects><_>3 0 18 1 -1.</_><_>12 0 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 2 20 9 -1.</_><_>3 5 20 3 3.</_></rects>
+      <rects><_>3 0 14 2 -1.</_><_>3 1 14 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 14 6 -1.</_><_>3 2 14 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 15 4 -1.</_><_>3 2 15 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 15 9 -1.</_><_>3 3 15 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 17 12 -1.</_><_>3 4 17 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 18 4 -1.</_><_>3 2 18 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 0 18 6 -1.</_><_>3 2 18 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 1 1 18 -1.</_><_>3 7 1 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 1 18 18 -1.</_><_>3 7 18 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 1 20 15 -1.</_><_>3 6 20 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 2 18 5 -1.</_><_>9 2 6 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 2 18 18 -1.</_><_>9 2 6 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 2 18 20 -1.</_><_>12 2 9 20 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>3 3 2 2 -1.</_><_>3 3 1 1 2.</_><_>4 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 3 4 2 -1.</_><_>3 3 2 1 2.</_><_>5 4 2 1 2.</_></rects>
+      <rects><_>3 3 3 10 -1.</_><_>4 3 1 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 3 6 13 -1.</_><_>5 3 2 13 3.</_></rects>
+      <rects><_>3 3 6 6 -1.</_><_>3 5 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 3 8 3 -1.</_><_>3 4 8 1 3.</_></rects>
+      <rects><_>3 3 18 16 -1.</_><_>12 3 9 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 4 10 8 -1.</_><_>3 4 5 4 2.</_><_>8 8 5 4 2.</_></rects>
+      <rects><_>3 3 19 16 -1.</_><_>3 11 19 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 4 18 8 -1.</_><_>9 4 6 8 3.</_></rects>
+      <rects><_>3 4 3 4 -1.</_><_>3 6 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 4 7 6 -1.</_><_>3 6 7 2 3.</_></rects>
+      <rects><_>3 4 19 3 -1.</_><_>3 5 19 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 4 16 10 -1.</_><_>3 9 16 5 2.</_></rects>
+      <rects><_>3 6 14 16 -1.</_><_>10 6 7 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 5 17 6 -1.</_><_>3 7 17 2 3.</_></rects>
+      <rects><_>3 6 20 7 -1.</_><_>13 6 10 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 6 4 2 -1.</_><_>3 6 2 1 2.</_><_>5 7 2 1 2.</_></rects>
+      <rects><_>3 6 20 18 -1.</_><_>3 15 20 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 6 18 18 -1.</_><_>3 12 18 6 3.</_></rects>
+      <rects><_>3 7 2 2 -1.</_><_>3 7 1 1 2.</_><_>4 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>3 7 21 16 -1.</_><_>10 7 7 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>3 7 21 17 -1.</_><_>10 7 7 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 7 19 4 -1.</_><_>3 9 19 2 2.</_></rects>
+      <rects><_>3 8 8 15 -1.</_><_>3 13 8 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 8 18 2 -1.</_><_>9 8 6 2 3.</_></rects>
+      <rects><_>3 8 9 6 -1.</_><_>3 10 9 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 8 18 16 -1.</_><_>3 8 9 8 2.</_><_>12 16 9 8 2.</_></rects>
+      <rects><_>3 8 20 2 -1.</_><_>3 8 10 1 2.</_><_>13 9 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 8 17 16 -1.</_><_>3 16 17 8 2.</_></rects>
+      <rects><_>3 8 14 3 -1.</_><_>3 9 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 8 18 3 -1.</_><_>3 9 18 1 3.</_></rects>
+      <rects><_>3 9 2 4 -1.</_><_>3 11 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 9 6 14 -1.</_><_>3 9 3 7 2.</_><_>6 16 3 7 2.</_></rects>
+      <rects><_>3 9 3 4 -1.</_><_>3 11 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 10 6 2 -1.</_><_>5 10 2 2 3.</_></rects>
+      <rects><_>3 9 18 3 -1.</_><_>3 10 18 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 10 3 6 -1.</_><_>3 13 3 3 2.</_></rects>
+      <rects><_>3 10 1 4 -1.</_><_>3 12 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 10 20 4 -1.</_><_>3 12 20 2 2.</_></rects>
+      <rects><_>3 10 5 4 -1.</_><_>3 12 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 10 20 6 -1.</_><_>3 13 20 3 2.</_></rects>
+      <rects><_>3 11 3 10 -1.</_><_>4 11 1 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 11 2 4 -1.</_><_>3 11 1 2 2.</_><_>4 13 1 2 2.</_></rects>
+      <rects><_>3 11 10 6 -1.</_><_>3 11 5 3 2.</_><_>8 14 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 12 16 12 -1.</_><_>3 12 8 6 2.</_><_>11 18 8 6 2.</_></rects>
+      <rects><_>3 11 12 4 -1.</_><_>3 13 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 12 16 12 -1.</_><_>3 16 16 4 3.</_></rects>
+      <rects><_>3 12 6 8 -1.</_><_>5 12 2 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 13 3 8 -1.</_><_>4 13 1 8 3.</_></rects>
+      <rects><_>3 12 4 6 -1.</_><_>3 15 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 13 4 4 -1.</_><_>3 13 2 2 2.</_><_>5 15 2 2 2.</_></rects>
+      <rects><_>3 12 8 6 -1.</_><_>3 12 4 3 2.</_><_>7 15 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 15 19 9 -1.</_><_>3 18 19 3 3.</_></rects>
+      <rects><_>3 12 19 3 -1.</_><_>3 13 19 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 16 10 5 -1.</_><_>8 16 5 5 2.</_></rects>
+      <rects><_>3 13 18 6 -1.</_><_>9 13 6 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 17 1 2 -1.</_><_>3 18 1 1 2.</_></rects>
+      <rects><_>3 14 3 1 -1.</_><_>4 14 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 18 6 6 -1.</_><_>3 21 6 3 2.</_></rects>
+      <rects><_>3 14 3 4 -1.</_><_>4 14 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>3 20 4 3 -1.</_><_>3 21 4 1 3.</_></rects>
+      <rects><_>3 14 15 5 -1.</_><_>8 14 5 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 4 14 -1.</_><_>6 0 2 14 2.</_></rects>
+      <rects><_>3 14 18 4 -1.</_><_>9 14 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 6 6 -1.</_><_>4 0 3 3 2.</_><_>7 3 3 3 2.</_></rects>
+      <rects><_>3 15 18 4 -1.</_><_>9 15 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 10 2 -1.</_><_>9 0 5 2 2.</_></rects>
+      <rects><_>3 15 14 5 -1.</_><_>10 15 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 5 18 -1.</_><_>4 6 5 6 3.</_></rects>
+      <rects><_>3 16 12 2 -1.</_><_>7 16 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 18 18 -1.</_><_>10 0 6 18 3.</_></rects>
+      <rects><_>3 16 18 3 -1.</_><_>9 16 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 14 24 -1.</_><_>11 0 7 24 2.</_></rects>
+      <rects><_>3 16 18 8 -1.</_><_>3 20 18 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 16 15 -1.</_><_>4 5 16 5 3.</_></rects>
+      <rects><_>3 17 18 2 -1.</_><_>9 17 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 0 17 6 -1.</_><_>4 2 17 2 3.</_></rects>
+      <rects><_>3 17 20 2 -1.</_><_>13 17 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 1 2 2 -1.</_><_>4 1 1 1 2.</_><_>5 2 1 1 2.</_></rects>
+      <rects><_>3 17 21 3 -1.</_><_>3 18 21 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 1 4 11 -1.</_><_>6 1 2 11 2.</_></rects>
+      <rects><_>3 18 2 4 -1.</_><_>3 18 1 2 2.</_><_>4 20 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 1 15 7 -1.</_><_>9 1 5 7 3.</_></rects>
+      <rects><_>3 19 7 3 -1.</_><_>3 20 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 1 16 22 -1.</_><_>4 12 16 11 2.</_></rects>
+      <rects><_>3 19 17 4 -1.</_><_>3 21 17 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 1 17 6 -1.</_><_>4 3 17 2 3.</_></rects>
+      <rects><_>3 20 1 4 -1.</_><_>3 22 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 2 2 2 -1.</_><_>4 2 1 1 2.</_><_>5 3 1 1 2.</_></rects>
+      <rects><_>3 22 15 2 -1.</_><_>3 23 15 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 2 9 11 -1.</_><_>7 2 3 11 3.</_></rects>
+      <rects><_>3 23 2 1 -1.</_><_>4 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 2 6 6 -1.</_><_>4 4 6 2 3.</_></rects>
+      <rects><_>4 0 6 24 -1.</_><_>4 0 3 12 2.</_><_>7 12 3 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 2 13 20 -1.</_><_>4 12 13 10 2.</_></rects>
+      <rects><_>4 0 6 13 -1.</_><_>7 0 3 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 2 16 22 -1.</_><_>4 13 16 11 2.</_></rects>
+      <rects><_>4 0 8 2 -1.</_><_>4 0 4 1 2.</_><_>8 1 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 3 8 14 -1.</_><_>4 3 4 7 2.</_><_>8 10 4 7 2.</_></rects>
+      <rects><_>4 0 14 1 -1.</_><_>11 0 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 3 10 6 -1.</_><_>4 3 5 3 2.</_><_>9 6 5 3 2.</_></rects>
+      <rects><_>4 0 8 6 -1.</_><_>4 2 8 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 3 16 14 -1.</_><_>4 10 16 7 2.</_></rects>
+      <rects><_>4 0 14 24 -1.</_><_>4 12 14 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 3 17 20 -1.</_><_>4 13 17 10 2.</_></rects>
+      <rects><_>4 0 15 2 -1.</_><_>4 1 15 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 4 2 3 -1.</_><_>4 5 2 1 3.</_></rects>
+      <rects><_>4 1 4 14 -1.</_><_>6 1 2 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 4 10 6 -1.</_><_>4 4 5 3 2.</_><_>9 7 5 3 2.</_></rects>
+      <rects><_>4 1 18 23 -1.</_><_>13 1 9 23 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 5 2 6 -1.</_><_>4 5 1 3 2.</_><_>5 8 1 3 2.</_></rects>
+      <rects><_>4 1 16 12 -1.</_><_>4 5 16 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 5 6 3 -1.</_><_>4 6 6 1 3.</_></rects>
+      <rects><_>4 1 17 2 -1.</_><_>4 2 17 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 5 7 6 -1.</_><_>4 7 7 2 3.</_></rects>
+      <rects><_>4 2 10 4 -1.</_><_>4 2 5 2 2.</_><_>9 4 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 6 3 4 -1.</_><_>5 6 1 4 3.</_></rects>
+      <rects><_>4 2 10 6 -1.</_><_>4 2 5 3 2.</_><_>9 5 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>4 2 9 12 -1.</_><_>4 6 9 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>4 5 3 9 -1.</_><_>5 5 1 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>4 5 12 7 -1.</_><_>10 5 6 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>4 5 18 18 -1.</_><_>4 14 18 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>4 6 2 2 -1.</_><_>4 6 1 1 2.</_><_>5 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>4 6 4 3 -1.</_><_>4 7 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 7 18 2 -1.</_><_>10 7 6 2 3.</_></rects>
+      <rects><_>4 6 10 1 -1.</_><_>9 6 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 7 20 3 -1.</_><_>4 8 20 1 3.</_></rects>
+      <rects><_>4 6 12 15 -1.</_><_>10 6 6 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 8 16 4 -1.</_><_>4 8 8 2 2.</_><_>12 10 8 2 2.</_></rects>
+      <rects><_>4 6 16 18 -1.</_><_>4 12 16 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 8 20 2 -1.</_><_>4 8 10 1 2.</_><_>14 9 10 1 2.</_></rects>
+      <rects><_>4 7 15 14 -1.</_><_>4 14 15 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 9 3 4 -1.</_><_>4 11 3 2 2.</_></rects>
+      <rects><_>4 8 2 10 -1.</_><_>4 8 1 5 2.</_><_>5 13 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 10 16 14 -1.</_><_>4 10 8 7 2.</_><_>12 17 8 7 2.</_></rects>
+      <rects><_>4 8 3 7 -1.</_><_>5 8 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 10 20 8 -1.</_><_>4 10 10 4 2.</_><_>14 14 10 4 2.</_></rects>
+      <rects><_>4 9 1 6 -1.</_><_>4 12 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 11 8 8 -1.</_><_>4 11 4 4 2.</_><_>8 15 4 4 2.</_></rects>
+      <rects><_>4 9 3 2 -1.</_><_>4 10 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 11 7 6 -1.</_><_>4 14 7 3 2.</_></rects>
+      <rects><_>4 9 4 6 -1.</_><_>4 11 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 12 2 2 -1.</_><_>4 12 1 1 2.</_><_>5 13 1 1 2.</_></rects>
+      <rects><_>4 10 3 4 -1.</_><_>5 10 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 12 3 6 -1.</_><_>4 14 3 2 3.</_></rects>
+      <rects><_>4 11 3 8 -1.</_><_>5 11 1 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 12 5 4 -1.</_><_>4 14 5 2 2.</_></rects>
+      <rects><_>4 13 12 9 -1.</_><_>8 13 4 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 12 8 4 -1.</_><_>4 14 8 2 2.</_></rects>
+      <rects><_>4 13 7 4 -1.</_><_>4 15 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 13 2 2 -1.</_><_>4 13 1 1 2.</_><_>5 14 1 1 2.</_></rects>
+      <rects><_>4 14 1 6 -1.</_><_>4 16 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 13 14 3 -1.</_><_>4 14 14 1 3.</_></rects>
+      <rects><_>4 14 6 9 -1.</_><_>6 14 2 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 13 19 10 -1.</_><_>4 18 19 5 2.</_></rects>
+      <rects><_>4 14 12 4 -1.</_><_>4 14 6 2 2.</_><_>10 16 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 15 6 4 -1.</_><_>6 15 2 4 3.</_></rects>
+      <rects><_>4 14 16 6 -1.</_><_>4 14 8 3 2.</_><_>12 17 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 16 2 2 -1.</_><_>4 16 1 1 2.</_><_>5 17 1 1 2.</_></rects>
+      <rects><_>4 15 3 2 -1.</_><_>4 16 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 16 6 4 -1.</_><_>6 16 2 4 3.</_></rects>
+      <rects><_>4 15 15 4 -1.</_><_>4 17 15 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 16 20 5 -1.</_><_>14 16 10 5 2.</_></rects>
+      <rects><_>4 15 18 6 -1.</_><_>4 17 18 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 18 3 3 -1.</_><_>4 19 3 1 3.</_></rects>
+      <rects><_>4 16 6 6 -1.</_><_>6 16 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>4 20 6 4 -1.</_><_>6 20 2 4 3.</_></rects>
+      <rects><_>4 17 15 4 -1.</_><_>9 17 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 4 4 -1.</_><_>5 0 2 2 2.</_><_>7 2 2 2 2.</_></rects>
+      <rects><_>4 18 15 2 -1.</_><_>9 18 5 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 3 2 -1.</_><_>5 1 3 1 2.</_></rects>
+      <rects><_>4 18 20 6 -1.</_><_>14 18 10 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 6 11 -1.</_><_>8 0 3 11 2.</_></rects>
+      <rects><_>4 18 19 6 -1.</_><_>4 20 19 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 8 4 -1.</_><_>5 0 4 2 2.</_><_>9 2 4 2 2.</_></rects>
+      <rects><_>4 19 18 2 -1.</_><_>10 19 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 5 6 -1.</_><_>5 2 5 2 3.</_></rects>
+      <rects><_>4 22 6 2 -1.</_><_>6 22 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 18 1 -1.</_><_>14 0 9 1 2.</_></rects>
+      <rects><_>4 22 3 2 -1.</_><_>4 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 12 2 -1.</_><_>5 1 12 1 2.</_></rects>
+      <rects><_>4 23 18 1 -1.</_><_>13 23 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 12 9 -1.</_><_>5 3 12 3 3.</_></rects>
+      <rects><_>5 0 4 13 -1.</_><_>7 0 2 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 14 9 -1.</_><_>5 3 14 3 3.</_></rects>
+      <rects><_>5 0 4 17 -1.</_><_>7 0 2 17 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 15 9 -1.</_><_>5 3 15 3 3.</_></rects>
+      <rects><_>5 0 14 6 -1.</_><_>5 2 14 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 15 15 -1.</_><_>5 5 15 5 3.</_></rects>
+      <rects><_>5 0 18 24 -1.</_><_>5 8 18 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 16 8 -1.</_><_>5 4 16 4 2.</_></rects>
+      <rects><_>5 1 18 12 -1.</_><_>11 1 6 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 19 2 -1.</_><_>5 1 19 1 2.</_></rects>
+      <rects><_>5 1 14 20 -1.</_><_>5 1 7 10 2.</_><_>12 11 7 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 0 19 9 -1.</_><_>5 3 19 3 3.</_></rects>
+      <rects><_>5 1 18 23 -1.</_><_>14 1 9 23 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 6 1 -1.</_><_>7 1 2 1 3.</_></rects>
+      <rects><_>5 1 12 15 -1.</_><_>5 6 12 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 4 11 -1.</_><_>7 1 2 11 2.</_></rects>
+      <rects><_>5 2 3 18 -1.</_><_>6 2 1 18 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 6 20 -1.</_><_>8 1 3 20 2.</_></rects>
+      <rects><_>5 2 15 5 -1.</_><_>10 2 5 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 8 12 -1.</_><_>5 5 8 4 3.</_></rects>
+      <rects><_>5 2 8 12 -1.</_><_>5 6 8 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 11 9 -1.</_><_>5 4 11 3 3.</_></rects>
+      <rects><_>5 2 11 12 -1.</_><_>5 6 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 14 12 -1.</_><_>5 5 14 4 3.</_></rects>
+      <rects><_>5 3 6 3 -1.</_><_>7 3 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 1 17 2 -1.</_><_>5 2 17 1 2.</_></rects>
+      <rects><_>5 3 18 21 -1.</_><_>14 3 9 21 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 2 8 2 -1.</_><_>5 2 4 1 2.</_><_>9 3 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>5 2 18 22 -1.</_><_>14 2 9 22 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>5 2 15 12 -1.</_><_>5 6 15 4 3.</_></rects>
+      <rects><_>5 3 13 12 -1.</_><_>5 7 13 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>5 4 2 2 -1.</_><_>5 4 1 1 2.</_><_>6 5 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 4 12 4 -1.</_><_>9 4 4 4 3.</_></rects>
+      <rects><_>5 4 2 20 -1.</_><_>5 14 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 4 14 18 -1.</_><_>5 13 14 9 2.</_></rects>
+      <rects><_>5 4 16 14 -1.</_><_>5 11 16 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 4 17 12 -1.</_><_>5 10 17 6 2.</_></rects>
+      <rects><_>5 5 15 18 -1.</_><_>5 14 15 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 5 1 6 -1.</_><_>5 7 1 2 3.</_></rects>
+      <rects><_>5 6 2 2 -1.</_><_>5 6 1 1 2.</_><_>6 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 6 3 4 -1.</_><_>6 6 1 4 3.</_></rects>
+      <rects><_>5 6 14 2 -1.</_><_>5 6 7 1 2.</_><_>12 7 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 6 14 14 -1.</_><_>5 13 14 7 2.</_></rects>
+      <rects><_>5 6 10 6 -1.</_><_>5 9 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 6 16 6 -1.</_><_>5 8 16 2 3.</_></rects>
+      <rects><_>5 7 14 16 -1.</_><_>5 15 14 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 7 16 2 -1.</_><_>5 7 8 1 2.</_><_>13 8 8 1 2.</_></rects>
+      <rects><_>5 9 4 6 -1.</_><_>5 11 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 8 2 6 -1.</_><_>5 10 2 2 3.</_></rects>
+      <rects><_>5 9 10 13 -1.</_><_>10 9 5 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 8 16 2 -1.</_><_>5 8 8 1 2.</_><_>13 9 8 1 2.</_></rects>
+      <rects><_>5 9 12 4 -1.</_><_>5 11 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 8 18 2 -1.</_><_>5 8 9 1 2.</_><_>14 9 9 1 2.</_></rects>
+      <rects><_>5 10 1 9 -1.</_><_>5 13 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 8 18 4 -1.</_><_>5 8 9 2 2.</_><_>14 10 9 2 2.</_></rects>
+      <rects><_>5 10 2 4 -1.</_><_>5 12 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 9 7 3 -1.</_><_>5 10 7 1 3.</_></rects>
+      <rects><_>5 10 10 6 -1.</_><_>5 13 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 9 16 3 -1.</_><_>5 10 16 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>5 10 3 4 -1.</_><_>5 12 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>5 10 18 6 -1.</_><_>11 10 6 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>5 10 9 4 -1.</_><_>5 12 9 2 2.</_></rects>
+      <rects><_>5 11 2 2 -1.</_><_>5 11 1 1 2.</_><_>6 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>5 11 1 4 -1.</_><_>5 13 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 11 3 2 -1.</_><_>6 11 1 2 3.</_></rects>
+      <rects><_>5 11 2 6 -1.</_><_>5 14 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 11 6 8 -1.</_><_>5 15 6 4 2.</_></rects>
+      <rects><_>5 11 10 3 -1.</_><_>5 12 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 12 2 2 -1.</_><_>5 12 1 1 2.</_><_>6 13 1 1 2.</_></rects>
+      <rects><_>5 12 2 4 -1.</_><_>6 12 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 12 4 4 -1.</_><_>5 12 2 2 2.</_><_>7 14 2 2 2.</_></rects>
+      <rects><_>5 12 3 5 -1.</_><_>6 12 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 13 3 10 -1.</_><_>6 13 1 10 3.</_></rects>
+      <rects><_>5 12 2 4 -1.</_><_>5 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 13 10 8 -1.</_><_>10 13 5 8 2.</_></rects>
+      <rects><_>5 12 2 6 -1.</_><_>5 14 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 13 12 6 -1.</_><_>5 16 12 3 2.</_></rects>
+      <rects><_>5 12 12 1 -1.</_><_>9 12 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 13 14 4 -1.</_><_>5 15 14 2 2.</_></rects>
+      <rects><_>5 13 3 4 -1.</_><_>5 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 15 1 4 -1.</_><_>5 17 1 2 2.</_></rects>
+      <rects><_>5 13 4 4 -1.</_><_>5 15 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 15 14 8 -1.</_><_>5 19 14 4 2.</_></rects>
+      <rects><_>5 13 8 4 -1.</_><_>5 13 4 2 2.</_><_>9 15 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 16 2 2 -1.</_><_>5 16 1 1 2.</_><_>6 17 1 1 2.</_></rects>
+      <rects><_>5 14 1 2 -1.</_><_>5 15 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 16 6 2 -1.</_><_>7 16 2 2 3.</_></rects>
+      <rects><_>5 14 3 8 -1.</_><_>5 18 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 17 7 3 -1.</_><_>5 18 7 1 3.</_></rects>
+      <rects><_>5 14 12 4 -1.</_><_>5 14 6 2 2.</_><_>11 16 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 18 16 6 -1.</_><_>5 20 16 2 3.</_></rects>
+      <rects><_>5 14 14 4 -1.</_><_>5 14 7 2 2.</_><_>12 16 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 18 18 6 -1.</_><_>5 20 18 2 3.</_></rects>
+      <rects><_>5 15 6 5 -1.</_><_>7 15 2 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 19 3 1 -1.</_><_>6 19 1 1 3.</_></rects>
+      <rects><_>5 15 16 2 -1.</_><_>5 15 8 1 2.</_><_>13 16 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 19 2 3 -1.</_><_>5 20 2 1 3.</_></rects>
+      <rects><_>5 15 15 3 -1.</_><_>5 16 15 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 19 11 4 -1.</_><_>5 21 11 2 2.</_></rects>
+      <rects><_>5 15 16 4 -1.</_><_>5 17 16 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 19 19 3 -1.</_><_>5 20 19 1 3.</_></rects>
+      <rects><_>5 15 17 9 -1.</_><_>5 18 17 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 16 12 5 -1.</_><_>9 16 4 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 16 12 6 -1.</_><_>9 16 4 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 16 16 3 -1.</_><_>13 16 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 16 16 4 -1.</_><_>13 16 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 17 18 7 -1.</_><_>11 17 6 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 17 16 6 -1.</_><_>5 19 16 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 18 15 3 -1.</_><_>5 19 15 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>5 19 2 2 -1.</_><_>5 19 1 1 2.</_><_>6 20 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>5 20 2 2 -1.</_><_>5 20 1 1 2.</_><_>6 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 20 3 4 -1.</_><_>5 22 3 2 2.</_></rects>
+      <rects><_>5 21 6 2 -1.</_><_>5 22 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 20 8 2 -1.</_><_>5 21 8 1 2.</_></rects>
+      <rects><_>5 22 2 2 -1.</_><_>5 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>5 21 2 2 -1.</_><_>5 21 1 1 2.</_><_>6 22 1 1 2.</_></rects>
+      <rects><_>5 22 6 2 -1.</_><_>5 22 3 1 2.</_><_>8 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 9 16 -1.</_><_>9 0 3 16 3.</_></rects>
+      <rects><_>6 0 2 4 -1.</_><_>6 0 1 2 2.</_><_>7 2 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 12 24 -1.</_><_>10 0 4 24 3.</_></rects>
+      <rects><_>6 0 4 7 -1.</_><_>8 0 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 10 4 -1.</_><_>11 0 5 4 2.</_></rects>
+      <rects><_>6 0 6 15 -1.</_><_>8 0 2 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 10 23 -1.</_><_>11 0 5 23 2.</_></rects>
+      <rects><_>6 0 9 7 -1.</_><_>9 0 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 14 16 -1.</_><_>6 0 7 8 2.</_><_>13 8 7 8 2.</_></rects>
+      <rects><_>6 0 6 12 -1.</_><_>9 0 3 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 9 2 -1.</_><_>6 1 9 1 2.</_></rects>
+      <rects><_>6 0 11 2 -1.</_><_>6 1 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 10 12 -1.</_><_>6 4 10 4 3.</_></rects>
+      <rects><_>6 0 11 12 -1.</_><_>6 4 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 0 12 22 -1.</_><_>6 11 12 11 2.</_></rects>
+      <rects><_>6 0 12 6 -1.</_><_>6 2 12 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>6 0 14 6 -1.</_><_>6 2 14 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 1 2 16 -1.</_><_>6 1 1 8 2.</_><_>7 9 1 8 2.</_></rects>
+      <rects><_>6 0 15 15 -1.</_><_>6 5 15 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 1 9 6 -1.</_><_>9 1 3 6 3.</_></rects>
+      <rects><_>6 0 15 24 -1.</_><_>6 8 15 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 1 6 7 -1.</_><_>9 1 3 7 2.</_></rects>
+      <rects><_>6 1 4 12 -1.</_><_>8 1 2 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 1 6 18 -1.</_><_>9 1 3 18 2.</_></rects>
+      <rects><_>6 1 9 5 -1.</_><_>9 1 3 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>6 1 12 6 -1.</_><_>6 3 12 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 2 6 7 -1.</_><_>9 2 3 7 2.</_></rects>
+      <rects><_>6 1 13 22 -1.</_><_>6 12 13 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 2 12 8 -1.</_><_>6 6 12 4 2.</_></rects>
+      <rects><_>6 2 4 9 -1.</_><_>8 2 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 2 14 20 -1.</_><_>6 12 14 10 2.</_></rects>
+      <rects><_>6 2 6 12 -1.</_><_>6 2 3 6 2.</_><_>9 8 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 3 11 12 -1.</_><_>6 7 11 4 3.</_></rects>
+      <rects><_>6 2 10 12 -1.</_><_>6 6 10 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 3 12 12 -1.</_><_>6 9 12 6 2.</_></rects>
+      <rects><_>6 3 10 2 -1.</_><_>6 3 5 1 2.</_><_>11 4 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 3 16 6 -1.</_><_>6 5 16 2 3.</_></rects>
+      <rects><_>6 3 16 10 -1.</_><_>6 3 8 5 2.</_><_>14 8 8 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 4 2 2 -1.</_><_>6 4 1 1 2.</_><_>7 5 1 1 2.</_></rects>
+      <rects><_>6 4 6 5 -1.</_><_>9 4 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 4 12 2 -1.</_><_>10 4 4 2 3.</_></rects>
+      <rects><_>6 4 16 8 -1.</_><_>6 4 8 4 2.</_><_>14 8 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 4 12 6 -1.</_><_>6 6 12 2 3.</_></rects>
+      <rects><_>6 5 1 6 -1.</_><_>6 7 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 5 2 1 -1.</_><_>7 5 1 1 2.</_></rects>
+      <rects><_>6 5 2 12 -1.</_><_>7 5 1 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 5 2 6 -1.</_><_>6 7 2 2 3.</_></rects>
+      <rects><_>6 5 13 8 -1.</_><_>6 9 13 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 6 14 4 -1.</_><_>6 6 7 2 2.</_><_>13 8 7 2 2.</_></rects>
+      <rects><_>6 7 2 3 -1.</_><_>6 8 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 7 4 2 -1.</_><_>6 7 2 1 2.</_><_>8 8 2 1 2.</_></rects>
+      <rects><_>6 7 14 3 -1.</_><_>13 7 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 7 2 6 -1.</_><_>6 9 2 2 3.</_></rects>
+      <rects><_>6 7 16 14 -1.</_><_>14 7 8 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 7 3 6 -1.</_><_>6 9 3 2 3.</_></rects>
+      <rects><_>6 8 2 6 -1.</_><_>6 10 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 7 13 16 -1.</_><_>6 15 13 8 2.</_></rects>
+      <rects><_>6 8 7 6 -1.</_><_>6 10 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 9 3 2 -1.</_><_>6 10 3 1 2.</_></rects>
+      <rects><_>6 8 18 16 -1.</_><_>6 8 9 8 2.</_><_>15 16 9 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 9 5 6 -1.</_><_>6 11 5 2 3.</_></rects>
+      <rects><_>6 8 11 4 -1.</_><_>6 10 11 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 9 18 11 -1.</_><_>12 9 6 11 3.</_></rects>
+      <rects><_>6 9 1 12 -1.</_><_>6 13 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 9 10 3 -1.</_><_>6 10 10 1 3.</_></rects>
+      <rects><_>6 9 13 15 -1.</_><_>6 14 13 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 10 10 4 -1.</_><_>6 10 5 2 2.</_><_>11 12 5 2 2.</_></rects>
+      <rects><_>6 10 6 4 -1.</_><_>6 12 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 11 4 4 -1.</_><_>8 11 2 4 2.</_></rects>
+      <rects><_>6 10 12 4 -1.</_><_>6 12 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 11 6 4 -1.</_><_>6 11 3 2 2.</_><_>9 13 3 2 2.</_></rects>
+      <rects><_>6 10 14 4 -1.</_><_>6 12 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 11 12 4 -1.</_><_>6 11 6 2 2.</_><_>12 13 6 2 2.</_></rects>
+      <rects><_>6 11 8 4 -1.</_><_>6 11 4 2 2.</_><_>10 13 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 11 11 12 -1.</_><_>6 15 11 4 3.</_></rects>
+      <rects><_>6 11 12 4 -1.</_><_>10 11 4 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 11 14 9 -1.</_><_>6 14 14 3 3.</_></rects>
+      <rects><_>6 12 2 6 -1.</_><_>6 15 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 12 14 12 -1.</_><_>6 16 14 4 3.</_></rects>
+      <rects><_>6 12 4 4 -1.</_><_>6 14 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 13 2 6 -1.</_><_>6 15 2 2 3.</_></rects>
+      <rects><_>6 12 12 3 -1.</_><_>10 12 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 13 4 2 -1.</_><_>6 14 4 1 2.</_></rects>
+      <rects><_>6 13 6 4 -1.</_><_>6 13 3 2 2.</_><_>9 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 13 4 6 -1.</_><_>6 15 4 2 3.</_></rects>
+      <rects><_>6 14 12 4 -1.</_><_>6 14 6 2 2.</_><_>12 16 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 13 8 4 -1.</_><_>6 13 4 2 2.</_><_>10 15 4 2 2.</_></rects>
+      <rects><_>6 15 11 6 -1.</_><_>6 18 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 13 6 4 -1.</_><_>6 15 6 2 2.</_></rects>
+      <rects><_>6 15 15 9 -1.</_><_>6 18 15 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 14 4 4 -1.</_><_>6 14 2 2 2.</_><_>8 16 2 2 2.</_></rects>
+      <rects><_>6 16 6 1 -1.</_><_>8 16 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 14 7 3 -1.</_><_>6 15 7 1 3.</_></rects>
+      <rects><_>6 16 6 4 -1.</_><_>8 16 2 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 14 11 9 -1.</_><_>6 17 11 3 3.</_></rects>
+      <rects><_>6 16 4 4 -1.</_><_>6 18 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 15 18 7 -1.</_><_>12 15 6 7 3.</_></rects>
+      <rects><_>6 16 12 5 -1.</_><_>10 16 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 15 7 2 -1.</_><_>6 16 7 1 2.</_></rects>
+      <rects><_>6 16 12 6 -1.</_><_>6 19 12 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 15 13 9 -1.</_><_>6 18 13 3 3.</_></rects>
+      <rects><_>6 17 8 4 -1.</_><_>10 17 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 16 6 6 -1.</_><_>8 16 2 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>6 18 6 3 -1.</_><_>6 19 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>6 18 9 6 -1.</_><_>6 21 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>6 18 12 6 -1.</_><_>6 20 12 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>6 19 2 2 -1.</_><_>6 19 1 1 2.</_><_>7 20 1 1 2.</_></rects>
+      <rects><_>6 18 11 6 -1.</_><_>6 20 11 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>6 19 6 1 -1.</_><_>8 19 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 20 6 2 -1.</_><_>8 20 2 2 3.</_></rects>
+      <rects><_>6 19 13 4 -1.</_><_>6 21 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 20 18 3 -1.</_><_>15 20 9 3 2.</_></rects>
+      <rects><_>6 20 1 2 -1.</_><_>6 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 21 2 2 -1.</_><_>6 21 1 1 2.</_><_>7 22 1 1 2.</_></rects>
+      <rects><_>6 20 8 2 -1.</_><_>6 21 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 21 2 2 -1.</_><_>6 22 2 1 2.</_></rects>
+      <rects><_>6 20 13 4 -1.</_><_>6 22 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 21 3 3 -1.</_><_>6 22 3 1 3.</_></rects>
+      <rects><_>6 23 12 1 -1.</_><_>12 23 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 22 4 2 -1.</_><_>6 23 4 1 2.</_></rects>
+      <rects><_>7 0 4 8 -1.</_><_>9 0 2 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>6 22 14 2 -1.</_><_>6 23 14 1 2.</_></rects>
+      <rects><_>7 0 9 8 -1.</_><_>7 4 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 2 2 -1.</_><_>7 0 1 1 2.</_><_>8 1 1 1 2.</_></rects>
+      <rects><_>7 0 9 15 -1.</_><_>7 5 9 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 7 10 -1.</_><_>7 5 7 5 2.</_></rects>
+      <rects><_>7 1 4 14 -1.</_><_>9 1 2 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 14 24 -1.</_><_>14 0 7 24 2.</_></rects>
+      <rects><_>7 1 3 15 -1.</_><_>7 6 3 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 8 6 -1.</_><_>7 2 8 2 3.</_></rects>
+      <rects><_>7 1 12 6 -1.</_><_>11 1 4 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 9 6 -1.</_><_>7 2 9 2 3.</_></rects>
+      <rects><_>7 1 6 12 -1.</_><_>7 5 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 0 9 10 -1.</_><_>7 5 9 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>7 0 11 4 -1.</_><_>7 2 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>7 1 10 9 -1.</_><_>7 4 10 3 3.</_></rects>
+      <rects><_>7 1 7 12 -1.</_><_>7 5 7 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>7 1 10 8 -1.</_><_>7 5 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 1 10 10 -1.</_><_>7 6 10 5 2.</_></rects>
+      <rects><_>7 1 10 18 -1.</_><_>7 10 10 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 1 11 9 -1.</_><_>7 4 11 3 3.</_></rects>
+      <rects><_>7 2 11 6 -1.</_><_>7 5 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 2 10 2 -1.</_><_>7 3 10 1 2.</_></rects>
+      <rects><_>7 3 6 5 -1.</_><_>10 3 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 3 16 18 -1.</_><_>7 12 16 9 2.</_></rects>
+      <rects><_>7 3 4 6 -1.</_><_>7 5 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 4 2 1 -1.</_><_>8 4 1 1 2.</_></rects>
+      <rects><_>7 3 7 4 -1.</_><_>7 5 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 4 2 2 -1.</_><_>7 4 1 1 2.</_><_>8 5 1 1 2.</_></rects>
+      <rects><_>7 4 6 3 -1.</_><_>10 4 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 4 4 8 -1.</_><_>7 8 4 4 2.</_></rects>
+      <rects><_>7 5 14 6 -1.</_><_>7 5 7 3 2.</_><_>14 8 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 5 1 8 -1.</_><_>7 9 1 4 2.</_></rects>
+      <rects><_>7 6 2 3 -1.</_><_>7 7 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 6 9 16 -1.</_><_>7 14 9 8 2.</_></rects>
+      <rects><_>7 6 3 6 -1.</_><_>7 8 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 6 10 16 -1.</_><_>7 14 10 8 2.</_></rects>
+      <rects><_>7 6 10 4 -1.</_><_>7 6 5 2 2.</_><_>12 8 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 7 4 2 -1.</_><_>7 7 2 1 2.</_><_>9 8 2 1 2.</_></rects>
+      <rects><_>7 6 11 18 -1.</_><_>7 12 11 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 7 3 9 -1.</_><_>7 10 3 3 3.</_></rects>
+      <rects><_>7 6 14 18 -1.</_><_>7 12 14 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 8 1 6 -1.</_><_>7 11 1 3 2.</_></rects>
+      <rects><_>7 7 9 8 -1.</_><_>7 11 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 8 10 6 -1.</_><_>7 8 5 3 2.</_><_>12 11 5 3 2.</_></rects>
+      <rects><_>7 7 10 16 -1.</_><_>7 15 10 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 8 9 6 -1.</_><_>7 10 9 2 3.</_></rects>
+      <rects><_>7 8 2 2 -1.</_><_>8 8 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 8 17 12 -1.</_><_>7 12 17 4 3.</_></rects>
+      <rects><_>7 8 2 4 -1.</_><_>7 10 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 9 2 2 -1.</_><_>7 9 1 1 2.</_><_>8 10 1 1 2.</_></rects>
+      <rects><_>7 8 3 3 -1.</_><_>7 9 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 4 4 -1.</_><_>7 10 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 4 9 -1.</_><_>7 11 4 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 9 4 -1.</_><_>7 10 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 9 14 -1.</_><_>7 15 9 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 10 6 -1.</_><_>7 11 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 8 14 3 -1.</_><_>7 9 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>7 9 2 6 -1.</_><_>7 11 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 9 3 6 -1.</_><_>7 11 3 2 3.</_></rects>
+      <rects><_>7 9 8 4 -1.</_><_>7 11 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 9 3 6 -1.</_><_>7 12 3 3 2.</_></rects>
+      <rects><_>7 10 3 6 -1.</_><_>7 12 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 9 4 6 -1.</_><_>7 11 4 2 3.</_></rects>
+      <rects><_>7 10 6 4 -1.</_><_>7 10 3 2 2.</_><_>10 12 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 9 14 6 -1.</_><_>7 11 14 2 3.</_></rects>
+      <rects><_>7 10 9 9 -1.</_><_>10 10 3 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 10 4 4 -1.</_><_>7 10 2 2 2.</_><_>9 12 2 2 2.</_></rects>
+      <rects><_>7 10 8 2 -1.</_><_>7 10 4 1 2.</_><_>11 11 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 10 8 4 -1.</_><_>7 10 4 2 2.</_><_>11 12 4 2 2.</_></rects>
+      <rects><_>7 10 10 3 -1.</_><_>7 11 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 10 5 6 -1.</_><_>7 12 5 2 3.</_></rects>
+      <rects><_>7 11 6 3 -1.</_><_>9 11 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 11 4 1 -1.</_><_>9 11 2 1 2.</_></rects>
+      <rects><_>7 11 9 9 -1.</_><_>10 11 3 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 11 10 6 -1.</_><_>7 11 5 3 2.</_><_>12 14 5 3 2.</_></rects>
+      <rects><_>7 11 4 4 -1.</_><_>7 13 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 12 1 4 -1.</_><_>7 14 1 2 2.</_></rects>
+      <rects><_>7 11 5 6 -1.</_><_>7 13 5 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 12 3 9 -1.</_><_>8 12 1 9 3.</_></rects>
+      <rects><_>7 11 10 12 -1.</_><_>7 11 5 6 2.</_><_>12 17 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 12 6 4 -1.</_><_>7 12 3 2 2.</_><_>10 14 3 2 2.</_></rects>
+      <rects><_>7 12 9 2 -1.</_><_>10 12 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 12 6 6 -1.</_><_>7 14 6 2 3.</_></rects>
+      <rects><_>7 12 4 4 -1.</_><_>7 14 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>7 13 2 2 -1.</_><_>7 13 1 1 2.</_><_>8 14 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 13 6 2 -1.</_><_>7 13 3 1 2.</_><_>10 14 3 1 2.</_></rects>
+      <rects><_>7 13 1 4 -1.</_><_>7 15 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 13 6 6 -1.</_><_>7 16 6 3 2.</_></rects>
+      <rects><_>7 13 3 4 -1.</_><_>7 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 14 4 6 -1.</_><_>7 16 4 2 3.</_></rects>
+      <rects><_>7 13 12 6 -1.</_><_>7 15 12 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 15 6 4 -1.</_><_>7 17 6 2 2.</_></rects>
+      <rects><_>7 14 2 6 -1.</_><_>7 16 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 16 6 4 -1.</_><_>7 16 3 2 2.</_><_>10 18 3 2 2.</_></rects>
+      <rects><_>7 14 13 3 -1.</_><_>7 15 13 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 16 15 5 -1.</_><_>12 16 5 5 3.</_></rects>
+      <rects><_>7 15 4 6 -1.</_><_>7 18 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 16 11 3 -1.</_><_>7 17 11 1 3.</_></rects>
+      <rects><_>7 15 5 4 -1.</_><_>7 17 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 17 5 6 -1.</_><_>7 20 5 3 2.</_></rects>
+      <rects><_>7 15 12 9 -1.</_><_>7 18 12 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 18 8 2 -1.</_><_>7 18 4 1 2.</_><_>11 19 4 1 2.</_></rects>
+      <rects><_>7 16 2 2 -1.</_><_>7 16 1 1 2.</_><_>8 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 18 7 6 -1.</_><_>7 20 7 2 3.</_></rects>
+      <rects><_>7 16 7 6 -1.</_><_>7 18 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 18 8 6 -1.</_><_>7 20 8 2 3.</_></rects>
+      <rects><_>7 16 10 4 -1.</_><_>7 18 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 18 9 4 -1.</_><_>7 20 9 2 2.</_></rects>
+      <rects><_>7 17 6 2 -1.</_><_>9 17 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 19 12 4 -1.</_><_>7 21 12 2 2.</_></rects>
+      <rects><_>7 17 6 4 -1.</_><_>7 19 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 17 10 4 -1.</_><_>7 19 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 17 12 6 -1.</_><_>7 20 12 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 18 6 4 -1.</_><_>7 20 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 18 17 6 -1.</_><_>7 20 17 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 19 2 2 -1.</_><_>7 19 1 1 2.</_><_>8 20 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>7 19 6 2 -1.</_><_>9 19 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>7 20 2 2 -1.</_><_>7 20 1 1 2.</_><_>8 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 20 6 2 -1.</_><_>9 20 2 2 3.</_></rects>
+      <rects><_>7 21 2 2 -1.</_><_>7 21 1 1 2.</_><_>8 22 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 20 5 3 -1.</_><_>7 21 5 1 3.</_></rects>
+      <rects><_>7 22 1 2 -1.</_><_>7 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>7 20 10 4 -1.</_><_>7 22 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>7 22 8 2 -1.</_><_>7 23 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 0 6 3 -1.</_><_>10 0 2 3 3.</_></rects>
+      <rects><_>8 0 4 9 -1.</_><_>10 0 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>8 0 9 4 -1.</_><_>11 0 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 0 8 2 -1.</_><_>8 0 4 1 2.</_><_>12 1 4 1 2.</_></rects>
+      <rects><_>8 0 5 2 -1.</_><_>8 1 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 0 6 9 -1.</_><_>8 3 6 3 3.</_></rects>
+      <rects><_>8 0 11 8 -1.</_><_>8 4 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 1 2 2 -1.</_><_>8 1 1 1 2.</_><_>9 2 1 1 2.</_></rects>
+      <rects><_>8 0 13 15 -1.</_><_>8 5 13 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 1 8 12 -1.</_><_>8 5 8 4 3.</_></rects>
+      <rects><_>8 1 4 4 -1.</_><_>8 1 2 2 2.</_><_>10 3 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 2 15 7 -1.</_><_>13 2 5 7 3.</_></rects>
+      <rects><_>8 1 6 10 -1.</_><_>8 6 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 1 7 22 -1.</_><_>8 12 7 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 1 9 10 -1.</_><_>8 6 9 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 2 6 2 -1.</_><_>10 2 2 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 2 2 15 -1.</_><_>8 7 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 2 8 2 -1.</_><_>12 2 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>8 2 15 12 -1.</_><_>13 2 5 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 2 7 9 -1.</_><_>8 5 7 3 3.</_></rects>
+      <rects><_>8 3 9 4 -1.</_><_>11 3 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 3 12 5 -1.</_><_>12 3 4 5 3.</_></rects>
+      <rects><_>8 4 4 6 -1.</_><_>10 4 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 3 6 12 -1.</_><_>8 9 6 6 2.</_></rects>
+      <rects><_>8 4 4 16 -1.</_><_>8 12 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 3 9 6 -1.</_><_>8 5 9 2 3.</_></rects>
+      <rects><_>8 4 16 12 -1.</_><_>8 4 8 6 2.</_><_>16 10 8 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 4 14 2 -1.</_><_>8 4 7 1 2.</_><_>15 5 7 1 2.</_></rects>
+      <rects><_>8 5 4 7 -1.</_><_>10 5 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 4 9 3 -1.</_><_>8 5 9 1 3.</_></rects>
+      <rects><_>8 5 7 18 -1.</_><_>8 14 7 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 5 4 2 -1.</_><_>8 5 2 1 2.</_><_>10 6 2 1 2.</_></rects>
+      <rects><_>8 6 2 2 -1.</_><_>8 6 1 1 2.</_><_>9 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 5 3 3 -1.</_><_>8 6 3 1 3.</_></rects>
+      <rects><_>8 6 4 3 -1.</_><_>10 6 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 5 6 4 -1.</_><_>8 7 6 2 2.</_></rects>
+      <rects><_>8 6 6 2 -1.</_><_>8 6 3 1 2.</_><_>11 7 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 5 8 18 -1.</_><_>8 14 8 9 2.</_></rects>
+      <rects><_>8 7 1 2 -1.</_><_>8 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 6 7 4 -1.</_><_>8 8 7 2 2.</_></rects>
+      <rects><_>8 7 1 6 -1.</_><_>8 9 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 7 8 4 -1.</_><_>8 7 4 2 2.</_><_>12 9 4 2 2.</_></rects>
+      <rects><_>8 7 2 4 -1.</_><_>8 9 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 7 16 17 -1.</_><_>16 7 8 17 2.</_></rects>
+      <rects><_>8 7 3 6 -1.</_><_>8 10 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 1 6 -1.</_><_>8 10 1 2 3.</_></rects>
+      <rects><_>8 7 10 14 -1.</_><_>13 7 5 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 1 6 -1.</_><_>8 11 1 3 2.</_></rects>
+      <rects><_>8 7 16 6 -1.</_><_>8 7 8 3 2.</_><_>16 10 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 2 4 -1.</_><_>8 10 2 2 2.</_></rects>
+      <rects><_>8 8 2 1 -1.</_><_>9 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 3 6 -1.</_><_>8 10 3 2 3.</_></rects>
+      <rects><_>8 8 3 4 -1.</_><_>8 10 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 4 6 -1.</_><_>8 10 4 2 3.</_></rects>
+      <rects><_>8 8 7 4 -1.</_><_>8 10 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 8 6 6 -1.</_><_>8 10 6 2 3.</_></rects>
+      <rects><_>8 8 10 6 -1.</_><_>8 10 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>8 8 13 6 -1.</_><_>8 10 13 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 9 2 2 -1.</_><_>8 9 1 1 2.</_><_>9 10 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
       <rects><_>8 9 3 6 -1.</_><_>8 11 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 9 3 9 -1.</_><_>8 12 3 3 3.</_></rects>
+      <rects><_>8 10 2 1 -1.</_><_>9 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 9 8 2 -1.</_><_>8 9 4 1 2.</_><_>12 10 4 1 2.</_></rects>
+      <rects><_>8 10 1 6 -1.</_><_>8 13 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 10 6 4 -1.</_><_>8 10 3 2 2.</_><_>11 12 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 10 3 9 -1.</_><_>8 13 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>8 10 4 6 -1.</_><_>8 12 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 10 10 6 -1.</_><_>8 10 5 3 2.</_><_>13 13 5 3 2.</_></rects>
+      <rects><_>8 10 9 4 -1.</_><_>8 12 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 10 7 6 -1.</_><_>8 12 7 2 3.</_></rects>
+      <rects><_>8 10 10 9 -1.</_><_>8 13 10 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 10 7 12 -1.</_><_>8 14 7 4 3.</_></rects>
+      <rects><_>8 11 2 1 -1.</_><_>9 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 10 8 12 -1.</_><_>8 14 8 4 3.</_></rects>
+      <rects><_>8 11 2 2 -1.</_><_>8 12 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 11 2 2 -1.</_><_>8 11 1 1 2.</_><_>9 12 1 1 2.</_></rects>
+      <rects><_>8 11 4 4 -1.</_><_>8 11 2 2 2.</_><_>10 13 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 11 3 9 -1.</_><_>9 11 1 9 3.</_></rects>
+      <rects><_>8 11 9 8 -1.</_><_>11 11 3 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 11 4 2 -1.</_><_>10 11 2 2 2.</_></rects>
+      <rects><_>8 11 6 12 -1.</_><_>8 15 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 11 4 6 -1.</_><_>8 13 4 2 3.</_></rects>
+      <rects><_>8 11 10 12 -1.</_><_>8 15 10 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 11 8 4 -1.</_><_>8 11 4 2 2.</_><_>12 13 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 11 8 6 -1.</_><_>8 11 4 3 2.</_><_>12 14 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 11 5 6 -1.</_><_>8 13 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 11 16 8 -1.</_><_>8 11 8 4 2.</_><_>16 15 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 11 15 3 -1.</_><_>8 12 15 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>8 12 8 4 -1.</_><_>8 12 4 2 2.</_><_>12 14 4 2 2.</_></rects>
+      <rects><_>8 12 3 6 -1.</_><_>8 14 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>8 12 10 4 -1.</_><_>8 12 5 2 2.</_><_>13 14 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 13 2 6 -1.</_><_>8 15 2 2 3.</_></rects>
+      <rects><_>8 12 9 4 -1.</_><_>8 14 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 13 4 4 -1.</_><_>8 13 2 2 2.</_><_>10 15 2 2 2.</_></rects>
+      <rects><_>8 12 9 9 -1.</_><_>8 15 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 13 7 9 -1.</_><_>8 16 7 3 3.</_></rects>
+      <rects><_>8 12 10 3 -1.</_><_>8 13 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 14 3 9 -1.</_><_>8 17 3 3 3.</_></rects>
+      <rects><_>8 13 6 4 -1.</_><_>8 13 3 2 2.</_><_>11 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 14 10 4 -1.</_><_>8 14 5 2 2.</_><_>13 16 5 2 2.</_></rects>
+      <rects><_>8 13 4 2 -1.</_><_>8 14 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 14 6 6 -1.</_><_>8 16 6 2 3.</_></rects>
+      <rects><_>8 13 8 4 -1.</_><_>8 15 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 14 9 9 -1.</_><_>8 17 9 3 3.</_></rects>
+      <rects><_>8 13 11 6 -1.</_><_>8 16 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 15 7 9 -1.</_><_>8 18 7 3 3.</_></rects>
+      <rects><_>8 14 3 6 -1.</_><_>8 16 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 15 8 9 -1.</_><_>8 18 8 3 3.</_></rects>
+      <rects><_>8 14 9 4 -1.</_><_>8 16 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 16 4 4 -1.</_><_>8 16 2 2 2.</_><_>10 18 2 2 2.</_></rects>
+      <rects><_>8 14 11 9 -1.</_><_>8 17 11 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 16 5 6 -1.</_><_>8 18 5 2 3.</_></rects>
+      <rects><_>8 15 2 2 -1.</_><_>8 15 1 1 2.</_><_>9 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 16 13 8 -1.</_><_>8 20 13 4 2.</_></rects>
+      <rects><_>8 15 4 4 -1.</_><_>8 17 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 17 8 2 -1.</_><_>8 17 4 1 2.</_><_>12 18 4 1 2.</_></rects>
+      <rects><_>8 15 8 6 -1.</_><_>8 18 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 18 6 6 -1.</_><_>8 20 6 2 3.</_></rects>
+      <rects><_>8 15 9 4 -1.</_><_>8 17 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 18 9 6 -1.</_><_>8 21 9 3 2.</_></rects>
+      <rects><_>8 15 9 9 -1.</_><_>8 18 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 19 7 4 -1.</_><_>8 21 7 2 2.</_></rects>
+      <rects><_>8 16 12 2 -1.</_><_>12 16 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 20 10 4 -1.</_><_>8 22 10 2 2.</_></rects>
+      <rects><_>8 16 7 6 -1.</_><_>8 19 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 21 3 3 -1.</_><_>8 22 3 1 3.</_></rects>
+      <rects><_>8 17 4 1 -1.</_><_>10 17 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 22 2 2 -1.</_><_>8 22 1 1 2.</_><_>9 23 1 1 2.</_></rects>
+      <rects><_>8 18 8 6 -1.</_><_>8 18 4 3 2.</_><_>12 21 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 22 6 2 -1.</_><_>8 22 3 1 2.</_><_>11 23 3 1 2.</_></rects>
+      <rects><_>8 18 8 6 -1.</_><_>8 21 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>8 22 11 2 -1.</_><_>8 23 11 1 2.</_></rects>
+      <rects><_>8 18 16 6 -1.</_><_>8 18 8 3 2.</_><_>16 21 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 18 11 6 -1.</_><_>8 20 11 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 18 13 6 -1.</_><_>8 20 13 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 19 8 4 -1.</_><_>8 21 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 20 1 2 -1.</_><_>8 21 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>8 21 2 2 -1.</_><_>8 21 1 1 2.</_><_>9 22 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 0 4 6 -1.</_><_>9 0 2 3 2.</_><_>11 3 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 0 4 5 -1.</_><_>11 0 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
+      <rects><_>9 0 6 12 -1.</_><_>11 0 2 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 0 6 1 -1.</_><_>12 0 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
       <rects><_>9 0 6 2 -1.</_><_>9 0 3 1 2.</_><_>12 1 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 0 9 4 -1.</_><_>12 0 3 4 3.</_></rects>
+      <rects><_>9 0 3 8 -1.</_><_>9 4 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 0 4 24 -1.</_><_>9 12 4 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 0 12 13 -1.</_><_>13 0 4 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 0 5 10 -1.</_><_>9 5 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 0 15 15 -1.</_><_>14 0 5 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 0 15 23 -1.</_><_>14 0 5 23 3.</_></rects>
+      <rects><_>9 0 5 8 -1.</_><_>9 4 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 0 7 6 -1.</_><_>9 2 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 1 6 2 -1.</_><_>9 1 3 1 2.</_><_>12 2 3 1 2.</_></rects>
+      <rects><_>9 1 15 13 -1.</_><_>14 1 5 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 1 8 3 -1.</_><_>9 2 8 1 3.</_></rects>
+      <rects><_>9 3 2 3 -1.</_><_>9 4 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 1 8 12 -1.</_><_>9 5 8 4 3.</_></rects>
+      <rects><_>9 3 12 2 -1.</_><_>9 3 6 1 2.</_><_>15 4 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 2 7 14 -1.</_><_>9 9 7 7 2.</_></rects>
+      <rects><_>9 4 6 9 -1.</_><_>12 4 3 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 2 9 15 -1.</_><_>9 7 9 5 3.</_></rects>
+      <rects><_>9 5 6 7 -1.</_><_>12 5 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 3 4 16 -1.</_><_>11 3 2 16 2.</_></rects>
+      <rects><_>9 6 2 1 -1.</_><_>10 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 4 2 6 -1.</_><_>9 6 2 2 3.</_></rects>
+      <rects><_>9 6 1 9 -1.</_><_>9 9 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 4 14 8 -1.</_><_>9 4 7 4 2.</_><_>16 8 7 4 2.</_></rects>
+      <rects><_>9 6 12 4 -1.</_><_>15 6 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 5 4 2 -1.</_><_>9 5 2 1 2.</_><_>11 6 2 1 2.</_></rects>
+      <rects><_>9 7 2 2 -1.</_><_>9 7 1 1 2.</_><_>10 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 5 3 3 -1.</_><_>9 6 3 1 3.</_></rects>
+      <rects><_>9 7 6 11 -1.</_><_>11 7 2 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 5 14 6 -1.</_><_>9 5 7 3 2.</_><_>16 8 7 3 2.</_></rects>
+      <rects><_>9 8 1 2 -1.</_><_>9 9 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 6 1 18 -1.</_><_>9 15 1 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 6 4 4 -1.</_><_>9 6 2 2 2.</_><_>11 8 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 6 2 6 -1.</_><_>9 9 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 6 6 2 -1.</_><_>9 6 3 1 2.</_><_>12 7 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 6 7 2 -1.</_><_>9 7 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 3 1 -1.</_><_>10 7 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 2 2 -1.</_><_>9 8 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 4 4 -1.</_><_>9 9 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 12 3 -1.</_><_>15 7 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 7 3 -1.</_><_>9 8 7 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 7 14 14 -1.</_><_>9 7 7 7 2.</_><_>16 14 7 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 8 2 2 -1.</_><_>9 8 1 1 2.</_><_>10 9 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 8 2 4 -1.</_><_>9 10 2 2 2.</_></rects>
+      <rects><_>9 8 2 2 -1.</_><_>10 8 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 8 2 6 -1.</_><_>9 10 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 8 4 13 -1.</_><_>11 8 2 13 2.</_></rects>
+      <rects><_>9 8 2 15 -1.</_><_>9 13 2 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 8 3 4 -1.</_><_>9 10 3 2 2.</_></rects>
+      <rects><_>9 8 14 6 -1.</_><_>9 8 7 3 2.</_><_>16 11 7 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 9 1 2 -1.</_><_>9 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 9 2 2 -1.</_><_>9 9 1 1 2.</_><_>10 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 9 2 4 -1.</_><_>9 11 2 2 2.</_></rects>
+      <rects><_>9 9 2 2 -1.</_><_>9 10 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 9 4 4 -1.</_><_>9 9 2 2 2.</_><_>11 11 2 2 2.</_></rects>
+      <rects><_>9 9 6 11 -1.</_><_>11 9 2 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 9 3 4 -1.</_><_>9 11 3 2 2.</_></rects>
+      <rects><_>9 9 3 9 -1.</_><_>9 12 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 9 3 6 -1.</_><_>9 11 3 2 3.</_></rects>
+      <rects><_>9 9 4 6 -1.</_><_>9 11 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 10 4 4 -1.</_><_>9 10 2 2 2.</_><_>11 12 2 2 2.</_></rects>
+      <rects><_>9 9 5 9 -1.</_><_>9 12 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 10 3 6 -1.</_><_>9 12 3 2 3.</_></rects>
+      <rects><_>9 9 7 3 -1.</_><_>9 10 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 10 15 5 -1.</_><_>14 10 5 5 3.</_></rects>
+      <rects><_>9 10 2 2 -1.</_><_>9 10 1 1 2.</_><_>10 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 10 15 9 -1.</_><_>14 10 5 9 3.</_></rects>
+      <rects><_>9 10 2 4 -1.</_><_>9 12 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 10 15 14 -1.</_><_>9 17 15 7 2.</_></rects>
+      <rects><_>9 10 5 12 -1.</_><_>9 14 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 11 4 4 -1.</_><_>9 11 2 2 2.</_><_>11 13 2 2 2.</_></rects>
+      <rects><_>9 10 6 2 -1.</_><_>9 11 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 11 6 6 -1.</_><_>9 13 6 2 3.</_></rects>
+      <rects><_>9 11 2 4 -1.</_><_>9 13 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 12 5 9 -1.</_><_>9 15 5 3 3.</_></rects>
+      <rects><_>9 11 8 12 -1.</_><_>9 15 8 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 12 6 9 -1.</_><_>9 15 6 3 3.</_></rects>
+      <rects><_>9 11 10 6 -1.</_><_>9 13 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 12 15 4 -1.</_><_>9 14 15 2 2.</_></rects>
+      <rects><_>9 12 2 2 -1.</_><_>9 12 1 1 2.</_><_>10 13 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 13 1 6 -1.</_><_>9 15 1 2 3.</_></rects>
+      <rects><_>9 12 1 6 -1.</_><_>9 15 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 13 6 1 -1.</_><_>11 13 2 1 3.</_></rects>
+      <rects><_>9 12 2 4 -1.</_><_>9 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 14 2 2 -1.</_><_>9 14 1 1 2.</_><_>10 15 1 1 2.</_></rects>
+      <rects><_>9 12 3 6 -1.</_><_>9 15 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 14 4 6 -1.</_><_>9 14 2 3 2.</_><_>11 17 2 3 2.</_></rects>
+      <rects><_>9 12 4 6 -1.</_><_>9 14 4 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 12 15 12 -1.</_><_>14 12 5 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 12 7 12 -1.</_><_>9 16 7 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 13 6 2 -1.</_><_>11 13 2 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 13 3 4 -1.</_><_>9 15 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 13 3 6 -1.</_><_>9 15 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 13 4 4 -1.</_><_>9 15 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 14 6 4 -1.</_><_>9 14 3 2 2.</_><_>12 16 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 14 5 3 -1.</_><_>9 15 5 1 3.</_></rects>
+      <rects><_>9 14 8 6 -1.</_><_>9 14 4 3 2.</_><_>13 17 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 14 7 4 -1.</_><_>9 16 7 2 2.</_></rects>
+      <rects><_>9 14 12 4 -1.</_><_>13 14 4 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>9 14 13 3 -1.</_><_>9 15 13 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 15 3 1 -1.</_><_>10 15 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 15 11 3 -1.</_><_>9 16 11 1 3.</_></rects>
+      <rects><_>9 15 5 9 -1.</_><_>9 18 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 16 3 6 -1.</_><_>9 19 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>9 16 4 4 -1.</_><_>9 18 4 2 2.</_></rects>
+      <rects><_>9 16 4 3 -1.</_><_>9 17 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>9 16 5 8 -1.</_><_>9 20 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 17 14 2 -1.</_><_>16 17 7 2 2.</_></rects>
+      <rects><_>9 17 4 6 -1.</_><_>9 20 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 17 8 6 -1.</_><_>9 20 8 3 2.</_></rects>
+      <rects><_>9 18 9 6 -1.</_><_>9 20 9 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 18 6 4 -1.</_><_>9 18 3 2 2.</_><_>12 20 3 2 2.</_></rects>
+      <rects><_>9 21 6 1 -1.</_><_>11 21 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 19 3 1 -1.</_><_>10 19 1 1 3.</_></rects>
+      <rects><_>9 21 4 3 -1.</_><_>11 21 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 20 7 4 -1.</_><_>9 22 7 2 2.</_></rects>
+      <rects><_>9 23 3 1 -1.</_><_>10 23 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>9 21 2 2 -1.</_><_>9 21 1 1 2.</_><_>10 22 1 1 2.</_></rects>
+      <rects><_>10 0 5 10 -1.</_><_>10 5 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 2 2 -1.</_><_>10 1 2 1 2.</_></rects>
+      <rects><_>10 0 13 6 -1.</_><_>10 2 13 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 4 2 -1.</_><_>10 0 2 1 2.</_><_>12 1 2 1 2.</_></rects>
+      <rects><_>10 1 6 1 -1.</_><_>13 1 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 4 4 -1.</_><_>10 0 2 2 2.</_><_>12 2 2 2 2.</_></rects>
+      <rects><_>10 1 4 6 -1.</_><_>10 4 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 8 4 -1.</_><_>10 0 4 2 2.</_><_>14 2 4 2 2.</_></rects>
+      <rects><_>10 1 12 10 -1.</_><_>10 1 6 5 2.</_><_>16 6 6 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 5 9 -1.</_><_>10 3 5 3 3.</_></rects>
+      <rects><_>10 2 14 4 -1.</_><_>10 2 7 2 2.</_><_>17 4 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 10 24 -1.</_><_>15 0 5 24 2.</_></rects>
+      <rects><_>10 4 2 1 -1.</_><_>11 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 6 6 -1.</_><_>10 2 6 2 3.</_></rects>
+      <rects><_>10 4 4 2 -1.</_><_>10 4 2 1 2.</_><_>12 5 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 14 1 -1.</_><_>17 0 7 1 2.</_></rects>
+      <rects><_>10 4 4 9 -1.</_><_>12 4 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 0 12 15 -1.</_><_>10 5 12 5 3.</_></rects>
+      <rects><_>10 4 10 10 -1.</_><_>15 4 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 1 4 4 -1.</_><_>10 1 2 2 2.</_><_>12 3 2 2 2.</_></rects>
+      <rects><_>10 4 12 12 -1.</_><_>10 4 6 6 2.</_><_>16 10 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 1 4 18 -1.</_><_>10 7 4 6 3.</_></rects>
+      <rects><_>10 5 6 12 -1.</_><_>12 5 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 2 12 6 -1.</_><_>10 2 6 3 2.</_><_>16 5 6 3 2.</_></rects>
+      <rects><_>10 5 10 9 -1.</_><_>10 8 10 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 2 12 8 -1.</_><_>10 2 6 4 2.</_><_>16 6 6 4 2.</_></rects>
+      <rects><_>10 6 2 6 -1.</_><_>10 9 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 2 14 6 -1.</_><_>10 2 7 3 2.</_><_>17 5 7 3 2.</_></rects>
+      <rects><_>10 6 6 8 -1.</_><_>13 6 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 3 6 17 -1.</_><_>13 3 3 17 2.</_></rects>
+      <rects><_>10 7 1 2 -1.</_><_>10 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 4 6 4 -1.</_><_>10 4 3 2 2.</_><_>13 6 3 2 2.</_></rects>
+      <rects><_>10 7 3 12 -1.</_><_>11 7 1 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 5 3 3 -1.</_><_>10 6 3 1 3.</_></rects>
+      <rects><_>10 7 3 2 -1.</_><_>10 8 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 5 4 2 -1.</_><_>10 6 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 5 12 16 -1.</_><_>10 5 6 8 2.</_><_>16 13 6 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 6 2 4 -1.</_><_>10 8 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 6 3 4 -1.</_><_>10 8 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 6 4 2 -1.</_><_>10 7 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 7 2 2 -1.</_><_>10 7 1 1 2.</_><_>11 8 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 7 1 4 -1.</_><_>10 9 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 7 3 4 -1.</_><_>10 9 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 7 4 6 -1.</_><_>10 9 4 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 8 2 6 -1.</_><_>10 10 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 8 6 10 -1.</_><_>10 8 3 5 2.</_><_>13 13 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 8 5 3 -1.</_><_>10 9 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 8 5 4 -1.</_><_>10 10 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 9 3 1 -1.</_><_>11 9 1 1 3.</_></rects>
+      <rects><_>10 8 3 6 -1.</_><_>11 8 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>10 9 2 2 -1.</_><_>10 9 1 1 2.</_><_>11 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 9 2 6 -1.</_><_>10 11 2 2 3.</_></rects>
+      <rects><_>10 9 3 6 -1.</_><_>10 11 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 9 3 4 -1.</_><_>10 11 3 2 2.</_></rects>
+      <rects><_>10 9 4 6 -1.</_><_>10 11 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 9 4 3 -1.</_><_>10 10 4 1 3.</_></rects>
+      <rects><_>10 9 8 2 -1.</_><_>10 10 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 9 5 4 -1.</_><_>10 11 5 2 2.</_></rects>
+      <rects><_>10 10 1 2 -1.</_><_>10 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 10 2 4 -1.</_><_>10 12 2 2 2.</_></rects>
+      <rects><_>10 10 4 6 -1.</_><_>10 10 2 3 2.</_><_>12 13 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 10 4 8 -1.</_><_>10 10 2 4 2.</_><_>12 14 2 4 2.</_></rects>
+      <rects><_>10 10 3 6 -1.</_><_>10 12 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 10 14 8 -1.</_><_>17 10 7 8 2.</_></rects>
+      <rects><_>10 10 6 4 -1.</_><_>10 10 3 2 2.</_><_>13 12 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 10 8 6 -1.</_><_>10 12 8 2 3.</_></rects>
+      <rects><_>10 10 4 6 -1.</_><_>10 12 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 2 4 -1.</_><_>10 13 2 2 2.</_></rects>
+      <rects><_>10 11 2 2 -1.</_><_>10 11 1 1 2.</_><_>11 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 2 6 -1.</_><_>10 13 2 2 3.</_></rects>
+      <rects><_>10 11 2 4 -1.</_><_>10 11 1 2 2.</_><_>11 13 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>10 11 4 4 -1.</_><_>10 11 2 2 2.</_><_>12 13 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 2 12 -1.</_><_>10 15 2 4 3.</_></rects>
+      <rects><_>10 11 2 9 -1.</_><_>10 14 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 4 8 -1.</_><_>10 11 2 4 2.</_><_>12 15 2 4 2.</_></rects>
+      <rects><_>10 11 5 3 -1.</_><_>10 12 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 3 6 -1.</_><_>10 13 3 2 3.</_></rects>
+      <rects><_>10 11 6 6 -1.</_><_>10 13 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 11 5 6 -1.</_><_>10 13 5 2 3.</_></rects>
+      <rects><_>10 12 2 4 -1.</_><_>10 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 12 2 6 -1.</_><_>10 14 2 2 3.</_></rects>
+      <rects><_>10 12 2 9 -1.</_><_>10 15 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 12 3 4 -1.</_><_>10 14 3 2 2.</_></rects>
+      <rects><_>10 12 5 9 -1.</_><_>10 15 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 12 3 6 -1.</_><_>10 14 3 2 3.</_></rects>
+      <rects><_>10 13 3 4 -1.</_><_>10 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 12 8 4 -1.</_><_>10 12 4 2 2.</_><_>14 14 4 2 2.</_></rects>
+      <rects><_>10 13 3 6 -1.</_><_>10 15 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 13 3 1 -1.</_><_>11 13 1 1 3.</_></rects>
+      <rects><_>10 13 5 6 -1.</_><_>10 15 5 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 13 2 2 -1.</_><_>10 13 1 1 2.</_><_>11 14 1 1 2.</_></rects>
+      <rects><_>10 14 2 2 -1.</_><_>10 14 1 1 2.</_><_>11 15 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 13 1 6 -1.</_><_>10 15 1 2 3.</_></rects>
+      <rects><_>10 14 4 8 -1.</_><_>10 14 2 4 2.</_><_>12 18 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 13 2 6 -1.</_><_>10 15 2 2 3.</_></rects>
+      <rects><_>10 14 4 10 -1.</_><_>10 14 2 5 2.</_><_>12 19 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 13 3 6 -1.</_><_>10 16 3 3 2.</_></rects>
+      <rects><_>10 14 5 9 -1.</_><_>10 17 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 14 4 4 -1.</_><_>10 14 2 2 2.</_><_>12 16 2 2 2.</_></rects>
+      <rects><_>10 14 6 6 -1.</_><_>10 16 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 14 12 7 -1.</_><_>14 14 4 7 3.</_></rects>
+      <rects><_>10 15 2 2 -1.</_><_>10 15 1 1 2.</_><_>11 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 15 4 4 -1.</_><_>10 15 2 2 2.</_><_>12 17 2 2 2.</_></rects>
+      <rects><_>10 15 2 4 -1.</_><_>10 17 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 15 4 3 -1.</_><_>10 16 4 1 3.</_></rects>
+      <rects><_>10 15 4 6 -1.</_><_>10 15 2 3 2.</_><_>12 18 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 16 4 3 -1.</_><_>10 17 4 1 3.</_></rects>
+      <rects><_>10 15 6 4 -1.</_><_>10 17 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 16 14 4 -1.</_><_>17 16 7 4 2.</_></rects>
+      <rects><_>10 16 2 2 -1.</_><_>10 16 1 1 2.</_><_>11 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 17 2 2 -1.</_><_>10 17 1 1 2.</_><_>11 18 1 1 2.</_></rects>
+      <rects><_>10 17 3 1 -1.</_><_>11 17 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 17 1 4 -1.</_><_>10 19 1 2 2.</_></rects>
+      <rects><_>10 17 4 4 -1.</_><_>10 19 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 17 3 6 -1.</_><_>10 20 3 3 2.</_></rects>
+      <rects><_>10 18 3 5 -1.</_><_>11 18 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 18 3 1 -1.</_><_>11 18 1 1 3.</_></rects>
+      <rects><_>10 18 4 6 -1.</_><_>10 20 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 18 4 4 -1.</_><_>10 18 2 2 2.</_><_>12 20 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>10 18 5 6 -1.</_><_>10 21 5 3 2.</_></rects>
+      <rects><_>10 19 1 2 -1.</_><_>10 20 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>10 20 4 4 -1.</_><_>10 20 2 2 2.</_><_>12 22 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 21 6 2 -1.</_><_>10 22 6 1 2.</_></rects>
+      <rects><_>10 20 6 4 -1.</_><_>10 20 3 2 2.</_><_>13 22 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>10 22 6 2 -1.</_><_>10 22 3 1 2.</_><_>13 23 3 1 2.</_></rects>
+      <rects><_>10 20 7 4 -1.</_><_>10 22 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 1 2 3 -1.</_><_>11 2 2 1 3.</_></rects>
+      <rects><_>10 21 4 1 -1.</_><_>12 21 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 2 7 12 -1.</_><_>11 6 7 4 3.</_></rects>
+      <rects><_>10 21 4 2 -1.</_><_>12 21 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 3 2 8 -1.</_><_>11 3 1 4 2.</_><_>12 7 1 4 2.</_></rects>
+      <rects><_>10 22 1 2 -1.</_><_>10 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 3 8 19 -1.</_><_>15 3 4 19 2.</_></rects>
+      <rects><_>11 0 2 8 -1.</_><_>11 4 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 4 4 2 -1.</_><_>11 4 2 1 2.</_><_>13 5 2 1 2.</_></rects>
+      <rects><_>11 0 2 24 -1.</_><_>11 12 2 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 4 8 10 -1.</_><_>11 4 4 5 2.</_><_>15 9 4 5 2.</_></rects>
+      <rects><_>11 0 6 18 -1.</_><_>11 0 3 9 2.</_><_>14 9 3 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 4 4 20 -1.</_><_>11 14 4 10 2.</_></rects>
+      <rects><_>11 0 8 3 -1.</_><_>15 0 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 5 3 13 -1.</_><_>12 5 1 13 3.</_></rects>
+      <rects><_>11 0 12 17 -1.</_><_>15 0 4 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 5 2 4 -1.</_><_>11 7 2 2 2.</_></rects>
+      <rects><_>11 0 12 4 -1.</_><_>11 0 6 2 2.</_><_>17 2 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 6 2 8 -1.</_><_>11 6 1 4 2.</_><_>12 10 1 4 2.</_></rects>
+      <rects><_>11 0 12 6 -1.</_><_>11 0 6 3 2.</_><_>17 3 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 6 2 2 -1.</_><_>11 7 2 1 2.</_></rects>
+      <rects><_>11 1 4 18 -1.</_><_>11 1 2 9 2.</_><_>13 10 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 6 6 2 -1.</_><_>11 6 3 1 2.</_><_>14 7 3 1 2.</_></rects>
+      <rects><_>11 1 3 21 -1.</_><_>11 8 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 6 3 4 -1.</_><_>11 8 3 2 2.</_></rects>
+      <rects><_>11 2 3 4 -1.</_><_>12 2 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 7 2 2 -1.</_><_>11 7 1 1 2.</_><_>12 8 1 1 2.</_></rects>
+      <rects><_>11 2 12 8 -1.</_><_>11 2 6 4 2.</_><_>17 6 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 2 12 12 -1.</_><_>11 2 6 6 2.</_><_>17 8 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 3 4 2 -1.</_><_>13 3 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 4 4 14 -1.</_><_>11 11 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 5 2 2 -1.</_><_>11 5 1 1 2.</_><_>12 6 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 5 6 2 -1.</_><_>14 5 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 6 2 1 -1.</_><_>12 6 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 6 2 3 -1.</_><_>11 7 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 6 2 4 -1.</_><_>11 8 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 6 3 3 -1.</_><_>11 7 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 6 6 8 -1.</_><_>14 6 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 7 1 4 -1.</_><_>11 9 1 2 2.</_></rects>
@@ -6378,16 +6360,7 @@
       <rects><_>11 7 2 4 -1.</_><_>11 9 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 7 2 6 -1.</_><_>11 9 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 7 12 16 -1.</_><_>11 7 6 8 2.</_><_>17 15 6 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 8 3 1 -1.</_><_>12 8 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 8 1 4 -1.</_><_>11 10 1 2 2.</_></rects>
+      <rects><_>11 7 4 6 -1.</_><_>11 10 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 8 2 4 -1.</_><_>11 10 2 2 2.</_></rects>
@@ -6396,232 +6369,184 @@
       <rects><_>11 8 2 6 -1.</_><_>11 10 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 8 2 12 -1.</_><_>11 12 2 4 3.</_></rects>
+      <rects><_>11 8 3 6 -1.</_><_>11 10 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 1 2 -1.</_><_>11 10 1 1 2.</_></rects>
+      <rects><_>11 8 4 6 -1.</_><_>11 10 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 3 1 -1.</_><_>12 9 1 1 3.</_></rects>
+      <rects><_>11 9 2 4 -1.</_><_>11 11 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 1 6 -1.</_><_>11 11 1 2 3.</_></rects>
+      <rects><_>11 9 4 4 -1.</_><_>11 9 2 2 2.</_><_>13 11 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 4 1 -1.</_><_>13 9 2 1 2.</_></rects>
+      <rects><_>11 9 3 4 -1.</_><_>11 11 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 2 6 -1.</_><_>11 11 2 2 3.</_></rects>
+      <rects><_>11 9 4 6 -1.</_><_>11 11 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 2 9 -1.</_><_>11 12 2 3 3.</_></rects>
+      <rects><_>11 10 2 9 -1.</_><_>11 13 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 9 3 6 -1.</_><_>11 12 3 3 2.</_></rects>
+      <rects><_>11 10 3 9 -1.</_><_>11 13 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 10 4 4 -1.</_><_>11 10 2 2 2.</_><_>13 12 2 2 2.</_></rects>
+      <rects><_>11 10 3 12 -1.</_><_>11 14 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 10 2 12 -1.</_><_>11 14 2 4 3.</_></rects>
+      <rects><_>11 11 2 2 -1.</_><_>11 11 1 1 2.</_><_>12 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 10 4 8 -1.</_><_>11 10 2 4 2.</_><_>13 14 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 10 3 4 -1.</_><_>11 12 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 10 3 6 -1.</_><_>11 12 3 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 10 4 6 -1.</_><_>11 13 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 10 5 6 -1.</_><_>11 12 5 2 3.</_></rects>
+      <rects><_>11 11 1 4 -1.</_><_>11 13 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 11 2 6 -1.</_><_>11 13 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 11 3 4 -1.</_><_>11 13 3 2 2.</_></rects>
+      <rects><_>11 11 3 6 -1.</_><_>11 13 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 12 2 2 -1.</_><_>11 12 1 1 2.</_><_>12 13 1 1 2.</_></rects>
+      <rects><_>11 11 3 9 -1.</_><_>11 14 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 12 2 8 -1.</_><_>11 12 1 4 2.</_><_>12 16 1 4 2.</_></rects>
+      <rects><_>11 11 7 9 -1.</_><_>11 14 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 12 4 2 -1.</_><_>13 12 2 2 2.</_></rects>
+      <rects><_>11 12 1 12 -1.</_><_>11 18 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 12 4 3 -1.</_><_>13 12 2 3 2.</_></rects>
+      <rects><_>11 12 2 6 -1.</_><_>11 14 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 13 2 2 -1.</_><_>11 13 1 1 2.</_><_>12 14 1 1 2.</_></rects>
+      <rects><_>11 12 8 4 -1.</_><_>11 12 4 2 2.</_><_>15 14 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 13 4 4 -1.</_><_>11 13 2 2 2.</_><_>13 15 2 2 2.</_></rects>
+      <rects><_>11 13 2 6 -1.</_><_>11 15 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 13 4 10 -1.</_><_>11 13 2 5 2.</_><_>13 18 2 5 2.</_></rects>
+      <rects><_>11 14 6 6 -1.</_><_>13 14 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 13 12 8 -1.</_><_>11 13 6 4 2.</_><_>17 17 6 4 2.</_></rects>
+      <rects><_>11 14 9 6 -1.</_><_>14 14 3 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 14 2 6 -1.</_><_>11 16 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 14 3 9 -1.</_><_>11 17 3 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>11 14 8 4 -1.</_><_>11 16 8 2 2.</_></rects>
+      <rects><_>11 14 12 6 -1.</_><_>15 14 4 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 15 3 1 -1.</_><_>12 15 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 15 1 8 -1.</_><_>11 19 1 4 2.</_></rects>
+      <rects><_>11 15 12 6 -1.</_><_>11 15 6 3 2.</_><_>17 18 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 16 2 2 -1.</_><_>11 16 1 1 2.</_><_>12 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 16 12 4 -1.</_><_>17 16 6 4 2.</_></rects>
+      <rects><_>11 16 6 3 -1.</_><_>13 16 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 17 3 1 -1.</_><_>12 17 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 17 2 2 -1.</_><_>11 17 1 1 2.</_><_>12 18 1 1 2.</_></rects>
+      <rects><_>11 17 3 2 -1.</_><_>12 17 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 17 4 4 -1.</_><_>11 17 2 2 2.</_><_>13 19 2 2 2.</_></rects>
+      <rects><_>11 18 2 2 -1.</_><_>11 18 1 1 2.</_><_>12 19 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 17 9 1 -1.</_><_>14 17 3 1 3.</_></rects>
+      <rects><_>11 18 6 6 -1.</_><_>11 21 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 18 8 4 -1.</_><_>11 20 8 2 2.</_></rects>
+      <rects><_>11 19 4 4 -1.</_><_>11 19 2 2 2.</_><_>13 21 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 19 2 2 -1.</_><_>11 19 1 1 2.</_><_>12 20 1 1 2.</_></rects>
+      <rects><_>11 19 4 4 -1.</_><_>11 21 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>11 21 1 2 -1.</_><_>11 22 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>11 22 2 2 -1.</_><_>11 22 1 1 2.</_><_>12 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>11 22 6 1 -1.</_><_>13 22 2 1 3.</_></rects>
+      <rects><_>11 23 6 1 -1.</_><_>13 23 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 0 4 2 -1.</_><_>12 0 2 1 2.</_><_>14 1 2 1 2.</_></rects>
+      <rects><_>11 23 6 1 -1.</_><_>14 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 0 8 2 -1.</_><_>16 0 4 2 2.</_></rects>
+      <rects><_>12 0 4 4 -1.</_><_>14 0 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 0 8 5 -1.</_><_>16 0 4 5 2.</_></rects>
+      <rects><_>12 0 6 7 -1.</_><_>14 0 2 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 0 10 15 -1.</_><_>17 0 5 15 2.</_></rects>
+      <rects><_>12 0 10 1 -1.</_><_>17 0 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 0 12 4 -1.</_><_>12 0 6 2 2.</_><_>18 2 6 2 2.</_></rects>
+      <rects><_>12 1 1 6 -1.</_><_>12 4 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 1 4 19 -1.</_><_>14 1 2 19 2.</_></rects>
+      <rects><_>12 1 4 12 -1.</_><_>12 5 4 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 1 3 2 -1.</_><_>12 2 3 1 2.</_></rects>
+      <rects><_>12 2 4 12 -1.</_><_>14 2 2 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 1 6 12 -1.</_><_>12 1 3 6 2.</_><_>15 7 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 1 9 10 -1.</_><_>15 1 3 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 1 12 19 -1.</_><_>16 1 4 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 1 12 8 -1.</_><_>12 5 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 2 2 8 -1.</_><_>12 2 1 4 2.</_><_>13 6 1 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 2 10 4 -1.</_><_>12 2 5 2 2.</_><_>17 4 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 2 10 9 -1.</_><_>17 2 5 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 3 6 1 -1.</_><_>14 3 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 4 12 4 -1.</_><_>16 4 4 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 4 12 8 -1.</_><_>16 4 4 8 3.</_></rects>
+      <rects><_>12 3 12 15 -1.</_><_>16 3 4 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 4 12 11 -1.</_><_>16 4 4 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 4 12 16 -1.</_><_>16 4 4 16 3.</_></rects>
+      <rects><_>12 4 12 12 -1.</_><_>16 4 4 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 4 8 6 -1.</_><_>12 6 8 2 3.</_></rects>
+      <rects><_>12 4 12 15 -1.</_><_>16 4 4 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 4 10 6 -1.</_><_>12 6 10 2 3.</_></rects>
+      <rects><_>12 4 9 6 -1.</_><_>12 6 9 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 5 1 4 -1.</_><_>12 7 1 2 2.</_></rects>
+      <rects><_>12 5 10 6 -1.</_><_>12 7 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 5 9 4 -1.</_><_>15 5 3 4 3.</_></rects>
+      <rects><_>12 6 1 2 -1.</_><_>12 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 5 12 11 -1.</_><_>16 5 4 11 3.</_></rects>
+      <rects><_>12 6 6 4 -1.</_><_>15 6 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 6 2 2 -1.</_><_>12 6 1 1 2.</_><_>13 7 1 1 2.</_></rects>
+      <rects><_>12 6 9 6 -1.</_><_>15 6 3 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 6 2 14 -1.</_><_>13 6 1 14 2.</_></rects>
+      <rects><_>12 6 6 7 -1.</_><_>15 6 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 6 2 6 -1.</_><_>12 8 2 2 3.</_></rects>
+      <rects><_>12 6 12 2 -1.</_><_>16 6 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 6 7 10 -1.</_><_>12 11 7 5 2.</_></rects>
+      <rects><_>12 6 12 12 -1.</_><_>12 6 6 6 2.</_><_>18 12 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 7 4 6 -1.</_><_>12 9 4 2 3.</_></rects>
+      <rects><_>12 7 3 6 -1.</_><_>12 10 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 7 12 6 -1.</_><_>16 7 4 6 3.</_></rects>
+      <rects><_>12 7 5 6 -1.</_><_>12 10 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 7 12 9 -1.</_><_>12 10 12 3 3.</_></rects>
+      <rects><_>12 7 12 3 -1.</_><_>18 7 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 8 2 4 -1.</_><_>12 10 2 2 2.</_></rects>
+      <rects><_>12 8 2 1 -1.</_><_>13 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>12 8 1 6 -1.</_><_>12 10 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 8 3 6 -1.</_><_>12 10 3 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 8 12 6 -1.</_><_>12 8 6 3 2.</_><_>18 11 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 8 6 14 -1.</_><_>12 15 6 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 9 2 2 -1.</_><_>12 9 1 1 2.</_><_>13 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 9 1 12 -1.</_><_>12 13 1 4 3.</_></rects>
@@ -6630,76 +6555,70 @@
       <rects><_>12 9 2 6 -1.</_><_>12 11 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 9 3 4 -1.</_><_>12 11 3 2 2.</_></rects>
+      <rects><_>12 9 2 12 -1.</_><_>12 13 2 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 9 3 6 -1.</_><_>12 11 3 2 3.</_></rects>
+      <rects><_>12 9 12 3 -1.</_><_>16 9 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 9 6 9 -1.</_><_>12 12 6 3 3.</_></rects>
+      <rects><_>12 10 2 1 -1.</_><_>13 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 10 2 2 -1.</_><_>12 10 1 1 2.</_><_>13 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 10 1 4 -1.</_><_>12 12 1 2 2.</_></rects>
+      <rects><_>12 10 2 4 -1.</_><_>12 12 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 10 2 6 -1.</_><_>12 13 2 3 2.</_></rects>
+      <rects><_>12 10 2 6 -1.</_><_>12 12 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 10 2 12 -1.</_><_>12 14 2 4 3.</_></rects>
+      <rects><_>12 10 2 9 -1.</_><_>12 13 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 10 3 6 -1.</_><_>12 12 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 10 3 12 -1.</_><_>12 14 3 4 3.</_></rects>
+      <rects><_>12 10 4 6 -1.</_><_>12 12 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 11 2 2 -1.</_><_>12 11 1 1 2.</_><_>13 12 1 1 2.</_></rects>
+      <rects><_>12 11 2 6 -1.</_><_>12 13 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 11 3 6 -1.</_><_>12 13 3 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 11 6 4 -1.</_><_>12 11 3 2 2.</_><_>15 13 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 11 6 5 -1.</_><_>15 11 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 11 12 8 -1.</_><_>16 11 4 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 12 2 2 -1.</_><_>12 13 2 1 2.</_></rects>
+      <rects><_>12 11 4 6 -1.</_><_>12 13 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 12 2 4 -1.</_><_>12 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 12 3 4 -1.</_><_>12 14 3 2 2.</_></rects>
+      <rects><_>12 12 9 4 -1.</_><_>12 14 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 12 12 2 -1.</_><_>16 12 4 2 3.</_></rects>
+      <rects><_>12 13 3 4 -1.</_><_>12 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 12 4 6 -1.</_><_>12 15 4 3 2.</_></rects>
+      <rects><_>12 13 6 4 -1.</_><_>12 13 3 2 2.</_><_>15 15 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 13 4 4 -1.</_><_>12 13 2 2 2.</_><_>14 15 2 2 2.</_></rects>
+      <rects><_>12 13 4 2 -1.</_><_>12 14 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 14 3 6 -1.</_><_>12 16 3 2 3.</_></rects>
+      <rects><_>12 13 4 4 -1.</_><_>12 15 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 14 12 6 -1.</_><_>16 14 4 6 3.</_></rects>
+      <rects><_>12 13 6 2 -1.</_><_>12 14 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>12 14 2 2 -1.</_><_>12 14 1 1 2.</_><_>13 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>12 14 1 6 -1.</_><_>12 16 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>12 14 12 1 -1.</_><_>16 14 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 15 2 2 -1.</_><_>12 15 1 1 2.</_><_>13 16 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 15 6 2 -1.</_><_>14 15 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>12 15 2 6 -1.</_><_>12 17 2 2 3.</_></rects>
@@ -6708,214 +6627,193 @@
       <rects><_>12 15 2 6 -1.</_><_>12 18 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 15 3 4 -1.</_><_>12 17 3 2 2.</_></rects>
+      <rects><_>12 15 12 7 -1.</_><_>16 15 4 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 15 10 6 -1.</_><_>12 15 5 3 2.</_><_>17 18 5 3 2.</_></rects>
+      <rects><_>12 16 2 2 -1.</_><_>12 16 1 1 2.</_><_>13 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 15 10 8 -1.</_><_>12 15 5 4 2.</_><_>17 19 5 4 2.</_></rects>
+      <rects><_>12 16 6 3 -1.</_><_>14 16 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 15 12 4 -1.</_><_>18 15 6 4 2.</_></rects>
+      <rects><_>12 16 10 6 -1.</_><_>12 16 5 3 2.</_><_>17 19 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 16 6 1 -1.</_><_>14 16 2 1 3.</_></rects>
+      <rects><_>12 17 3 4 -1.</_><_>12 19 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 16 6 2 -1.</_><_>14 16 2 2 3.</_></rects>
+      <rects><_>12 17 4 3 -1.</_><_>12 18 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 17 2 2 -1.</_><_>12 17 1 1 2.</_><_>13 18 1 1 2.</_></rects>
+      <rects><_>12 17 10 6 -1.</_><_>12 17 5 3 2.</_><_>17 20 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 17 12 1 -1.</_><_>18 17 6 1 2.</_></rects>
+      <rects><_>12 18 6 1 -1.</_><_>14 18 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 17 12 2 -1.</_><_>18 17 6 2 2.</_></rects>
+      <rects><_>12 18 6 3 -1.</_><_>12 19 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 18 3 1 -1.</_><_>13 18 1 1 3.</_></rects>
+      <rects><_>12 19 2 2 -1.</_><_>12 19 1 1 2.</_><_>13 20 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 18 2 2 -1.</_><_>12 18 1 1 2.</_><_>13 19 1 1 2.</_></rects>
+      <rects><_>12 21 12 2 -1.</_><_>12 22 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>12 19 7 2 -1.</_><_>12 20 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 22 3 1 -1.</_><_>13 22 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>12 22 6 1 -1.</_><_>14 22 2 1 3.</_></rects>
+      <rects><_>13 0 2 18 -1.</_><_>13 0 1 9 2.</_><_>14 9 1 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>13 0 4 7 -1.</_><_>15 0 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 0 4 20 -1.</_><_>13 0 2 10 2.</_><_>15 10 2 10 2.</_></rects>
+      <rects><_>13 0 4 8 -1.</_><_>15 0 2 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 0 6 2 -1.</_><_>13 0 3 1 2.</_><_>16 1 3 1 2.</_></rects>
+      <rects><_>13 0 3 12 -1.</_><_>13 4 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 0 8 8 -1.</_><_>13 0 4 4 2.</_><_>17 4 4 4 2.</_></rects>
+      <rects><_>13 0 10 1 -1.</_><_>18 0 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 1 1 14 -1.</_><_>13 8 1 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 1 9 9 -1.</_><_>16 1 3 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 1 6 18 -1.</_><_>13 1 3 9 2.</_><_>16 10 3 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 1 6 10 -1.</_><_>16 1 3 10 2.</_></rects>
+      <rects><_>13 2 8 4 -1.</_><_>13 2 4 2 2.</_><_>17 4 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>13 2 10 8 -1.</_><_>13 2 5 4 2.</_><_>18 6 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 2 10 10 -1.</_><_>13 2 5 5 2.</_><_>18 7 5 5 2.</_></rects>
+      <rects><_>13 3 6 19 -1.</_><_>15 3 2 19 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 3 2 3 -1.</_><_>13 4 2 1 3.</_></rects>
+      <rects><_>13 4 1 2 -1.</_><_>13 5 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 3 4 2 -1.</_><_>13 3 2 1 2.</_><_>15 4 2 1 2.</_></rects>
+      <rects><_>13 5 4 2 -1.</_><_>15 5 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 3 8 8 -1.</_><_>13 3 4 4 2.</_><_>17 7 4 4 2.</_></rects>
+      <rects><_>13 5 10 6 -1.</_><_>18 5 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 3 11 2 -1.</_><_>13 4 11 1 2.</_></rects>
+      <rects><_>13 7 2 1 -1.</_><_>14 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 4 11 20 -1.</_><_>13 14 11 10 2.</_></rects>
+      <rects><_>13 7 1 2 -1.</_><_>13 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 5 2 12 -1.</_><_>13 9 2 4 3.</_></rects>
+      <rects><_>13 7 1 15 -1.</_><_>13 12 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 6 1 6 -1.</_><_>13 9 1 3 2.</_></rects>
+      <rects><_>13 7 2 4 -1.</_><_>13 9 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 8 1 2 -1.</_><_>13 9 1 1 2.</_></rects>
+      <rects><_>13 7 11 2 -1.</_><_>13 8 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 8 4 2 -1.</_><_>13 8 2 1 2.</_><_>15 9 2 1 2.</_></rects>
+      <rects><_>13 8 1 9 -1.</_><_>13 11 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 8 2 6 -1.</_><_>13 10 2 2 3.</_></rects>
+      <rects><_>13 8 6 9 -1.</_><_>13 11 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 8 4 4 -1.</_><_>13 8 2 2 2.</_><_>15 10 2 2 2.</_></rects>
+      <rects><_>13 9 1 6 -1.</_><_>13 11 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 9 2 2 -1.</_><_>13 9 1 1 2.</_><_>14 10 1 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 9 1 8 -1.</_><_>13 13 1 4 2.</_></rects>
+      <rects><_>13 9 2 2 -1.</_><_>13 10 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>13 9 2 4 -1.</_><_>13 11 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 9 3 4 -1.</_><_>13 11 3 2 2.</_></rects>
+      <rects><_>13 9 2 6 -1.</_><_>13 11 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 9 4 6 -1.</_><_>13 11 4 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 9 5 14 -1.</_><_>13 16 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>13 10 2 2 -1.</_><_>13 10 1 1 2.</_><_>14 11 1 1 2.</_></rects>
+      <rects><_>13 10 1 14 -1.</_><_>13 17 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>13 10 2 6 -1.</_><_>13 12 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 10 4 6 -1.</_><_>13 10 2 3 2.</_><_>15 13 2 3 2.</_></rects>
+      <rects><_>13 10 6 6 -1.</_><_>13 10 3 3 2.</_><_>16 13 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 10 4 4 -1.</_><_>13 12 4 2 2.</_></rects>
+      <rects><_>13 10 4 6 -1.</_><_>13 12 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 10 5 6 -1.</_><_>13 13 5 3 2.</_></rects>
+      <rects><_>13 10 8 9 -1.</_><_>13 13 8 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 11 6 1 -1.</_><_>16 11 3 1 2.</_></rects>
+      <rects><_>13 11 1 3 -1.</_><_>13 12 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 11 4 3 -1.</_><_>13 12 4 1 3.</_></rects>
+      <rects><_>13 11 3 2 -1.</_><_>13 12 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 11 4 6 -1.</_><_>13 13 4 2 3.</_></rects>
+      <rects><_>13 11 6 4 -1.</_><_>13 13 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 4 1 -1.</_><_>15 12 2 1 2.</_></rects>
+      <rects><_>13 12 2 2 -1.</_><_>13 12 1 1 2.</_><_>14 13 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 2 4 -1.</_><_>13 14 2 2 2.</_></rects>
+      <rects><_>13 13 2 2 -1.</_><_>13 14 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 2 6 -1.</_><_>13 14 2 2 3.</_></rects>
+      <rects><_>13 13 3 6 -1.</_><_>13 15 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 6 1 -1.</_><_>16 12 3 1 2.</_></rects>
+      <rects><_>13 14 3 7 -1.</_><_>14 14 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 4 6 -1.</_><_>13 14 4 2 3.</_></rects>
+      <rects><_>13 14 2 6 -1.</_><_>13 16 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 8 8 -1.</_><_>13 12 4 4 2.</_><_>17 16 4 4 2.</_></rects>
+      <rects><_>13 14 3 6 -1.</_><_>13 16 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 12 5 4 -1.</_><_>13 14 5 2 2.</_></rects>
+      <rects><_>13 14 4 6 -1.</_><_>13 16 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 13 2 6 -1.</_><_>13 15 2 2 3.</_></rects>
+      <rects><_>13 15 2 2 -1.</_><_>13 15 1 1 2.</_><_>14 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 13 4 6 -1.</_><_>13 13 2 3 2.</_><_>15 16 2 3 2.</_></rects>
+      <rects><_>13 15 2 6 -1.</_><_>13 18 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 14 2 2 -1.</_><_>13 14 1 1 2.</_><_>14 15 1 1 2.</_></rects>
+      <rects><_>13 15 10 8 -1.</_><_>13 15 5 4 2.</_><_>18 19 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 14 3 4 -1.</_><_>13 16 3 2 2.</_></rects>
+      <rects><_>13 16 3 1 -1.</_><_>14 16 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 14 10 8 -1.</_><_>13 14 5 4 2.</_><_>18 18 5 4 2.</_></rects>
+      <rects><_>13 17 2 1 -1.</_><_>14 17 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 15 4 3 -1.</_><_>13 16 4 1 3.</_></rects>
+      <rects><_>13 17 2 2 -1.</_><_>13 17 1 1 2.</_><_>14 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 16 2 2 -1.</_><_>13 16 1 1 2.</_><_>14 17 1 1 2.</_></rects>
+      <rects><_>13 17 6 3 -1.</_><_>15 17 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 17 4 3 -1.</_><_>13 18 4 1 3.</_></rects>
+      <rects><_>13 18 2 3 -1.</_><_>13 19 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 18 2 2 -1.</_><_>13 18 1 1 2.</_><_>14 19 1 1 2.</_></rects>
+      <rects><_>13 18 9 4 -1.</_><_>16 18 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 18 6 5 -1.</_><_>15 18 2 5 3.</_></rects>
+      <rects><_>13 21 2 3 -1.</_><_>13 22 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 18 10 6 -1.</_><_>13 18 5 3 2.</_><_>18 21 5 3 2.</_></rects>
+      <rects><_>13 21 10 2 -1.</_><_>13 22 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>13 20 6 3 -1.</_><_>15 20 2 3 3.</_></rects>
+      <rects><_>14 0 2 24 -1.</_><_>14 0 1 12 2.</_><_>15 12 1 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 0 2 2 -1.</_><_>14 0 1 1 2.</_><_>15 1 1 1 2.</_></rects>
+      <rects><_>14 0 4 13 -1.</_><_>16 0 2 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 0 4 10 -1.</_><_>16 0 2 10 2.</_></rects>
+      <rects><_>14 0 4 16 -1.</_><_>16 0 2 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 0 3 15 -1.</_><_>14 5 3 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>14 0 8 6 -1.</_><_>14 0 4 3 2.</_><_>18 3 4 3 2.</_></rects>
@@ -6924,685 +6822,814 @@
       <rects><_>14 0 10 1 -1.</_><_>19 0 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 0 5 4 -1.</_><_>14 2 5 2 2.</_></rects>
+      <rects><_>14 0 10 4 -1.</_><_>14 0 5 2 2.</_><_>19 2 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 0 10 8 -1.</_><_>14 0 5 4 2.</_><_>19 4 5 4 2.</_></rects>
+      <rects><_>14 0 5 8 -1.</_><_>14 4 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 1 3 20 -1.</_><_>15 1 1 20 3.</_></rects>
+      <rects><_>14 0 10 14 -1.</_><_>14 0 5 7 2.</_><_>19 7 5 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 3 6 3 -1.</_><_>16 3 2 3 3.</_></rects>
+      <rects><_>14 0 10 3 -1.</_><_>14 1 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 3 7 9 -1.</_><_>14 6 7 3 3.</_></rects>
+      <rects><_>14 1 3 21 -1.</_><_>15 1 1 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 4 3 3 -1.</_><_>14 5 3 1 3.</_></rects>
+      <rects><_>14 1 4 11 -1.</_><_>16 1 2 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 5 8 16 -1.</_><_>14 5 4 8 2.</_><_>18 13 4 8 2.</_></rects>
+      <rects><_>14 1 6 4 -1.</_><_>14 1 3 2 2.</_><_>17 3 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 5 10 6 -1.</_><_>19 5 5 6 2.</_></rects>
+      <rects><_>14 1 8 12 -1.</_><_>18 1 4 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 5 9 6 -1.</_><_>14 7 9 2 3.</_></rects>
+      <rects><_>14 3 8 12 -1.</_><_>18 3 4 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 5 10 9 -1.</_><_>14 8 10 3 3.</_></rects>
+      <rects><_>14 4 8 4 -1.</_><_>14 4 4 2 2.</_><_>18 6 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 6 2 3 -1.</_><_>14 7 2 1 3.</_></rects>
+      <rects><_>14 5 1 8 -1.</_><_>14 9 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 6 9 6 -1.</_><_>17 6 3 6 3.</_></rects>
+      <rects><_>14 6 2 2 -1.</_><_>14 6 1 1 2.</_><_>15 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 7 2 2 -1.</_><_>14 7 1 1 2.</_><_>15 8 1 1 2.</_></rects>
+      <rects><_>14 7 1 4 -1.</_><_>14 9 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 7 9 14 -1.</_><_>17 7 3 14 3.</_></rects>
+      <rects><_>14 8 6 3 -1.</_><_>14 9 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 9 1 6 -1.</_><_>14 11 1 2 3.</_></rects>
+      <rects><_>14 9 1 4 -1.</_><_>14 11 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 9 2 13 -1.</_><_>15 9 1 13 2.</_></rects>
+      <rects><_>14 9 2 6 -1.</_><_>14 11 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 9 9 14 -1.</_><_>17 9 3 14 3.</_></rects>
+      <rects><_>14 9 2 9 -1.</_><_>14 12 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 11 1 8 -1.</_><_>14 15 1 4 2.</_></rects>
+      <rects><_>14 9 10 6 -1.</_><_>14 9 5 3 2.</_><_>19 12 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 11 2 4 -1.</_><_>14 13 2 2 2.</_></rects>
+      <rects><_>14 10 2 4 -1.</_><_>14 12 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 10 10 14 -1.</_><_>19 10 5 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 11 1 6 -1.</_><_>14 14 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>14 11 2 6 -1.</_><_>14 13 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 11 4 6 -1.</_><_>14 13 4 2 3.</_></rects>
+      <rects><_>14 11 6 5 -1.</_><_>16 11 2 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 12 4 4 -1.</_><_>14 12 2 2 2.</_><_>16 14 2 2 2.</_></rects>
+      <rects><_>14 11 3 4 -1.</_><_>14 13 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 12 6 11 -1.</_><_>16 12 2 11 3.</_></rects>
+      <rects><_>14 12 2 2 -1.</_><_>14 12 1 1 2.</_><_>15 13 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 12 3 6 -1.</_><_>14 15 3 3 2.</_></rects>
+      <rects><_>14 12 4 6 -1.</_><_>14 14 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 13 8 8 -1.</_><_>14 13 4 4 2.</_><_>18 17 4 4 2.</_></rects>
+      <rects><_>14 12 5 4 -1.</_><_>14 14 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 15 3 1 -1.</_><_>15 15 1 1 3.</_></rects>
+      <rects><_>14 13 2 1 -1.</_><_>15 13 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 13 2 6 -1.</_><_>14 16 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 13 3 6 -1.</_><_>14 15 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 13 9 6 -1.</_><_>17 13 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 13 4 4 -1.</_><_>14 15 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 14 2 2 -1.</_><_>14 14 1 1 2.</_><_>15 15 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 14 3 4 -1.</_><_>14 16 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 14 9 5 -1.</_><_>17 14 3 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 14 9 6 -1.</_><_>17 14 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>14 15 1 2 -1.</_><_>14 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>14 15 2 2 -1.</_><_>14 15 1 1 2.</_><_>15 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 15 2 6 -1.</_><_>14 17 2 2 3.</_></rects>
+      <rects><_>14 15 3 9 -1.</_><_>15 15 1 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 15 10 1 -1.</_><_>19 15 5 1 2.</_></rects>
+      <rects><_>14 15 9 5 -1.</_><_>17 15 3 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 16 1 2 -1.</_><_>14 17 1 1 2.</_></rects>
+      <rects><_>14 16 9 5 -1.</_><_>17 16 3 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 16 2 3 -1.</_><_>14 17 2 1 3.</_></rects>
+      <rects><_>14 16 8 8 -1.</_><_>14 16 4 4 2.</_><_>18 20 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 17 9 5 -1.</_><_>17 17 3 5 3.</_></rects>
+      <rects><_>14 17 6 6 -1.</_><_>16 17 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 18 9 5 -1.</_><_>17 18 3 5 3.</_></rects>
+      <rects><_>14 17 10 2 -1.</_><_>14 17 5 1 2.</_><_>19 18 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 19 4 3 -1.</_><_>14 20 4 1 3.</_></rects>
+      <rects><_>14 20 10 2 -1.</_><_>14 20 5 1 2.</_><_>19 21 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 20 3 4 -1.</_><_>14 22 3 2 2.</_></rects>
+      <rects><_>14 21 1 2 -1.</_><_>14 22 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 20 6 4 -1.</_><_>14 22 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>14 21 6 3 -1.</_><_>16 21 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>14 22 2 2 -1.</_><_>14 22 1 1 2.</_><_>15 23 1 1 2.</_></rects>
+      <rects><_>14 22 1 2 -1.</_><_>14 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>14 22 10 2 -1.</_><_>14 23 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>14 23 10 1 -1.</_><_>19 23 5 1 2.</_></rects>
+      <rects><_>15 0 4 14 -1.</_><_>17 0 2 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 0 6 2 -1.</_><_>15 0 3 1 2.</_><_>18 1 3 1 2.</_></rects>
+      <rects><_>15 0 6 6 -1.</_><_>15 0 3 3 2.</_><_>18 3 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 0 4 12 -1.</_><_>15 4 4 4 3.</_></rects>
+      <rects><_>15 0 6 14 -1.</_><_>15 0 3 7 2.</_><_>18 7 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 0 8 3 -1.</_><_>15 1 8 1 3.</_></rects>
+      <rects><_>15 0 6 16 -1.</_><_>15 0 3 8 2.</_><_>18 8 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 1 9 16 -1.</_><_>18 1 3 16 3.</_></rects>
+      <rects><_>15 0 3 24 -1.</_><_>15 12 3 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 1 8 14 -1.</_><_>19 1 4 14 2.</_></rects>
+      <rects><_>15 0 6 15 -1.</_><_>18 0 3 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 2 6 10 -1.</_><_>15 2 3 5 2.</_><_>18 7 3 5 2.</_></rects>
+      <rects><_>15 1 4 13 -1.</_><_>17 1 2 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 2 6 14 -1.</_><_>15 2 3 7 2.</_><_>18 9 3 7 2.</_></rects>
+      <rects><_>15 2 9 12 -1.</_><_>18 2 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 2 4 3 -1.</_><_>15 3 4 1 3.</_></rects>
+      <rects><_>15 2 8 8 -1.</_><_>15 2 4 4 2.</_><_>19 6 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 2 4 12 -1.</_><_>15 6 4 4 3.</_></rects>
+      <rects><_>15 3 2 2 -1.</_><_>15 3 1 1 2.</_><_>16 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 3 6 6 -1.</_><_>15 3 3 3 2.</_><_>18 6 3 3 2.</_></rects>
+      <rects><_>15 3 4 9 -1.</_><_>17 3 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 3 9 14 -1.</_><_>18 3 3 14 3.</_></rects>
+      <rects><_>15 4 1 3 -1.</_><_>15 5 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 4 3 5 -1.</_><_>16 4 1 5 3.</_></rects>
+      <rects><_>15 4 9 12 -1.</_><_>18 4 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 4 9 9 -1.</_><_>18 4 3 9 3.</_></rects>
+      <rects><_>15 5 4 7 -1.</_><_>17 5 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 4 9 11 -1.</_><_>18 4 3 11 3.</_></rects>
+      <rects><_>15 5 9 9 -1.</_><_>18 5 3 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 4 8 6 -1.</_><_>15 6 8 2 3.</_></rects>
+      <rects><_>15 5 8 2 -1.</_><_>19 5 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 6 9 15 -1.</_><_>18 6 3 15 3.</_></rects>
+      <rects><_>15 6 9 10 -1.</_><_>18 6 3 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 7 2 4 -1.</_><_>15 9 2 2 2.</_></rects>
+      <rects><_>15 7 9 7 -1.</_><_>18 7 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 7 4 16 -1.</_><_>15 15 4 8 2.</_></rects>
+      <rects><_>15 7 9 14 -1.</_><_>18 7 3 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>15 8 2 6 -1.</_><_>15 10 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 8 9 12 -1.</_><_>18 8 3 12 3.</_></rects>
+      <rects><_>15 8 3 12 -1.</_><_>15 12 3 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 9 3 11 -1.</_><_>16 9 1 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>15 9 2 4 -1.</_><_>15 11 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>15 9 9 11 -1.</_><_>18 9 3 11 3.</_></rects>
+      <rects><_>15 9 9 13 -1.</_><_>18 9 3 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>15 10 2 2 -1.</_><_>15 10 1 1 2.</_><_>16 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 10 3 6 -1.</_><_>15 12 3 2 3.</_></rects>
+      <rects><_>15 10 2 4 -1.</_><_>15 12 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>15 10 9 12 -1.</_><_>18 10 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 11 2 6 -1.</_><_>15 14 2 3 2.</_></rects>
+      <rects><_>15 10 4 6 -1.</_><_>15 12 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 12 2 2 -1.</_><_>15 12 1 1 2.</_><_>16 13 1 1 2.</_></rects>
+      <rects><_>15 11 3 2 -1.</_><_>15 12 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 12 1 4 -1.</_><_>15 14 1 2 2.</_></rects>
+      <rects><_>15 11 3 4 -1.</_><_>15 13 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 12 6 1 -1.</_><_>17 12 2 1 3.</_></rects>
+      <rects><_>15 11 9 11 -1.</_><_>18 11 3 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>15 11 8 5 -1.</_><_>19 11 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>15 11 5 4 -1.</_><_>15 13 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>15 13 1 2 -1.</_><_>15 14 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>15 13 2 2 -1.</_><_>15 13 1 1 2.</_><_>16 14 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 13 9 4 -1.</_><_>18 13 3 4 3.</_></rects>
+      <rects><_>15 13 9 6 -1.</_><_>18 13 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>15 13 9 11 -1.</_><_>18 13 3 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>15 13 6 2 -1.</_><_>15 14 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>15 14 2 2 -1.</_><_>15 14 1 1 2.</_><_>16 15 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 15 1 2 -1.</_><_>15 16 1 1 2.</_></rects>
+      <rects><_>15 15 1 4 -1.</_><_>15 17 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 15 2 2 -1.</_><_>15 15 1 1 2.</_><_>16 16 1 1 2.</_></rects>
+      <rects><_>15 15 4 4 -1.</_><_>15 17 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 15 3 4 -1.</_><_>16 15 1 4 3.</_></rects>
+      <rects><_>15 17 2 2 -1.</_><_>15 17 1 1 2.</_><_>16 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 15 9 9 -1.</_><_>18 15 3 9 3.</_></rects>
+      <rects><_>15 18 2 1 -1.</_><_>16 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 17 6 2 -1.</_><_>15 17 3 1 2.</_><_>18 18 3 1 2.</_></rects>
+      <rects><_>15 21 1 3 -1.</_><_>15 22 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 18 6 4 -1.</_><_>17 18 2 4 3.</_></rects>
+      <rects><_>15 21 6 2 -1.</_><_>15 22 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 20 2 2 -1.</_><_>15 20 1 1 2.</_><_>16 21 1 1 2.</_></rects>
+      <rects><_>15 21 7 2 -1.</_><_>15 22 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 20 6 4 -1.</_><_>17 20 2 4 3.</_></rects>
+      <rects><_>15 22 1 2 -1.</_><_>15 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 21 9 2 -1.</_><_>15 22 9 1 2.</_></rects>
+      <rects><_>15 23 6 1 -1.</_><_>17 23 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 22 2 2 -1.</_><_>15 22 1 1 2.</_><_>16 23 1 1 2.</_></rects>
+      <rects><_>16 0 1 3 -1.</_><_>16 1 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 22 8 2 -1.</_><_>15 23 8 1 2.</_></rects>
+      <rects><_>16 0 2 2 -1.</_><_>16 0 1 1 2.</_><_>17 1 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>15 22 9 2 -1.</_><_>15 23 9 1 2.</_></rects>
+      <rects><_>16 0 6 15 -1.</_><_>19 0 3 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 0 3 20 -1.</_><_>17 0 1 20 3.</_></rects>
+      <rects><_>16 0 8 1 -1.</_><_>20 0 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 0 8 16 -1.</_><_>16 0 4 8 2.</_><_>20 8 4 8 2.</_></rects>
+      <rects><_>16 1 2 2 -1.</_><_>16 1 1 1 2.</_><_>17 2 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 1 4 2 -1.</_><_>18 1 2 2 2.</_></rects>
+      <rects><_>16 1 6 12 -1.</_><_>16 1 3 6 2.</_><_>19 7 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 1 6 13 -1.</_><_>18 1 2 13 3.</_></rects>
+      <rects><_>16 2 3 3 -1.</_><_>17 2 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 2 8 14 -1.</_><_>20 2 4 14 2.</_></rects>
+      <rects><_>16 2 3 7 -1.</_><_>17 2 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 3 2 2 -1.</_><_>16 3 1 1 2.</_><_>17 4 1 1 2.</_></rects>
+      <rects><_>16 2 4 22 -1.</_><_>16 13 4 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 3 6 4 -1.</_><_>16 3 3 2 2.</_><_>19 5 3 2 2.</_></rects>
+      <rects><_>16 3 5 12 -1.</_><_>16 7 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 3 6 8 -1.</_><_>16 3 3 4 2.</_><_>19 7 3 4 2.</_></rects>
+      <rects><_>16 4 8 18 -1.</_><_>16 4 4 9 2.</_><_>20 13 4 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 3 6 12 -1.</_><_>16 3 3 6 2.</_><_>19 9 3 6 2.</_></rects>
+      <rects><_>16 6 1 2 -1.</_><_>16 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 6 3 3 -1.</_><_>16 7 3 1 3.</_></rects>
+      <rects><_>16 6 3 8 -1.</_><_>17 6 1 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 6 3 6 -1.</_><_>16 8 3 2 3.</_></rects>
+      <rects><_>16 7 2 1 -1.</_><_>17 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 7 6 14 -1.</_><_>16 7 3 7 2.</_><_>19 14 3 7 2.</_></rects>
+      <rects><_>16 8 2 16 -1.</_><_>16 16 2 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 8 2 2 -1.</_><_>16 8 1 1 2.</_><_>17 9 1 1 2.</_></rects>
+      <rects><_>16 8 4 6 -1.</_><_>16 10 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 8 6 11 -1.</_><_>19 8 3 11 2.</_></rects>
+      <rects><_>16 8 8 8 -1.</_><_>20 8 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 9 4 4 -1.</_><_>16 9 2 2 2.</_><_>18 11 2 2 2.</_></rects>
+      <rects><_>16 8 8 15 -1.</_><_>20 8 4 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 9 8 9 -1.</_><_>20 9 4 9 2.</_></rects>
+      <rects><_>16 8 5 9 -1.</_><_>16 11 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 9 8 12 -1.</_><_>20 9 4 12 2.</_></rects>
+      <rects><_>16 9 4 8 -1.</_><_>18 9 2 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 10 3 13 -1.</_><_>17 10 1 13 3.</_></rects>
+      <rects><_>16 9 6 1 -1.</_><_>19 9 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 10 4 4 -1.</_><_>16 10 2 2 2.</_><_>18 12 2 2 2.</_></rects>
+      <rects><_>16 10 2 2 -1.</_><_>16 10 1 1 2.</_><_>17 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 11 2 2 -1.</_><_>16 11 1 1 2.</_><_>17 12 1 1 2.</_></rects>
+      <rects><_>16 10 3 11 -1.</_><_>17 10 1 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 11 6 3 -1.</_><_>18 11 2 3 3.</_></rects>
+      <rects><_>16 10 2 6 -1.</_><_>16 13 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 12 8 3 -1.</_><_>20 12 4 3 2.</_></rects>
+      <rects><_>16 10 3 6 -1.</_><_>16 12 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 10 4 2 -1.</_><_>16 11 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 11 8 7 -1.</_><_>20 11 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 12 6 4 -1.</_><_>18 12 2 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 13 2 2 -1.</_><_>16 13 1 1 2.</_><_>17 14 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 14 2 10 -1.</_><_>16 19 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>16 14 6 9 -1.</_><_>18 14 2 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>16 15 2 2 -1.</_><_>16 15 1 1 2.</_><_>17 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 20 2 2 -1.</_><_>16 20 1 1 2.</_><_>17 21 1 1 2.</_></rects>
+      <rects><_>16 16 6 8 -1.</_><_>18 16 2 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 21 2 2 -1.</_><_>16 21 1 1 2.</_><_>17 22 1 1 2.</_></rects>
+      <rects><_>16 17 1 2 -1.</_><_>16 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>16 22 8 2 -1.</_><_>20 22 4 2 2.</_></rects>
+      <rects><_>16 20 8 4 -1.</_><_>16 22 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 0 2 2 -1.</_><_>17 0 1 1 2.</_><_>18 1 1 1 2.</_></rects>
+      <rects><_>16 21 2 3 -1.</_><_>16 22 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 0 4 13 -1.</_><_>19 0 2 13 2.</_></rects>
+      <rects><_>16 21 6 3 -1.</_><_>16 22 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 0 6 6 -1.</_><_>17 0 3 3 2.</_><_>20 3 3 3 2.</_></rects>
+      <rects><_>16 22 2 2 -1.</_><_>16 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 0 6 12 -1.</_><_>17 0 3 6 2.</_><_>20 6 3 6 2.</_></rects>
+      <rects><_>16 23 6 1 -1.</_><_>19 23 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 0 5 4 -1.</_><_>17 2 5 2 2.</_></rects>
+      <rects><_>17 1 4 16 -1.</_><_>19 1 2 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 1 2 21 -1.</_><_>17 8 2 7 3.</_></rects>
+      <rects><_>17 2 2 2 -1.</_><_>17 2 1 1 2.</_><_>18 3 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 1 4 16 -1.</_><_>17 9 4 8 2.</_></rects>
+      <rects><_>17 2 2 13 -1.</_><_>18 2 1 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 2 6 1 -1.</_><_>20 2 3 1 2.</_></rects>
+      <rects><_>17 3 3 7 -1.</_><_>18 3 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 2 6 10 -1.</_><_>17 2 3 5 2.</_><_>20 7 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>17 2 4 12 -1.</_><_>17 8 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>17 3 2 12 -1.</_><_>17 3 1 6 2.</_><_>18 9 1 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>17 4 2 2 -1.</_><_>17 4 1 1 2.</_><_>18 5 1 1 2.</_></rects>
+      <rects><_>17 3 3 9 -1.</_><_>18 3 1 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>17 5 2 2 -1.</_><_>17 5 1 1 2.</_><_>18 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 5 2 3 -1.</_><_>17 6 2 1 3.</_></rects>
+      <rects><_>17 6 1 2 -1.</_><_>17 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 5 5 3 -1.</_><_>17 6 5 1 3.</_></rects>
+      <rects><_>17 7 3 2 -1.</_><_>18 7 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 6 6 6 -1.</_><_>17 8 6 2 3.</_></rects>
+      <rects><_>17 8 4 12 -1.</_><_>19 8 2 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 7 1 6 -1.</_><_>17 9 1 2 3.</_></rects>
+      <rects><_>17 9 3 9 -1.</_><_>17 12 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 7 3 5 -1.</_><_>18 7 1 5 3.</_></rects>
+      <rects><_>17 10 1 2 -1.</_><_>17 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 8 4 8 -1.</_><_>17 12 4 4 2.</_></rects>
+      <rects><_>17 11 2 8 -1.</_><_>17 15 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 10 3 13 -1.</_><_>18 10 1 13 3.</_></rects>
+      <rects><_>17 12 1 4 -1.</_><_>17 14 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 11 2 2 -1.</_><_>17 11 1 1 2.</_><_>18 12 1 1 2.</_></rects>
+      <rects><_>17 12 1 6 -1.</_><_>17 15 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 11 2 6 -1.</_><_>17 13 2 2 3.</_></rects>
+      <rects><_>17 12 5 4 -1.</_><_>17 14 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 13 3 4 -1.</_><_>18 13 1 4 3.</_></rects>
+      <rects><_>17 13 2 2 -1.</_><_>17 13 1 1 2.</_><_>18 14 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 20 3 3 -1.</_><_>18 20 1 3 3.</_></rects>
+      <rects><_>17 14 2 2 -1.</_><_>17 14 1 1 2.</_><_>18 15 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>17 21 2 2 -1.</_><_>17 21 1 1 2.</_><_>18 22 1 1 2.</_></rects>
+      <rects><_>17 14 1 4 -1.</_><_>17 16 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 0 6 4 -1.</_><_>21 0 3 4 2.</_></rects>
+      <rects><_>17 17 2 2 -1.</_><_>17 17 1 1 2.</_><_>18 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 0 6 16 -1.</_><_>18 8 6 8 2.</_></rects>
+      <rects><_>17 18 3 6 -1.</_><_>17 20 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 1 2 2 -1.</_><_>18 1 1 1 2.</_><_>19 2 1 1 2.</_></rects>
+      <rects><_>17 20 2 2 -1.</_><_>17 20 1 1 2.</_><_>18 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 1 5 2 -1.</_><_>18 2 5 1 2.</_></rects>
+      <rects><_>17 23 4 1 -1.</_><_>19 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 2 2 2 -1.</_><_>18 2 1 1 2.</_><_>19 3 1 1 2.</_></rects>
+      <rects><_>18 0 6 19 -1.</_><_>20 0 2 19 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 2 6 15 -1.</_><_>20 2 2 15 3.</_></rects>
+      <rects><_>18 2 3 18 -1.</_><_>19 2 1 18 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 3 6 15 -1.</_><_>20 3 2 15 3.</_></rects>
+      <rects><_>18 2 4 6 -1.</_><_>18 2 2 3 2.</_><_>20 5 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 3 6 21 -1.</_><_>20 3 2 21 3.</_></rects>
+      <rects><_>18 2 6 17 -1.</_><_>20 2 2 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 4 2 2 -1.</_><_>18 4 1 1 2.</_><_>19 5 1 1 2.</_></rects>
+      <rects><_>18 2 6 2 -1.</_><_>21 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 4 3 12 -1.</_><_>18 10 3 6 2.</_></rects>
+      <rects><_>18 2 6 3 -1.</_><_>21 2 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 5 2 2 -1.</_><_>18 5 1 1 2.</_><_>19 6 1 1 2.</_></rects>
+      <rects><_>18 3 6 12 -1.</_><_>20 3 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 5 4 6 -1.</_><_>18 5 2 3 2.</_><_>20 8 2 3 2.</_></rects>
+      <rects><_>18 3 6 16 -1.</_><_>20 3 2 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 5 6 14 -1.</_><_>20 5 2 14 3.</_></rects>
+      <rects><_>18 3 4 4 -1.</_><_>18 5 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 8 6 7 -1.</_><_>21 8 3 7 2.</_></rects>
+      <rects><_>18 4 2 14 -1.</_><_>18 4 1 7 2.</_><_>19 11 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 9 1 14 -1.</_><_>18 16 1 7 2.</_></rects>
+      <rects><_>18 4 6 14 -1.</_><_>20 4 2 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 11 4 8 -1.</_><_>18 11 2 4 2.</_><_>20 15 2 4 2.</_></rects>
+      <rects><_>18 6 2 6 -1.</_><_>18 8 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 11 6 12 -1.</_><_>18 11 3 6 2.</_><_>21 17 3 6 2.</_></rects>
+      <rects><_>18 6 6 4 -1.</_><_>18 8 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 12 6 4 -1.</_><_>20 12 2 4 3.</_></rects>
+      <rects><_>18 6 6 12 -1.</_><_>18 10 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 12 6 12 -1.</_><_>18 12 3 6 2.</_><_>21 18 3 6 2.</_></rects>
+      <rects><_>18 7 1 12 -1.</_><_>18 11 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 14 2 2 -1.</_><_>18 14 1 1 2.</_><_>19 15 1 1 2.</_></rects>
+      <rects><_>18 7 6 10 -1.</_><_>20 7 2 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 18 6 6 -1.</_><_>20 18 2 6 3.</_></rects>
+      <rects><_>18 7 6 14 -1.</_><_>21 7 3 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>18 21 6 3 -1.</_><_>21 21 3 3 2.</_></rects>
+      <rects><_>18 8 6 16 -1.</_><_>20 8 2 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 0 1 2 -1.</_><_>19 1 1 1 2.</_></rects>
+      <rects><_>18 8 6 14 -1.</_><_>18 8 3 7 2.</_><_>21 15 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 0 2 2 -1.</_><_>19 0 1 1 2.</_><_>20 1 1 1 2.</_></rects>
+      <rects><_>18 8 6 15 -1.</_><_>21 8 3 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 1 4 17 -1.</_><_>21 1 2 17 2.</_></rects>
+      <rects><_>18 8 4 4 -1.</_><_>18 10 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 8 6 8 -1.</_><_>18 12 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 9 6 9 -1.</_><_>20 9 2 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 9 6 15 -1.</_><_>20 9 2 15 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 10 6 7 -1.</_><_>20 10 2 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 10 6 12 -1.</_><_>20 10 2 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 10 6 4 -1.</_><_>18 12 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 11 6 4 -1.</_><_>18 13 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 12 6 7 -1.</_><_>20 12 2 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 13 4 7 -1.</_><_>20 13 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 14 3 5 -1.</_><_>19 14 1 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 16 3 5 -1.</_><_>19 16 1 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 20 2 2 -1.</_><_>18 20 1 1 2.</_><_>19 21 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 21 1 2 -1.</_><_>18 22 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 22 6 1 -1.</_><_>21 22 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 23 6 1 -1.</_><_>20 23 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>18 23 6 1 -1.</_><_>21 23 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>19 1 4 2 -1.</_><_>21 1 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>19 3 4 8 -1.</_><_>19 3 2 4 2.</_><_>21 7 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>19 4 2 2 -1.</_><_>19 4 1 1 2.</_><_>20 5 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 5 2 2 -1.</_><_>19 5 1 1 2.</_><_>20 6 1 1 2.</_></rects>
+      <rects><_>19 6 2 2 -1.</_><_>19 6 1 1 2.</_><_>20 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 6 4 16 -1.</_><_>21 6 2 16 2.</_></rects>
+      <rects><_>19 7 4 8 -1.</_><_>19 11 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 9 2 2 -1.</_><_>19 9 1 1 2.</_><_>20 10 1 1 2.</_></rects>
+      <rects><_>19 11 2 2 -1.</_><_>19 11 1 1 2.</_><_>20 12 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 11 2 4 -1.</_><_>19 11 1 2 2.</_><_>20 13 1 2 2.</_></rects>
+      <rects><_>19 11 5 6 -1.</_><_>19 14 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 14 3 7 -1.</_><_>20 14 1 7 3.</_></rects>
+      <rects><_>19 13 2 2 -1.</_><_>19 13 1 1 2.</_><_>20 14 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 14 3 8 -1.</_><_>19 18 3 4 2.</_></rects>
+      <rects><_>19 19 2 2 -1.</_><_>19 20 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>19 20 3 2 -1.</_><_>19 21 3 1 2.</_></rects>
+      <rects><_>19 22 2 2 -1.</_><_>19 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 0 2 2 -1.</_><_>20 0 1 1 2.</_><_>21 1 1 1 2.</_></rects>
+      <rects><_>20 0 4 1 -1.</_><_>22 0 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>20 0 4 2 -1.</_><_>22 0 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>20 0 4 4 -1.</_><_>22 0 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 0 4 5 -1.</_><_>22 0 2 5 2.</_></rects>
+      <rects><_>20 0 4 24 -1.</_><_>22 0 2 24 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 0 3 6 -1.</_><_>20 3 3 3 2.</_></rects>
+      <rects><_>20 0 3 4 -1.</_><_>20 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 1 1 3 -1.</_><_>20 2 1 1 3.</_></rects>
+      <rects><_>20 0 4 2 -1.</_><_>20 1 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 1 2 7 -1.</_><_>21 1 1 7 2.</_></rects>
+      <rects><_>20 1 2 22 -1.</_><_>20 1 1 11 2.</_><_>21 12 1 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 1 4 4 -1.</_><_>22 1 2 4 2.</_></rects>
+      <rects><_>20 2 3 11 -1.</_><_>21 2 1 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 1 4 5 -1.</_><_>22 1 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>20 2 3 6 -1.</_><_>21 2 1 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>20 2 4 5 -1.</_><_>22 2 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects><_>20 3 3 3 -1.</_><_>21 3 1 3 3.</_></rects>
+      <rects><_>20 3 3 21 -1.</_><_>21 3 1 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>20 3 4 3 -1.</_><_>22 3 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 6 4 7 -1.</_><_>22 6 2 7 2.</_></rects>
+      <rects><_>20 4 2 1 -1.</_><_>21 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 7 1 8 -1.</_><_>20 11 1 4 2.</_></rects>
+      <rects><_>20 4 4 2 -1.</_><_>22 4 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 8 2 2 -1.</_><_>20 8 1 1 2.</_><_>21 9 1 1 2.</_></rects>
+      <rects><_>20 5 4 2 -1.</_><_>22 5 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 19 2 2 -1.</_><_>20 19 1 1 2.</_><_>21 20 1 1 2.</_></rects>
+      <rects><_>20 6 3 1 -1.</_><_>21 6 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 20 4 3 -1.</_><_>22 20 2 3 2.</_></rects>
+      <rects><_>20 7 2 2 -1.</_><_>20 7 1 1 2.</_><_>21 8 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 21 4 3 -1.</_><_>22 21 2 3 2.</_></rects>
+      <rects><_>20 9 2 2 -1.</_><_>20 9 1 1 2.</_><_>21 10 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>20 22 4 2 -1.</_><_>22 22 2 2 2.</_></rects>
+      <rects><_>20 10 2 2 -1.</_><_>20 10 1 1 2.</_><_>21 11 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 0 2 1 -1.</_><_>22 0 1 1 2.</_></rects>
+      <rects><_>20 10 3 4 -1.</_><_>20 12 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 0 3 8 -1.</_><_>21 4 3 4 2.</_></rects>
+      <rects><_>20 11 3 5 -1.</_><_>21 11 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 1 2 2 -1.</_><_>21 1 1 1 2.</_><_>22 2 1 1 2.</_></rects>
+      <rects><_>20 13 3 1 -1.</_><_>21 13 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 2 2 4 -1.</_><_>21 4 2 2 2.</_></rects>
+      <rects><_>20 14 3 10 -1.</_><_>21 14 1 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 3 2 2 -1.</_><_>21 3 1 1 2.</_><_>22 4 1 1 2.</_></rects>
+      <rects><_>20 16 4 8 -1.</_><_>20 20 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 5 3 1 -1.</_><_>22 5 1 1 3.</_></rects>
+      <rects><_>20 17 1 2 -1.</_><_>20 18 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 6 2 2 -1.</_><_>21 6 1 1 2.</_><_>22 7 1 1 2.</_></rects>
+      <rects><_>20 19 2 4 -1.</_><_>20 21 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 6 3 16 -1.</_><_>22 6 1 16 3.</_></rects>
+      <rects><_>20 20 1 2 -1.</_><_>20 21 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 7 3 10 -1.</_><_>21 12 3 5 2.</_></rects>
+      <rects><_>20 20 4 4 -1.</_><_>22 20 2 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 8 3 2 -1.</_><_>22 8 1 2 3.</_></rects>
+      <rects><_>20 22 1 2 -1.</_><_>20 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 8 3 8 -1.</_><_>21 12 3 4 2.</_></rects>
+      <rects><_>20 23 4 1 -1.</_><_>22 23 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 10 2 4 -1.</_><_>22 10 1 4 2.</_></rects>
+      <rects><_>21 0 1 24 -1.</_><_>21 12 1 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 11 2 2 -1.</_><_>22 11 1 2 2.</_></rects>
+      <rects><_>21 1 3 2 -1.</_><_>22 1 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 14 3 1 -1.</_><_>22 14 1 1 3.</_></rects>
+      <rects><_>21 1 3 17 -1.</_><_>22 1 1 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 16 2 8 -1.</_><_>21 20 2 4 2.</_></rects>
+      <rects><_>21 4 1 12 -1.</_><_>21 8 1 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 19 3 1 -1.</_><_>22 19 1 1 3.</_></rects>
+      <rects><_>21 4 2 6 -1.</_><_>22 4 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>21 19 2 2 -1.</_><_>21 19 1 1 2.</_><_>22 20 1 1 2.</_></rects>
+      <rects><_>21 4 3 13 -1.</_><_>22 4 1 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 0 2 2 -1.</_><_>22 0 1 1 2.</_><_>23 1 1 1 2.</_></rects>
+      <rects><_>21 5 2 5 -1.</_><_>22 5 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 0 2 8 -1.</_><_>22 4 2 4 2.</_></rects>
+      <rects><_>21 5 3 6 -1.</_><_>22 5 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 0 2 10 -1.</_><_>22 5 2 5 2.</_></rects>
+      <rects><_>21 6 3 6 -1.</_><_>22 6 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 0 2 18 -1.</_><_>22 9 2 9 2.</_></rects>
+      <rects><_>21 7 3 1 -1.</_><_>22 7 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 2 2 2 -1.</_><_>22 2 1 1 2.</_><_>23 3 1 1 2.</_></rects>
+      <rects><_>21 9 3 8 -1.</_><_>22 9 1 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 3 2 4 -1.</_><_>22 3 1 2 2.</_><_>23 5 1 2 2.</_></rects>
+      <rects><_>21 11 3 6 -1.</_><_>22 11 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 4 2 4 -1.</_><_>23 4 1 4 2.</_></rects>
+      <rects><_>21 15 2 2 -1.</_><_>21 15 1 1 2.</_><_>22 16 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 4 2 20 -1.</_><_>22 4 1 10 2.</_><_>23 14 1 10 2.</_></rects>
+      <rects><_>21 17 3 3 -1.</_><_>22 17 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 5 2 4 -1.</_><_>23 5 1 4 2.</_></rects>
+      <rects><_>21 20 2 4 -1.</_><_>21 22 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 7 2 2 -1.</_><_>22 7 1 1 2.</_><_>23 8 1 1 2.</_></rects>
+      <rects><_>22 0 1 2 -1.</_><_>22 1 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 7 2 11 -1.</_><_>23 7 1 11 2.</_></rects>
+      <rects><_>22 0 2 4 -1.</_><_>22 2 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 8 2 6 -1.</_><_>22 8 1 3 2.</_><_>23 11 1 3 2.</_></rects>
+      <rects><_>22 1 2 20 -1.</_><_>22 11 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 9 2 8 -1.</_><_>22 9 1 4 2.</_><_>23 13 1 4 2.</_></rects>
+      <rects><_>22 2 2 1 -1.</_><_>23 2 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 9 2 10 -1.</_><_>23 9 1 10 2.</_></rects>
+      <rects><_>22 4 2 1 -1.</_><_>23 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>22 18 2 6 -1.</_><_>23 18 1 6 2.</_></rects>
+      <rects><_>22 4 2 3 -1.</_><_>23 4 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 0 1 6 -1.</_><_>23 3 1 3 2.</_></rects>
+      <rects><_>22 4 2 11 -1.</_><_>23 4 1 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 5 2 1 -1.</_><_>23 5 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 6 2 6 -1.</_><_>23 6 1 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 7 1 2 -1.</_><_>22 8 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 10 2 3 -1.</_><_>23 10 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 13 2 2 -1.</_><_>23 13 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 15 2 2 -1.</_><_>22 15 1 1 2.</_><_>23 16 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>22 20 2 4 -1.</_><_>23 20 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>23 0 1 8 -1.</_><_>23 4 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>23 0 1 24 -1.</_><_>23 12 1 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>23 1 1 10 -1.</_><_>23 6 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>23 2 1 4 -1.</_><_>23 4 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects><_>23 4 1 16 -1.</_><_>23 12 1 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects><_>23 4 1 20 -1.</_><_>23 14 1 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 5 1 12 -1.</_><_>23 11 1 6 2.</_></rects>
+      <rects><_>23 5 1 6 -1.</_><_>23 8 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 5 1 16 -1.</_><_>23 13 1 8 2.</_></rects>
+      <rects><_>23 6 1 12 -1.</_><_>23 12 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 7 1 12 -1.</_><_>23 13 1 6 2.</_></rects>
+      <rects><_>23 13 1 8 -1.</_><_>23 17 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 18 1 6 -1.</_><_>23 21 1 3 2.</_></rects>
+      <rects><_>23 16 1 8 -1.</_><_>23 20 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
-      <rects><_>23 21 1 2 -1.</_><_>23 22 1 1 2.</_></rects>
+      <rects><_>23 22 1 2 -1.</_><_>23 23 1 1 2.</_></rects>
       <tilted>0</tilted></_>
   </features>
 </cascade>
