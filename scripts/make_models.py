@@ -72,24 +72,11 @@ RENDERED = ["--n", "400", "--ball", "white", "--seed", "22", "--patterns", "pent
 
 def white_sets(work: Path) -> List[Path]:
     """The three YOLO folders ``white`` is fitted on (see the module docstring), made under ``work``."""
-    import os
-
     from ahcc_native.data import datasets
     from ahcc_native.cli.main import main as ahcc
 
     def yolo(name: str, frames: List[Any], source: str) -> Path:
-        d = work / name
-        (d / "images").mkdir(parents=True)
-        (d / "labels").mkdir()
-        (d / "classes.txt").write_text("ball\n")
-        (d / "SOURCE.md").write_text(source)
-        for path, dst, boxes in frames:
-            os.symlink(Path(path).resolve(), d / "images" / dst)
-            if boxes:
-                H, W = datasets.read_image(path).shape[:2]
-                (d / "labels" / (Path(dst).stem + ".txt")).write_text("".join(
-                    f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in boxes))
-        return d
+        return _yolo_folder(work / name, frames, source)
 
     if work.exists():
         shutil.rmtree(work)
@@ -144,25 +131,34 @@ def orange_sets(work: Path) -> List[Path]:
     return out + [c]
 
 
-def _yolo_split(work: Path, set_name: str) -> Path:
-    """A YOLO folder of links to ``set_name``'s training split (its labels as YOLO boxes)."""
+def _yolo_folder(d: Path, frames: List[Any], source: str) -> Path:
+    """A YOLO folder ``d`` of links to images: ``frames`` are ``(image path, link name, boxes)``."""
     import os
 
     from ahcc_native.data import datasets
 
-    d = work / (set_name + "_train")
     (d / "images").mkdir(parents=True)
     (d / "labels").mkdir()
     (d / "classes.txt").write_text("ball\n")
-    (d / "SOURCE.md").write_text(f"{set_name} training split; licence: {LICENCES[set_name]}\n")
-    for it in datasets.load(DATA / set_name).part("train"):
-        dst = d / "images" / (it.path.parent.name + "_" + it.path.name)
-        os.symlink(Path(it.path).resolve(), dst)
-        if len(it.boxes):
-            H, W = datasets.read_image(it.path).shape[:2]
-            (d / "labels" / (dst.stem + ".txt")).write_text("".join(
-                f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in it.boxes.tolist()))
+    (d / "SOURCE.md").write_text(source)
+    for path, dst, boxes in frames:
+        os.symlink(Path(path).resolve(), d / "images" / dst)
+        if boxes:
+            H, W = datasets.read_image(path).shape[:2]
+            (d / "labels" / (Path(dst).stem + ".txt")).write_text("".join(
+                f"0 {(x + w / 2) / W:.6f} {(y + h / 2) / H:.6f} {w / W:.6f} {h / H:.6f}\n" for x, y, w, h in boxes))
     return d
+
+
+def _yolo_split(work: Path, set_name: str) -> Path:
+    """A YOLO folder of links to ``set_name``'s training split, each named ``<its folder>_<its name>``
+    (the fit's split hashes these names: the bundled ``orange`` was fitted on them)."""
+    from ahcc_native.data import datasets
+
+    frames = [(it.path, it.path.parent.name + "_" + it.path.name, [tuple(v) for v in it.boxes.tolist()])
+              for it in datasets.load(DATA / set_name).part("train")]
+    return _yolo_folder(work / (set_name + "_train"), frames,
+                        f"{set_name} training split; licence: {LICENCES[set_name]}\n")
 
 
 def fitted_items(model: str) -> List[Any]:
