@@ -596,21 +596,32 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_marg
 // part by up to 3 pixels; rows are trimmed to the exact mask later). Many parts become one box.
 std::vector<cv::Rect> mask_regions(const cv::Mat& mask) {
     constexpr int C = 4;
+    static_assert(C == sizeof(uint32_t), "a cell's columns are read as one uint32");
     const int gw = (mask.cols + C - 1) / C, gh = (mask.rows + C - 1) / C;
     std::vector<uint8_t> occ(static_cast<size_t>(gw) * static_cast<size_t>(gh), 0);
-    for (int y = 0; y < mask.rows; ++y) {
-        const uint8_t* r = mask.ptr<uint8_t>(y);
-        uint8_t* o = &occ[static_cast<size_t>(y / C) * static_cast<size_t>(gw)];
+    // A cell row is occupied where the OR of its C mask rows is non-zero: eight columns (two cells)
+    // at a time, each half tested as a whole.
+    for (int cy = 0; cy < gh; ++cy) {
+        const int y0 = cy * C, y1 = std::min(y0 + C, mask.rows);
+        uint8_t* o = &occ[static_cast<size_t>(cy) * static_cast<size_t>(gw)];
         int x = 0;
-        for (; x + 8 <= mask.cols; x += 8) {
-            uint64_t v;
-            std::memcpy(&v, r + x, 8);
-            if (!v) continue;
-            for (int k = 0; k < 8; ++k)
-                if (r[x + k]) o[(x + k) / C] = 1;
+        for (; x + 2 * C <= mask.cols; x += 2 * C) {
+            uint32_t lo = 0, hi = 0;
+            for (int y = y0; y < y1; ++y) {
+                const uint8_t* r = mask.ptr<uint8_t>(y) + x;
+                uint32_t a, b;
+                std::memcpy(&a, r, C);
+                std::memcpy(&b, r + C, C);
+                lo |= a, hi |= b;
+            }
+            o[x / C] = lo != 0;
+            o[x / C + 1] = hi != 0;
         }
-        for (; x < mask.cols; ++x)
-            if (r[x]) o[x / C] = 1;
+        for (int y = y0; y < y1; ++y) {
+            const uint8_t* r = mask.ptr<uint8_t>(y);
+            for (int xx = x; xx < mask.cols; ++xx)
+                if (r[xx]) o[xx / C] = 1;
+        }
     }
     std::vector<cv::Rect> out;
     std::vector<int> stack;

@@ -112,7 +112,11 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             const size_t keep = static_cast<size_t>(std::floor(share / cost[k] + 1e-9));
             std::vector<Cell>& cells = dense[k];
             if (keep >= cells.size()) continue;
-            std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.rank > b.rank; });
+            // the first `keep` by rank, descending, ties by index (the order a stable sort gives);
+            // which cells are kept is all that matters, not their order
+            std::nth_element(cells.begin(), cells.begin() + static_cast<long>(keep), cells.end(), [](const Cell& a, const Cell& b) {
+                return a.rank != b.rank ? a.rank > b.rank : a.index < b.index;
+            });
             cells.resize(keep);
         }
     }
