@@ -228,12 +228,13 @@ struct Plan {
     cv::Size min_size, max_size;
     std::vector<Level> levels;
     std::vector<std::shared_ptr<const LinearExactResize>> resizers;  // per level
-    std::unique_ptr<Evaluator> eval;
+    std::unique_ptr<Evaluator> eval;     // plain rows of img.width + 1 elements
+    std::unique_ptr<Evaluator> eval_di;  // the step-2 levels: rows split by column parity (Evaluator::half)
 
     // `resizers` are taken from, and added to, `cache` (the caller holds its lock).
     Plan(const Model& m, cv::Size img, const DetectParams& p, ResizerCache& cache)
         : image(img), scale_factor(p.scale_factor), min_size(p.min_size), max_size(p.max_size), levels(make_levels(img, m.W, m.H, p)),
-          eval(new Evaluator(m, img.width + 1)) {
+          eval(new Evaluator(m, img.width + 1)), eval_di(new Evaluator(m, 2 * ((img.width + 2) / 2), (img.width + 2) / 2)) {
         if (cache.size() + levels.size() > kMaxCachedResizers) cache.clear();
         for (const Level& L : levels) {
             std::shared_ptr<const LinearExactResize>& r = cache[{{img.width, img.height}, {L.size.width, L.size.height}}];
@@ -265,6 +266,8 @@ struct Planes {
     std::vector<uint8_t> pixels;
     std::vector<int32_t> sum, tilted;
     std::vector<uint32_t> sqsum;
+    std::vector<int32_t> dsum, dtilted;  // the integrals split by column parity (step-2 levels)
+    std::vector<uint32_t> dsqsum;
 };
 
 template <class T>
@@ -281,7 +284,9 @@ struct Scratch {
 
     size_t bytes() const {
         size_t n = 0;
-        for (const Planes* p : {&main, &ext}) n += bytes_of(p->pixels) + bytes_of(p->sum) + bytes_of(p->tilted) + bytes_of(p->sqsum);
+        for (const Planes* p : {&main, &ext})
+            n += bytes_of(p->pixels) + bytes_of(p->sum) + bytes_of(p->tilted) + bytes_of(p->sqsum) + bytes_of(p->dsum) +
+                 bytes_of(p->dtilted) + bytes_of(p->dsqsum);
         return n + bytes_of(res) + bytes_of(ext_res) + bytes_of(vnf) + bytes_of(ext_vnf) + bytes_of(flags) + bytes_of(centre);
     }
 };
@@ -302,7 +307,19 @@ struct Job {
     detail::FirstStageFn first_stage;
     detail::DeepFn deep;
     int margin;                  // windows left of a masked region integrated with it, for scan-state walks
+    const Evaluator* eval_di;    // for the step-2 levels (rows split by column parity), stride eval_di->stride
+    int mstep;                   // buffer elements from one window of a row to the next (set per level)
 };
+
+// The job for one level: step-2 levels read integrals split by column parity, where the windows of
+// a row (two columns apart) lie one element apart.
+Job level_job(const Job& job, const Level& L) {
+    Job j = job;
+    const bool split = L.step == 2 && job.eval_di;
+    if (split) j.eval = job.eval_di, j.stride = job.eval_di->stride;
+    j.mstep = split ? 1 : L.step;
+    return j;
+}
 
 struct TaskResult {
     std::vector<cv::Rect> rects;
@@ -317,6 +334,34 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
     const size_t pstride = static_cast<size_t>(roi.width);
     p.pixels.resize(pstride * static_cast<size_t>(roi.height));
     (*job.resizers)[static_cast<size_t>(&L - job.levels->data())]->run(*job.gray, roi, p.pixels.data(), pstride);
+    const int half = job.eval->half;
+    if (half > 0) {  // integrate in plain rows, then split them by column parity
+        const size_t ps = pstride + 1, rows = static_cast<size_t>(roi.height + 1);
+        if (p.sum.size() < ps * rows + 64) {
+            p.sum.resize(ps * rows + 64);
+            p.sqsum.resize(ps * rows + 64);
+        }
+        if (m.has_tilted && p.tilted.size() < ps * rows + 64) p.tilted.resize(ps * rows + 64);
+        integral_u32(p.pixels.data(), pstride, roi.width, roi.height, p.sum.data(), p.sqsum.data(), m.has_tilted ? p.tilted.data() : nullptr, ps);
+        const size_t ds = static_cast<size_t>(job.stride);
+        // vector kernels read up to 8 elements past a row's last window, plus the window's width
+        const size_t dsize = ds * rows + 64;
+        if (p.dsum.size() < dsize) {
+            p.dsum.resize(dsize);
+            p.dsqsum.resize(dsize);
+        }
+        if (m.has_tilted && p.dtilted.size() < dsize) p.dtilted.resize(dsize);
+        const int cols = roi.width + 1;
+        const auto split = [&](const auto& from, auto& to) {
+            split_columns(reinterpret_cast<const uint32_t*>(from.data()), ps, cols, roi.height + 1, reinterpret_cast<uint32_t*>(to.data()), ds, half);
+        };
+        split(p.sum, p.dsum);
+        split(p.sqsum, p.dsqsum);
+        if (m.has_tilted) split(p.tilted, p.dtilted);
+        out.pixels += static_cast<long long>(roi.width) * roi.height;
+        out.pyramid_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return LevelBuffers{p.dsum.data(), p.dsqsum.data(), m.has_tilted ? p.dtilted.data() : nullptr};
+    }
     const size_t istride = static_cast<size_t>(job.stride);
     // vector kernels read up to 16 elements past the last window of a row (lanes that are discarded)
     const size_t isize = istride * static_cast<size_t>(roi.height + 1) + 64;
@@ -377,7 +422,7 @@ std::vector<bool> scanned_at(const Job& job, const Level& L, const std::vector<i
         for (size_t r = 0; r < rows.size(); ++r) {
             if (known[r] >= 0) continue;
             const long base = static_cast<long>(rows[r] - y0) * job.stride;
-            const int k = last_non_reject(job, buf, base, step, 0, n, sc.ext_res.data(), sc.ext_vnf.data(), out);
+            const int k = last_non_reject(job, buf, base, job.mstep, 0, n, sc.ext_res.data(), sc.ext_vnf.data(), out);
             if (k >= 0) {
                 known[r] = left + (k + 1) * step;
                 --open;
@@ -433,7 +478,8 @@ struct RowScan {
         // Vector kernels take eight windows at a time: the lanes that would be idle at the span's end
         // go to its left instead, where their verdicts usually settle the scan state.
         const int a0 = std::max(0, a - (8 - (b - a + 1) % 8) % 8);
-        job.first_stage(*job.eval, buf, row_base + static_cast<long>(a0) * step, step, b - a0 + 1, res + a0, vnf + a0);
+        const int ms = job.mstep;
+        job.first_stage(*job.eval, buf, row_base + static_cast<long>(a0) * ms, ms, b - a0 + 1, res + a0, vnf + a0);
         out.windows += b - a0 + 1;
         // The scan state: a window is scanned unless the previous one was scanned and rejected by
         // stage 0, so the window after any other verdict is scanned. Only when the row's first such
@@ -447,7 +493,7 @@ struct RowScan {
         if (res[f] == 1) {
             int k = a - 1;
             while (k >= a0 && res[k] == 0) --k;
-            if (k < a0 && a0 > 0) k = last_non_reject(job, buf, row_base, step, 0, a0, res, vnf, out);
+            if (k < a0 && a0 > 0) k = last_non_reject(job, buf, row_base, ms, 0, a0, res, vnf, out);
             bool at_a;
             if (k >= 0) {
                 at_a = (a - k - 1) % 2 == 0;
@@ -470,7 +516,7 @@ struct RowScan {
             out.deep++;
             flags[i] = 1;
         }
-        job.deep(*job.eval, buf, row_base + static_cast<long>(a) * step, step, b - a + 1, flags + a, vnf + a);
+        job.deep(*job.eval, buf, row_base + static_cast<long>(a) * ms, ms, b - a + 1, flags + a, vnf + a);
         for (int i = a; i <= b; ++i) {
             if (!flags[i]) continue;
             flags[i] = 0;
@@ -507,8 +553,9 @@ struct BorrowedScratch {
 };
 
 // Scan one region of one level. `x_start` is where the first stages begin (<= box.x0, a grid position).
-void run_task(const Job& job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
-    const Level& L = (*job.levels)[static_cast<size_t>(task.level)];
+void run_task(const Job& call_job, const Task& task, int x_start, Scratch& sc, TaskResult& out) {
+    const Level& L = (*call_job.levels)[static_cast<size_t>(task.level)];
+    const Job job = level_job(call_job, L);
     const Model& m = *job.model;
     const Box& bx = task.box;
     const int step = L.step;
@@ -720,7 +767,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         deep = detail::deep_avx2;
     }
 #endif
-    const Job job{&m, &gray, &mask, cv::Point(0, 0), &levels, &plan->resizers, &eval, stride, fs, deep, 16};
+    const Job job{&m, &gray, &mask, cv::Point(0, 0), &levels, &plan->resizers, &eval, stride, fs, deep, 16, plan->eval_di.get(), 1};
 
     const bool masked = !mask.empty() || sized;
     const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);

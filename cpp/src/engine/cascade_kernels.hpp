@@ -73,16 +73,20 @@ struct Model {
     int num_features = 0;
 };
 
-// A model's features placed in buffers of one row stride.
+// A model's features placed in buffers of one row stride. With `half` > 0 the buffers hold each row
+// split by column parity: column x at x / 2 when x is even, at half + x / 2 when odd (the layout of
+// the levels scanned at step 2, where eight windows two columns apart then read eight neighbouring
+// elements; a window's origin column must be even).
 struct Evaluator {
     const Model* m = nullptr;
     int stride = 0;
+    int half = 0;
     std::vector<HaarFeature> haar;
     std::vector<LbpFeature> lbp;
     int norm_ofs[4] = {0, 0, 0, 0};   // inner window (1, 1, W-2, H-2)
     double area = 0;
 
-    Evaluator(const Model& model, int stride_elems);
+    Evaluator(const Model& model, int stride_elems, int half_elems = 0);
 };
 
 // The integrals of one region of a pyramid level; window offsets are relative to `sum` etc.

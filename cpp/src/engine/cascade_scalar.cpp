@@ -10,9 +10,9 @@
 namespace ahcc {
 namespace detail {
 
-Evaluator::Evaluator(const Model& model, int stride_elems) : m(&model), stride(stride_elems) {
-    const int s = stride;
-    const auto at = [s](int x, int y) { return y * s + x; };
+Evaluator::Evaluator(const Model& model, int stride_elems, int half_elems) : m(&model), stride(stride_elems), half(half_elems) {
+    const int s = stride, hf = half;
+    const auto at = [s, hf](int x, int y) { return y * s + (hf > 0 ? (x & 1) * hf + x / 2 : x); };
     if (model.type == FeatureType::haar) {
         haar.resize(static_cast<size_t>(model.num_features));
         for (size_t f = 0; f < haar.size(); ++f) {

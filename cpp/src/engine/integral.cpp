@@ -39,8 +39,29 @@ void tilted_rows(const uint8_t* src, size_t src_step, int cols, int rows, T* t, 
 #if defined(AHCC_HAVE_AVX2)
 namespace detail {
 void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum, size_t stride);
+int split_row_avx2(const uint32_t* src, int cols, uint32_t* even, uint32_t* odd);
 }
 #endif
+
+void split_columns(const uint32_t* src, size_t src_stride, int cols, int rows, uint32_t* dst, size_t dst_stride, int half) {
+#if defined(AHCC_HAVE_AVX2)
+    const bool avx2 = simd_at_least(SimdLevel::avx2);
+#endif
+    for (int r = 0; r < rows; ++r) {
+        const uint32_t* a = src + static_cast<size_t>(r) * src_stride;
+        uint32_t* even = dst + static_cast<size_t>(r) * dst_stride;
+        uint32_t* odd = even + half;
+        int x = 0;
+#if defined(AHCC_HAVE_AVX2)
+        if (avx2) x = detail::split_row_avx2(a, cols, even, odd);
+#endif
+        for (; x + 1 < cols; x += 2) {
+            even[x / 2] = a[x];
+            odd[x / 2] = a[x + 1];
+        }
+        if (x < cols) even[x / 2] = a[x];
+    }
+}
 
 void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
                   int32_t* tilted, size_t stride) {

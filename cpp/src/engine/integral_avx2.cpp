@@ -59,5 +59,20 @@ void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows,
     }
 }
 
+// Sixteen columns at a time: the even ones to `even`, the odd ones to `odd`; returns the columns done.
+int split_row_avx2(const uint32_t* src, int cols, uint32_t* even, uint32_t* odd) {
+    int x = 0;
+    for (; x + 16 <= cols; x += 16) {
+        const __m256 a = _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + x)));
+        const __m256 b = _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + x + 8)));
+        // per 128-bit half: a0 a2 b0 b2 | a4 a6 b4 b6, then the 64-bit quarters in order
+        const __m256i e = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
+        const __m256i o = _mm256_castps_si256(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(even + x / 2), _mm256_permute4x64_epi64(e, _MM_SHUFFLE(3, 1, 2, 0)));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(odd + x / 2), _mm256_permute4x64_epi64(o, _MM_SHUFFLE(3, 1, 2, 0)));
+    }
+    return x;
+}
+
 }  // namespace detail
 }  // namespace ahcc

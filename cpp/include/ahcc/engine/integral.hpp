@@ -24,4 +24,9 @@ void integral(const cv::Mat& gray, cv::Mat& sum, cv::Mat& sqsum, cv::Mat& tilted
 void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
                   int32_t* tilted, size_t stride);
 
+/// @brief Rows of 32-bit values split by column parity (the layout of the cascade's step-2 levels):
+/// row r of `dst` holds src[r][0], src[r][2], ... from element 0 and src[r][1], src[r][3], ... from
+/// element `half`. Needs half >= (cols + 1) / 2 and dst_stride >= half + cols / 2.
+void split_columns(const uint32_t* src, size_t src_stride, int cols, int rows, uint32_t* dst, size_t dst_stride, int half);
+
 }  // namespace ahcc
