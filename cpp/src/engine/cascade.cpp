@@ -40,6 +40,11 @@ struct Plan;
 struct Scratch;
 // Resize coefficients by (image width, height) and (level width, height).
 using ResizerCache = std::map<std::pair<std::pair<int, int>, std::pair<int, int>>, std::shared_ptr<const LinearExactResize>>;
+// Feature offsets by (row stride, Evaluator::half). Strides are rounded up (kStrideQuantum), so that
+// the pipeline's crops, whose sizes vary from frame to frame, share a few of them.
+using EvaluatorCache = std::map<std::pair<int, int>, std::shared_ptr<const Evaluator>>;
+constexpr int kStrideQuantum = 32;
+constexpr size_t kMaxCachedEvaluators = 64;
 // About 15 MB for 640x480 frames; a VGA pyramid at scale factor 1.1 has 30 levels.
 constexpr size_t kMaxCachedResizers = 1024;
 }
@@ -54,6 +59,7 @@ struct Cascade::Impl {
     std::mutex mutex;
     std::vector<std::shared_ptr<const Plan>> plans;
     ResizerCache resizers;
+    EvaluatorCache evaluators;
     std::vector<std::unique_ptr<Scratch>> spare;
     ~Impl();
 };
@@ -228,13 +234,22 @@ struct Plan {
     cv::Size min_size, max_size;
     std::vector<Level> levels;
     std::vector<std::shared_ptr<const LinearExactResize>> resizers;  // per level
-    std::unique_ptr<Evaluator> eval;     // plain rows of img.width + 1 elements
-    std::unique_ptr<Evaluator> eval_di;  // the step-2 levels: rows split by column parity (Evaluator::half)
+    std::shared_ptr<const Evaluator> eval;     // plain rows of at least img.width + 1 elements
+    std::shared_ptr<const Evaluator> eval_di;  // the step-2 levels: rows split by column parity (Evaluator::half)
 
-    // `resizers` are taken from, and added to, `cache` (the caller holds its lock).
-    Plan(const Model& m, cv::Size img, const DetectParams& p, ResizerCache& cache)
-        : image(img), scale_factor(p.scale_factor), min_size(p.min_size), max_size(p.max_size), levels(make_levels(img, m.W, m.H, p)),
-          eval(new Evaluator(m, img.width + 1)), eval_di(new Evaluator(m, 2 * ((img.width + 2) / 2), (img.width + 2) / 2)) {
+    // `resizers` and the evaluators are taken from, and added to, the caches (the caller holds their lock).
+    Plan(const Model& m, cv::Size img, const DetectParams& p, ResizerCache& cache, EvaluatorCache& evaluators)
+        : image(img), scale_factor(p.scale_factor), min_size(p.min_size), max_size(p.max_size), levels(make_levels(img, m.W, m.H, p)) {
+        const auto round_up = [](int v, int q) { return (v + q - 1) / q * q; };
+        if (evaluators.size() + 2 > kMaxCachedEvaluators) evaluators.clear();
+        const auto get = [&](int stride, int half) {
+            std::shared_ptr<const Evaluator>& e = evaluators[{stride, half}];
+            if (!e) e = std::make_shared<const Evaluator>(m, stride, half);
+            return e;
+        };
+        eval = get(round_up(img.width + 1, kStrideQuantum), 0);
+        const int half = round_up((img.width + 2) / 2, kStrideQuantum / 2);
+        eval_di = get(2 * half, half);
         if (cache.size() + levels.size() > kMaxCachedResizers) cache.clear();
         for (const Level& L : levels) {
             std::shared_ptr<const LinearExactResize>& r = cache[{{img.width, img.height}, {L.size.width, L.size.height}}];
@@ -646,29 +661,31 @@ std::vector<cv::Rect> mask_regions(const cv::Mat& mask) {
     static_assert(C == sizeof(uint32_t), "a cell's columns are read as one uint32");
     const int gw = (mask.cols + C - 1) / C, gh = (mask.rows + C - 1) / C;
     std::vector<uint8_t> occ(static_cast<size_t>(gw) * static_cast<size_t>(gh), 0);
-    // A cell row is occupied where the OR of its C mask rows is non-zero: eight columns (two cells)
-    // at a time, each half tested as a whole.
+    // A cell row is occupied where the OR of its C mask rows is non-zero: the rows are OR-ed into one
+    // (a loop the compiler vectorises), which is then read eight columns (two cells) at a time.
+    std::vector<uint8_t> any(static_cast<size_t>(gw) * C + 8, 0);
     for (int cy = 0; cy < gh; ++cy) {
         const int y0 = cy * C, y1 = std::min(y0 + C, mask.rows);
+        uint8_t* row = any.data();
+        std::memcpy(row, mask.ptr<uint8_t>(y0), static_cast<size_t>(mask.cols));
+        for (int y = y0 + 1; y < y1; ++y) {
+            const uint8_t* r = mask.ptr<uint8_t>(y);
+            for (int x = 0; x < mask.cols; ++x) row[x] |= r[x];
+        }
         uint8_t* o = &occ[static_cast<size_t>(cy) * static_cast<size_t>(gw)];
         int x = 0;
         for (; x + 2 * C <= mask.cols; x += 2 * C) {
-            uint32_t lo = 0, hi = 0;
-            for (int y = y0; y < y1; ++y) {
-                const uint8_t* r = mask.ptr<uint8_t>(y) + x;
-                uint32_t a, b;
-                std::memcpy(&a, r, C);
-                std::memcpy(&b, r + C, C);
-                lo |= a, hi |= b;
-            }
+            uint64_t v;
+            std::memcpy(&v, row + x, 2 * C);
+            if (!v) continue;
+            uint32_t lo, hi;
+            std::memcpy(&lo, row + x, C);
+            std::memcpy(&hi, row + x + C, C);
             o[x / C] = lo != 0;
             o[x / C + 1] = hi != 0;
         }
-        for (int y = y0; y < y1; ++y) {
-            const uint8_t* r = mask.ptr<uint8_t>(y);
-            for (int xx = x; xx < mask.cols; ++xx)
-                if (r[xx]) o[xx / C] = 1;
-        }
+        for (; x < mask.cols; ++x)
+            if (row[x]) o[x / C] = 1;
     }
     std::vector<cv::Rect> out;
     std::vector<int> stack;
@@ -751,13 +768,13 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
     }
     if (!plan) {
         std::lock_guard<std::mutex> lock(impl_->mutex);
-        plan = std::make_shared<const Plan>(m, gray.size(), params, impl_->resizers);
+        plan = std::make_shared<const Plan>(m, gray.size(), params, impl_->resizers, impl_->evaluators);
         impl_->plans.insert(impl_->plans.begin(), plan);
         if (impl_->plans.size() > 16) impl_->plans.pop_back();  // the pipeline uses one per size band
     }
     const std::vector<Level>& levels = plan->levels;
-    const int stride = gray.cols + 1;
     const Evaluator& eval = *plan->eval;
+    const int stride = eval.stride;
     detail::FirstStageFn fs = detail::first_stage_scalar;
     detail::DeepFn deep = detail::deep_scalar;
 #if defined(AHCC_HAVE_AVX2)

@@ -331,7 +331,8 @@ int analysis_scale_for(int height, int width) {
 
 int turf_hue(const cv::Mat& bgr) {
     if (bgr.type() != CV_8UC3 || bgr.empty()) throw std::invalid_argument("turf_hue: frame must be a non-empty CV_8UC3 image");
-    std::vector<int> hues;
+    long long count[180] = {};
+    long long n = 0;
     for (int y = bgr.rows / 2; y < bgr.rows; y += 4) {
         const uint8_t* row = bgr.ptr<uint8_t>(y);
         for (int x = 0; x < bgr.cols; x += 4) {
@@ -348,13 +349,16 @@ int turf_hue(const cv::Mat& bgr) {
             else
                 h = 240.0 + static_cast<double>(60 * (r - g)) / static_cast<double>(d);
             if (h < 0) h += 360.0;
-            hues.push_back(static_cast<int>(std::nearbyint(h / 2.0)) % 180);
+            ++count[static_cast<int>(std::nearbyint(h / 2.0)) % 180];
+            ++n;
         }
     }
-    if (hues.size() < 100) return -1;
-    const size_t mid = hues.size() / 2;
-    std::nth_element(hues.begin(), hues.begin() + static_cast<std::ptrdiff_t>(mid), hues.end());
-    return hues[mid];
+    if (n < 100) return -1;
+    // the element at index n / 2 of the sorted hues (NumPy's np.sort(h)[len(h) // 2])
+    long long seen = 0;
+    for (int h = 0; h < 180; ++h)
+        if ((seen += count[h]) > n / 2) return h;
+    return 179;  // not reached: the counts add up to n
 }
 
 PlanDetector::PlanDetector(Plan plan) : plan_(std::move(plan)) {

@@ -324,6 +324,15 @@ class Detector:
         """The cascade the pipeline scans with (the reference pipeline puts the NumPy one here)."""
         return CascadeClassifier(path, stages)
 
+    def _turf_hue(self, frame: np.ndarray) -> Optional[int]:
+        """:func:`turf_hue` by the native kernel (``_core.stream.turf_hue``, the same integers and rounding;
+        the NumPy one took 1.1 ms of a 640x480 frame and 8 ms of a 1920x1080 one)."""
+        from .. import _core
+        from .._internal.layout import rows_contiguous
+
+        hue = _core.stream.turf_hue(rows_contiguous(frame))
+        return None if hue < 0 else hue
+
     def _median_value(self, frame: np.ndarray) -> int:
         """The frame's median V, for the ``"auto"`` profile switch (the reference's is NumPy)."""
         return median_value(frame)
@@ -339,7 +348,7 @@ class Detector:
         fp, floor = self.field, self.field_hue_floor
         if not floor or floor >= fp.lower[0] or fp.lower[0] > fp.upper[0]:
             return fp
-        hue = turf_hue(frame)
+        hue = self._turf_hue(frame)
         lo = fp.lower[0] if hue is None else min(fp.lower[0], max(floor, hue - 4))
         return fp if lo == fp.lower[0] else HsvProfile(fp.name, (lo, fp.lower[1], fp.lower[2]), fp.upper)
 

@@ -19,7 +19,7 @@ from typing import Any, Callable, List, Optional, Tuple
 import numpy as np
 
 from ..pipeline.color import HsvProfile
-from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector
+from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector, turf_hue
 from .candidates import band_boxes, box_tiles, candidate_bands, score_features
 from .cascade import CascadeClassifier
 from .colour_lut import colour_lut_mask
@@ -156,6 +156,9 @@ class Detector(_Detector):
 
     def _median_value(self, frame: np.ndarray) -> int:
         return int(self._k.median_value(frame))
+
+    def _turf_hue(self, frame: np.ndarray) -> Optional[int]:
+        return turf_hue(frame)  # NumPy
 
     def _scan_band(self, gray: np.ndarray, band: Tuple[int, int, int, np.ndarray]) -> List[np.ndarray]:
         """The raw windows of one candidate band (``cpp/src/pipeline/pipeline.cpp``, ``scan_band``)."""
