@@ -104,13 +104,16 @@ def test_native_equals_reference_small_frames(stages: tuple, seed: int) -> None:
 def test_native_equals_reference_on_the_analysis_image(stages: tuple, scale: int) -> None:
     """Colour, field and candidates on every 2nd or 3rd pixel (analysis_scale, alternating over the
     stage subsets), the cascade and Hough at full resolution: native == NumPy reference, masks, bands
-    mapped to frame sizes and blobs included."""
+    mapped to frame sizes and blobs included. Without ``debug`` the native pipeline reads the bands'
+    masks on the analysis image (the cascade's ``mask_scale``) instead of upsampling them; the
+    balls are the same."""
     img = synthetic_frame(96 + 7 * scale, 128 + 5 * scale, scale)
     kw = dict(stages=stages, min_neighbors=1, min_radius=4, min_blob_area=4, model="proto", analysis_scale=scale)
     a, ia = an.Detector(**kw).detect(img, debug=True)
     b, ib = ref.Detector(**kw).detect(img, debug=True)
     assert len(ia.windows) > 0, "nothing reached the last stage: the comparison would be empty"
     assert a == b
+    assert an.Detector(**kw).detect(img) == b
     for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):
         np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f)
     assert [x[:3] for x in ia.bands] == [x[:3] for x in ib.bands]
@@ -393,7 +396,7 @@ def test_native_pipeline_equals_python_orchestration_on_a_full_hd_frame() -> Non
         a, ia = an.Detector(model=m).detect(img, debug=True)
         b, ib = ref.Detector(model=m, kernels=native_kernels()).detect(img, debug=True)
         assert len(ia.raw_windows) > 0, m
-        assert an.Detector(model=m).detect(img) == a, m  # without debug, empty bands are never upsampled
+        assert an.Detector(model=m).detect(img) == a, m  # without debug, the bands are read on the analysis image
         assert [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in a] == [(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in b], m
         assert [d.score for d in a] == pytest.approx([d.score for d in b], rel=1e-12, abs=1e-12)
         for f in ("ball_mask", "field_mask", "roi", "candidates", "blobs", "raw_windows", "windows"):

@@ -295,14 +295,14 @@ struct Scratch {
     std::vector<int8_t> res, ext_res;
     std::vector<float> vnf, ext_vnf;
     std::vector<uint8_t> flags;  // windows to take through the later stages; all zero between rows
-    std::vector<int> centre;     // clipped centre column of each window of a row
+    std::vector<int> mask_col;   // the mask column of the clipped centre of each window of a row
 
     size_t bytes() const {
         size_t n = 0;
         for (const Planes* p : {&main, &ext})
             n += bytes_of(p->pixels) + bytes_of(p->sum) + bytes_of(p->tilted) + bytes_of(p->sqsum) + bytes_of(p->dsum) +
                  bytes_of(p->dtilted) + bytes_of(p->dsqsum);
-        return n + bytes_of(res) + bytes_of(ext_res) + bytes_of(vnf) + bytes_of(ext_vnf) + bytes_of(flags) + bytes_of(centre);
+        return n + bytes_of(res) + bytes_of(ext_res) + bytes_of(vnf) + bytes_of(ext_vnf) + bytes_of(flags) + bytes_of(mask_col);
     }
 };
 
@@ -315,6 +315,7 @@ struct Job {
     const cv::Mat* gray;
     const cv::Mat* mask;         // may be empty; covers the image from mask_origin on
     cv::Point mask_origin;
+    int mask_scale;              // image pixel (y, x) reads mask((y - origin.y) / s, (x - origin.x) / s)
     const std::vector<Level>* levels;
     const std::vector<std::shared_ptr<const LinearExactResize>>* resizers;  // per level
     const Evaluator* eval;
@@ -477,15 +478,15 @@ struct RowScan {
         float* vnf = sc.vnf.data();
         uint8_t* flags = sc.flags.data();
         const auto in_mask = [&](const uint8_t* mrow, int i) {
-            const int c = sc.centre[static_cast<size_t>(i)] - org.x;
+            const int c = sc.mask_col[static_cast<size_t>(i)];
             return c >= 0 && c < mask.cols && mrow[c];
         };
         // the row's windows of interest: [a, b]
         int a = first, b = n - 1;
         const uint8_t* mrow = nullptr;
         if (!mask.empty()) {
-            if (cy - org.y < 0 || cy - org.y >= mask.rows) return true;
-            mrow = mask.ptr<uint8_t>(cy - org.y);
+            if (cy - org.y < 0 || (cy - org.y) / job.mask_scale >= mask.rows) return true;
+            mrow = mask.ptr<uint8_t>((cy - org.y) / job.mask_scale);
             while (a <= b && !in_mask(mrow, a)) ++a;
             while (b >= a && !in_mask(mrow, b)) --b;
             if (a > b) return true;
@@ -581,12 +582,13 @@ void run_task(const Job& call_job, const Task& task, int x_start, Scratch& sc, T
     sc.res.resize(static_cast<size_t>(n));
     sc.vnf.resize(static_cast<size_t>(n));
     sc.flags.assign(static_cast<size_t>(n), 0);
-    // clipped centre column of each window of the row
-    sc.centre.resize(static_cast<size_t>(n));
+    // the mask column of each window's clipped centre (-1: left of the mask)
+    sc.mask_col.resize(static_cast<size_t>(n));
     const int img_w = job.gray->cols;
     for (int i = 0; i < n; ++i) {
         const int rx = img_coord(x_start + i * step, L.scale);
-        sc.centre[static_cast<size_t>(i)] = rx + (std::min(rx + L.win_w, img_w) - rx) / 2;
+        const int c = rx + (std::min(rx + L.win_w, img_w) - rx) / 2 - job.mask_origin.x;
+        sc.mask_col[static_cast<size_t>(i)] = c < 0 ? -1 : c / job.mask_scale;
     }
     RowScan scan{job, L, bx, x_start, n, (bx.x0 - x_start) / step, buf, sc, out};
     std::vector<int> pending;  // rows whose scan state must come from left of the region
@@ -734,8 +736,10 @@ void check_params(const cv::Mat& gray, const DetectParams& p, const cv::Mat& mas
     if (p.min_size.width < 0 || p.min_size.height < 0) throw std::invalid_argument("min_size must be >= 0");
     if (p.max_size.width < 0 || p.max_size.height < 0) throw std::invalid_argument("max_size must be >= 0");
     if (p.num_threads < 1) throw std::invalid_argument("num_threads must be >= 1");
-    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != gray.size()))
-        throw std::invalid_argument("mask must be CV_8UC1 of the image's size");
+    if (p.mask_scale < 1) throw std::invalid_argument("mask_scale must be >= 1");
+    const int s = p.mask_scale;
+    if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != cv::Size((gray.cols + s - 1) / s, (gray.rows + s - 1) / s)))
+        throw std::invalid_argument(s == 1 ? "mask must be CV_8UC1 of the image's size" : "mask must be CV_8UC1 of the image's size / mask_scale (rounded up)");
 }
 
 }  // namespace
@@ -784,10 +788,18 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
         deep = detail::deep_avx2;
     }
 #endif
-    const Job job{&m, &gray, &mask, cv::Point(0, 0), &levels, &plan->resizers, &eval, stride, fs, deep, 16, plan->eval_di.get(), 1};
+    const Job job{&m, &gray, &mask, cv::Point(0, 0), params.mask_scale, &levels, &plan->resizers, &eval, stride, fs, deep, 16,
+                  plan->eval_di.get(), 1};
 
     const bool masked = !mask.empty() || sized;
-    const std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
+    std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
+    if (params.mask_scale > 1) {  // the mask's regions in image pixels
+        const int s = params.mask_scale;
+        for (cv::Rect& r : regions) {
+            const int x1 = std::min((r.x + r.width) * s, gray.cols), y1 = std::min((r.y + r.height) * s, gray.rows);
+            r = cv::Rect(r.x * s, r.y * s, x1 - r.x * s, y1 - r.y * s);
+        }
+    }
     static const cv::Mat no_mask;
     std::deque<cv::Mat> level_masks;  // sized regions whose boxes had to merge: the exact window centres
     std::vector<Task> tasks;
@@ -861,7 +873,7 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
             const Level& L = levels[static_cast<size_t>(task.level)];
             const int x_start = std::max(0, task.box.x0 - job.margin * L.step);
             Job task_job = job;
-            if (task.mask) task_job.mask = task.mask, task_job.mask_origin = task.mask_origin;
+            if (task.mask) task_job.mask = task.mask, task_job.mask_origin = task.mask_origin, task_job.mask_scale = 1;
             run_task(task_job, task, x_start, sc, results[t]);
         }
     };

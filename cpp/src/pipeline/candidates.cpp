@@ -135,11 +135,13 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
 }
 
 std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
-    const int H = band.mask.rows, W = band.mask.cols, g = band.step;
+    const int H = band.frame_size().height, W = band.frame_size().width, g = band.step, ms = band.mask_scale;
     const int gh = (H + g - 1) / g, gw = (W + g - 1) / g;
     std::vector<uint8_t> grid(static_cast<size_t>(gh) * static_cast<size_t>(gw), 0);
-    for (int i = 0; i < gh; ++i)
-        for (int j = 0; j < gw; ++j) grid[static_cast<size_t>(i * gw + j)] = band.mask.at<uint8_t>(i * g, j * g) != 0;
+    for (int i = 0; i < gh; ++i) {
+        const uint8_t* row = band.mask_row(i * g);
+        for (int j = 0; j < gw; ++j) grid[static_cast<size_t>(i * gw + j)] = row[(j * g) / ms] != 0;
+    }
     std::vector<cv::Rect> boxes;
     std::vector<int> stack;
     for (int i = 0; i < gh; ++i) {
@@ -183,7 +185,7 @@ std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
 
 std::vector<cv::Rect> box_tiles(const CandidateBand& band, const cv::Rect& box, int tile, int grow) {
     if (tile < 1) throw std::invalid_argument("box_tiles: tile must be >= 1");
-    const int H = band.mask.rows, W = band.mask.cols, g = band.step;
+    const int H = band.frame_size().height, W = band.frame_size().width, g = band.step, ms = band.mask_scale;
     const int nx = (box.width + tile - 1) / tile, ny = (box.height + tile - 1) / tile;
     struct Extent {
         int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1;
@@ -191,9 +193,9 @@ std::vector<cv::Rect> box_tiles(const CandidateBand& band, const cv::Rect& box, 
     std::vector<Extent> ext(static_cast<size_t>(nx) * static_cast<size_t>(ny));
     const int i0 = (std::max(box.y, 0) + g - 1) / g, j0 = (std::max(box.x, 0) + g - 1) / g;
     for (int i = i0; i * g < std::min(box.y + box.height, H); ++i) {
-        const uint8_t* row = band.mask.ptr<uint8_t>(i * g);
+        const uint8_t* row = band.mask_row(i * g);
         for (int j = j0; j * g < std::min(box.x + box.width, W); ++j) {
-            if (!row[j * g]) continue;
+            if (!row[(j * g) / ms]) continue;
             Extent& e = ext[static_cast<size_t>(((i * g - box.y) / tile) * nx + (j * g - box.x) / tile)];
             e.x0 = std::min(e.x0, j * g), e.y0 = std::min(e.y0, i * g);
             e.x1 = std::max(e.x1, std::min((j + 1) * g, W)), e.y1 = std::max(e.y1, std::min((i + 1) * g, H));

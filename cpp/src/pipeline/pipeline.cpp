@@ -116,6 +116,7 @@ void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand&
     dp.scale_factor = p.scale_factor;
     dp.min_neighbors = 0;
     dp.num_threads = p.num_threads;
+    dp.mask_scale = band.mask_scale;
     const int lo = std::max(band.min_size, win.width), hi = band.max_size;
     if (lo <= hi && level_fits(gray.size(), win, p.scale_factor, lo, hi)) {
         dp.min_size = cv::Size(lo, 0);
@@ -153,15 +154,17 @@ void scan_band(const Cascade& cascade, const cv::Mat& gray, const CandidateBand&
         const cv::Mat up = resize_linear_exact(gray(b), cv::Size(uw, uh));
         cv::Mat mask(uh, uw, CV_8UC1);
         std::vector<int> col(static_cast<size_t>(uw));
-        for (int X = 0; X < uw; ++X) col[static_cast<size_t>(X)] = b.x + static_cast<int>(static_cast<long>(X) * b.width / uw);
+        for (int X = 0; X < uw; ++X)
+            col[static_cast<size_t>(X)] = (b.x + static_cast<int>(static_cast<long>(X) * b.width / uw)) / band.mask_scale;
         for (int Y = 0; Y < uh; ++Y) {
-            const uint8_t* src = band.mask.ptr<uint8_t>(b.y + static_cast<int>(static_cast<long>(Y) * b.height / uh));
+            const uint8_t* src = band.mask_row(b.y + static_cast<int>(static_cast<long>(Y) * b.height / uh));
             uint8_t* dst = mask.ptr<uint8_t>(Y);
             for (int X = 0; X < uw; ++X) dst[X] = src[col[static_cast<size_t>(X)]];
         }
         if (!level_fits(up.size(), win, p.scale_factor, win.width, mw)) continue;
         dp.min_size = win;
         dp.max_size = cv::Size(mw, uh);
+        dp.mask_scale = 1;
         const double fx = static_cast<double>(b.width) / uw, fy = static_cast<double>(b.height) / uh;
         for (const cv::Rect& r : cascade.detect_multi_scale(up, dp, mask)) {
             raw.emplace_back(b.x + static_cast<int>(std::lround(r.x * fx)), b.y + static_cast<int>(std::lround(r.y * fy)),
@@ -343,7 +346,13 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
                     if (fb.min_size > fb.max_size) continue;
                     fb.step = f * b.step;
                     fb.cells = b.cells;
-                    if (b.cells || debug) fb.mask = upsampled(b.mask, f, H, W);  // an empty band is not scanned
+                    fb.frame = cv::Size(W, H);
+                    if (debug) {  // the frame's masks for the caller to see
+                        fb.mask = upsampled(b.mask, f, H, W);
+                    } else if (b.cells) {  // the analysis image's, read at scale f (an empty band is not scanned)
+                        fb.mask = b.mask;
+                        fb.mask_scale = f;
+                    }
                     framed.push_back(std::move(fb));
                 }
                 bands = std::move(framed);
@@ -357,7 +366,8 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             dp.min_size = cv::Size(lo_s, 0);
             dp.max_size = cv::Size(hi_s, H);
             dp.num_threads = p.num_threads;
-            raw = cascade->detect_multi_scale(gray, dp, upsampled(cand, f, H, W));
+            dp.mask_scale = f;
+            raw = cascade->detect_multi_scale(gray, dp, cand);
         }
         // one order for both paths (the engine's raw order depends on how it splits the work)
         std::sort(raw.begin(), raw.end(), [](const cv::Rect& a, const cv::Rect& b) {

@@ -38,6 +38,10 @@ struct DetectParams {
     cv::Size min_size{0, 0};
     cv::Size max_size{0, 0};   ///< 0 x 0 = the image size
     int num_threads = 1;
+    /// A mask given with the call covers the image at 1 / mask_scale: image pixel (y, x) reads
+    /// mask(y / mask_scale, x / mask_scale), and the mask is ceil(H / s) x ceil(W / s) (the pipeline's
+    /// candidate bands, found on its analysis image). The results are those of the mask upsampled so.
+    int mask_scale = 1;
 };
 
 /// A box that windows must lie in, with the window sizes allowed there (see Cascade::detect_in_regions).

@@ -19,8 +19,14 @@ namespace ahcc {
 struct CandidateBand {
     int min_size = 0, max_size = 0;
     int step = 1;
-    cv::Mat mask;   ///< CV_8UC1 0 / 255 of the frame's size
+    cv::Mat mask;   ///< CV_8UC1 0 / 255 of the frame's size, or of the frame's at 1 / mask_scale
     int cells = 0;  ///< dense cells (0: nothing to scan in this band)
+    int mask_scale = 1;  ///< frame pixel (y, x) is mask(y / mask_scale, x / mask_scale)
+    cv::Size frame;      ///< the frame's size; empty: the mask's
+
+    cv::Size frame_size() const { return frame.empty() ? mask.size() : frame; }
+    /// The mask row that frame row y reads.
+    const uint8_t* mask_row(int y) const { return mask.ptr<uint8_t>(y / mask_scale); }
 };
 
 /// A cap on the windows a frame's bands may ask of the cascade (so that no frame costs much more than
