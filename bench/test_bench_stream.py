@@ -8,7 +8,8 @@
   >= 100 frames per second. Records ``out/bench/video_throughput.json``.
 * ``test_ros_latency`` (``ratio``): a real rosmaster on 127.0.0.1, the node (``python -m
   ahcc_native.stream.ros``, defaults), and a probe node that publishes the same frames as ``sensor_msgs/Image``
-  bgr8 at 30 fps for 10 s and timestamps every ``/ahcc/ball`` message it gets back. Latency =
+  bgr8 at 30 fps for 10 s (the 23 orange_ball frames upright, 480x640: a 640x480 frame's pixels) and
+  timestamps every ``/ahcc/ball`` message it gets back. Latency =
   receive time - publish time (same clock, matched by header stamp); dropped = frames without a ball
   message. Target (issue 6): p95 < 10 ms. Records ``out/bench/ros_latency.json``. The same with the
   C++ node (``--native``; issue 17's target: p95 <= 4 ms, nothing dropped): ``out/bench/ros_latency_native.json``.
@@ -115,7 +116,9 @@ def test_ros_latency(kind: str) -> None:
     if reason:
         pytest.skip(reason)
     target = 10.0 if kind == "python" else 4.0
-    frames = [{"path": str(f), "rotate": "cw", "tag": f.name} for f in orange_vga()]
+    # upright, as the camera took them (480x640: the pixels of a 640x480 frame); the default model's
+    # cascade, trained on upright balls, finds almost none of them turned by 90 degrees
+    frames = [{"path": str(f), "rotate": None, "tag": f.name} for f in orange_vga()]
     n = 300
     plan_frames = (frames * (n // len(frames) + 1))[:n]
     with RosMaster() as m:
@@ -136,7 +139,7 @@ def test_ros_latency(kind: str) -> None:
     span = res["sent"][-1]["t"] - res["sent"][0]["t"]
     p50, p95 = (float(np.percentile(lat, q)) for q in (50, 95)) if lat else (float("nan"),) * 2
     record("ros_latency" if kind == "python" else "ros_latency_native", {"node": kind,
-        "data": "orange_ball, all 23 frames (speed only), rotated to 640x480, bgr8, cycled",
+        "data": "orange_ball, all 23 frames (speed only), upright 480x640, bgr8, cycled",
         "frames_sent": len(sent), "publish_fps": round((len(sent) - 1) / span, 2), "ball_messages": len(lat),
         "latency_ms_median": round(p50, 2), "latency_ms_p95": round(p95, 2),
         "dropped_share": round(1 - answered / len(sent), 3), "counters": summary, "target_p95_ms": target,
