@@ -125,7 +125,8 @@ void bind_pipeline(py::module_& m) {
                 bands = ahcc::candidate_bands(c, min_size, max_size, density, &budget);
             }
             py::list out;
-            for (const ahcc::CandidateBand& b : bands) out.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(b.mask)));
+            for (const ahcc::CandidateBand& b : bands)
+                out.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(ahcc::band_frame_mask(b))));
             return out;
         },
         py::arg("cand"), py::arg("min_size"), py::arg("max_size"), py::arg("density"), py::arg("window") = 24,

@@ -656,16 +656,15 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_marg
     return boxes;
 }
 
-// Bounding boxes of the mask's 8-connected parts, measured on 4 x 4 cells (so a box may exceed its
-// part by up to 3 pixels; rows are trimmed to the exact mask later). Many parts become one box.
-std::vector<cv::Rect> mask_regions(const cv::Mat& mask) {
-    constexpr int C = 4;
-    static_assert(C == sizeof(uint32_t), "a cell's columns are read as one uint32");
+// Bounding boxes of the mask's 8-connected parts, measured on C x C cells of the mask (so a box may
+// exceed its part by up to C - 1 mask pixels; rows are trimmed to the exact mask later). Many parts
+// become one box. C is 4 for a mask at the image's size, less for a coarse one (mask_scale).
+std::vector<cv::Rect> mask_regions(const cv::Mat& mask, int C) {
     const int gw = (mask.cols + C - 1) / C, gh = (mask.rows + C - 1) / C;
     std::vector<uint8_t> occ(static_cast<size_t>(gw) * static_cast<size_t>(gh), 0);
     // A cell row is occupied where the OR of its C mask rows is non-zero: the rows are OR-ed into one
-    // (a loop the compiler vectorises), which is then read eight columns (two cells) at a time.
-    std::vector<uint8_t> any(static_cast<size_t>(gw) * C + 8, 0);
+    // (a loop the compiler vectorises), which is then read eight columns at a time.
+    std::vector<uint8_t> any(static_cast<size_t>(gw) * static_cast<size_t>(C) + 8, 0);
     for (int cy = 0; cy < gh; ++cy) {
         const int y0 = cy * C, y1 = std::min(y0 + C, mask.rows);
         uint8_t* row = any.data();
@@ -676,15 +675,17 @@ std::vector<cv::Rect> mask_regions(const cv::Mat& mask) {
         }
         uint8_t* o = &occ[static_cast<size_t>(cy) * static_cast<size_t>(gw)];
         int x = 0;
-        for (; x + 2 * C <= mask.cols; x += 2 * C) {
-            uint64_t v;
-            std::memcpy(&v, row + x, 2 * C);
-            if (!v) continue;
-            uint32_t lo, hi;
-            std::memcpy(&lo, row + x, C);
-            std::memcpy(&hi, row + x + C, C);
-            o[x / C] = lo != 0;
-            o[x / C + 1] = hi != 0;
+        if (C == 4) {  // two cells a test
+            for (; x + 8 <= mask.cols; x += 8) {
+                uint64_t v;
+                std::memcpy(&v, row + x, 8);
+                if (!v) continue;
+                uint32_t lo, hi;
+                std::memcpy(&lo, row + x, 4);
+                std::memcpy(&hi, row + x + 4, 4);
+                o[x / 4] = lo != 0;
+                o[x / 4 + 1] = hi != 0;
+            }
         }
         for (; x < mask.cols; ++x)
             if (row[x]) o[x / C] = 1;
@@ -792,7 +793,9 @@ std::vector<cv::Rect> run_detect(Cascade::Impl& impl, const cv::Mat& gray, const
                   plan->eval_di.get(), 1};
 
     const bool masked = !mask.empty() || sized;
-    std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask);
+    // regions on cells of about 4 image pixels
+    const int cell = params.mask_scale >= 4 ? 1 : params.mask_scale >= 2 ? 2 : 4;
+    std::vector<cv::Rect> regions = mask.empty() ? std::vector<cv::Rect>() : mask_regions(mask, cell);
     if (params.mask_scale > 1) {  // the mask's regions in image pixels
         const int s = params.mask_scale;
         for (cv::Rect& r : regions) {

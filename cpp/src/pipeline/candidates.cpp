@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace ahcc {
@@ -120,16 +121,32 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             cells.resize(keep);
         }
     }
-    for (size_t k = 0; k < out.size(); ++k) {
+    for (size_t k = 0; k < out.size(); ++k) {  // one mask value per grid cell
         CandidateBand& b = out[k];
-        const int g = b.step, gw = (W + g - 1) / g;
-        b.mask = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
+        const int g = b.step, gw = (W + g - 1) / g, gh = (H + g - 1) / g;
+        b.mask = cv::Mat(gh, gw, CV_8UC1, cv::Scalar(0));
+        b.mask_scale = g;
+        b.frame = cv::Size(W, H);
         b.cells = static_cast<int>(dense[k].size());
-        for (const Cell& c : dense[k]) {
-            const int y0c = (c.index / gw) * g, x0c = (c.index % gw) * g;
-            const int y1c = std::min(y0c + g, H), x1c = std::min(x0c + g, W);
-            for (int y = y0c; y < y1c; ++y) std::fill(b.mask.ptr<uint8_t>(y) + x0c, b.mask.ptr<uint8_t>(y) + x1c, uint8_t{255});
+        uint8_t* grid = b.mask.ptr<uint8_t>(0);
+        for (const Cell& c : dense[k]) grid[c.index] = 255;  // the mask is continuous: row i at i * gw
+    }
+    return out;
+}
+
+cv::Mat band_frame_mask(const CandidateBand& band) {
+    const int s = band.mask_scale;
+    if (s == 1 || band.mask.empty()) return band.mask;
+    const cv::Size size = band.frame_size();
+    cv::Mat out(size, CV_8UC1);
+    for (int y = 0; y < size.height; ++y) {
+        const uint8_t* src = band.mask_row(y);
+        uint8_t* dst = out.ptr<uint8_t>(y);
+        if (y % s && y > 0) {  // the row above reads the same mask row
+            std::memcpy(dst, out.ptr<uint8_t>(y - 1), static_cast<size_t>(size.width));
+            continue;
         }
+        for (int x = 0; x < size.width; ++x) dst[x] = src[x / s];
     }
     return out;
 }

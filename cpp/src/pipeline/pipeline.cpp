@@ -347,12 +347,8 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
                     fb.step = f * b.step;
                     fb.cells = b.cells;
                     fb.frame = cv::Size(W, H);
-                    if (debug) {  // the frame's masks for the caller to see
-                        fb.mask = upsampled(b.mask, f, H, W);
-                    } else if (b.cells) {  // the analysis image's, read at scale f (an empty band is not scanned)
-                        fb.mask = b.mask;
-                        fb.mask_scale = f;
-                    }
+                    fb.mask = b.mask;  // one value per grid cell of the frame (f * b.step pixels)
+                    fb.mask_scale = f * b.mask_scale;
                     framed.push_back(std::move(fb));
                 }
                 bands = std::move(framed);
@@ -483,7 +479,11 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         cv::Mat shown = upsampled(cand, f, H, W);
         if (p.use_cascade && p.use_hsv) {
             shown = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
-            for (const CandidateBand& b : bands) shown |= b.mask;
+            for (CandidateBand& b : bands) {  // the bands at the frame's size
+                b.mask = band_frame_mask(b);
+                b.mask_scale = 1;
+                shown |= b.mask;
+            }
         }
         debug->candidates_is_full = shown.empty();
         debug->candidates = shown;

@@ -19,7 +19,9 @@ namespace ahcc {
 struct CandidateBand {
     int min_size = 0, max_size = 0;
     int step = 1;
-    cv::Mat mask;   ///< CV_8UC1 0 / 255 of the frame's size, or of the frame's at 1 / mask_scale
+    /// CV_8UC1 0 / 255: the frame at 1 / mask_scale. candidate_bands gives one value per grid cell
+    /// (mask_scale = step); band_frame_mask gives it at the frame's size.
+    cv::Mat mask;
     int cells = 0;  ///< dense cells (0: nothing to scan in this band)
     int mask_scale = 1;  ///< frame pixel (y, x) is mask(y / mask_scale, x / mask_scale)
     cv::Size frame;      ///< the frame's size; empty: the mask's
@@ -45,6 +47,9 @@ struct BandBudget {
     double max_windows = 0.0;  ///< 0: no cap
     bool compact = false;      ///< rank cells by density minus the ring's density (else by density)
 };
+
+/// @brief A band's mask at the frame's size (mask_scale 1): frame pixel (y, x) is mask(y / s, x / s).
+cv::Mat band_frame_mask(const CandidateBand& band);
 
 /// @brief The estimated windows of one dense cell of a band (BandBudget).
 double band_cell_windows(int min_size, int max_size, int step, const BandBudget& budget);
