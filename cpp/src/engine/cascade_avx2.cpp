@@ -197,18 +197,22 @@ void run(const Evaluator& e, const LevelBuffers& b, long base, int n, int8_t* re
     }
 }
 
-// Stages 1.. for the flagged windows of a group of eight, all lanes at once until none is alive.
-// (Measured: even a single live lane costs less here than the scalar path, step 2 included.)
+// Stages 1.. for the flagged windows, eight neighbouring windows at a time (a group starts at a
+// flagged window, so a run of them is not split across two groups), all lanes at once until none is
+// alive. (Measured: even a single live lane costs less here than the scalar path, step 2 included.)
 template <int STEP>
 void deep(const Evaluator& e, const LevelBuffers& b, long base, int n, uint8_t* flags, const float* vnf) {
     const std::vector<Stage>& stages = e.m->stages;
     const size_t S = stages.size();
     const bool haar = e.m->type == FeatureType::haar;
-    for (int i = 0; i < n; i += 8) {
-        const int m = n - i < 8 ? n - i : 8;
+    for (int i = 0, m = 0; i < n; i += m) {
+        if (!flags[i]) {
+            m = 1;
+            continue;
+        }
+        m = n - i < 8 ? n - i : 8;
         int alive = 0;
         for (int k = 0; k < m; ++k) alive |= flags[i + k] ? 1 << k : 0;
-        if (!alive) continue;
         const long at = base + static_cast<long>(i) * STEP;
         alignas(32) float lane_vnf[8] = {1, 1, 1, 1, 1, 1, 1, 1};
         for (int k = 0; k < m; ++k) lane_vnf[k] = vnf[i + k];
