@@ -88,7 +88,7 @@ def test_turf_hue_and_analysis_scale_match_python() -> None:
         if k % 3 == 0:  # mostly one colour, so that the hue is defined
             img = np.clip(img // 8 + rng.integers(0, 256, 3, dtype=np.uint8), 0, 255).astype(np.uint8)
         want = turf_hue(img)
-        assert _core.stream.turf_hue(img) == (-1 if want is None else want), k
+        assert _core.pipeline.turf_hue(img) == (-1 if want is None else want), k
     for h in (1, 2, 240, 479, 480, 720, 1080, 2160, 5000):
         for w in (1, 3, 320, 640, 1280, 1920, 3840):
             assert _core.stream.analysis_scale_for(h, w) == analysis_scale_for(h, w), (h, w)

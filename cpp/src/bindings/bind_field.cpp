@@ -51,6 +51,14 @@ void bind_field(py::module_& m) {
         },
         py::arg("src"), py::arg("kernel"), py::arg("dilate"));
     m.def(
+        "turf_hue",
+        [](const py::array& frame) {
+            const cv::Mat f = mat_u8(frame, "frame", 3);
+            py::gil_scoped_release nogil;
+            return ahcc::turf_hue(f);
+        },
+        py::arg("frame"));
+    m.def(
         "run_labels",
         [](const py::array& mask) {
             const cv::Mat g = mat_u8(mask, "mask", 1);

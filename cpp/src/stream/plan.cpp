@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "ahcc/pipeline/colour_lut.hpp"
+#include "ahcc/pipeline/field_mask.hpp"
 #include "ahcc/pipeline/hsv_mask.hpp"
 #include "ahcc/pipeline/median_value.hpp"
 
@@ -327,38 +328,6 @@ int analysis_scale_for(int height, int width) {
     const long long px = 4LL * height * width;
     while ((2 * f + 1) * (2 * f + 1) * kAnalysisPixels <= px) ++f;
     return static_cast<int>(std::max(1LL, std::min({f, static_cast<long long>(height), static_cast<long long>(width)})));
-}
-
-int turf_hue(const cv::Mat& bgr) {
-    if (bgr.type() != CV_8UC3 || bgr.empty()) throw std::invalid_argument("turf_hue: frame must be a non-empty CV_8UC3 image");
-    long long count[180] = {};
-    long long n = 0;
-    for (int y = bgr.rows / 2; y < bgr.rows; y += 4) {
-        const uint8_t* row = bgr.ptr<uint8_t>(y);
-        for (int x = 0; x < bgr.cols; x += 4) {
-            const int b = row[3 * x], g = row[3 * x + 1], r = row[3 * x + 2];
-            const int v = std::max({b, g, r});
-            const int d = v - std::min({b, g, r});
-            if (!(v > 40 && d * 255 > 60 * v)) continue;
-            // NumPy's arithmetic (detector.turf_hue): int products, a float64 quotient, half-to-even rounding
-            double h;
-            if (v == r)
-                h = static_cast<double>(60 * (g - b)) / static_cast<double>(d);
-            else if (v == g)
-                h = 120.0 + static_cast<double>(60 * (b - r)) / static_cast<double>(d);
-            else
-                h = 240.0 + static_cast<double>(60 * (r - g)) / static_cast<double>(d);
-            if (h < 0) h += 360.0;
-            ++count[static_cast<int>(std::nearbyint(h / 2.0)) % 180];
-            ++n;
-        }
-    }
-    if (n < 100) return -1;
-    // the element at index n / 2 of the sorted hues (NumPy's np.sort(h)[len(h) // 2])
-    long long seen = 0;
-    for (int h = 0; h < 180; ++h)
-        if ((seen += count[h]) > n / 2) return h;
-    return 179;  // not reached: the counts add up to n
 }
 
 PlanDetector::PlanDetector(Plan plan) : plan_(std::move(plan)) {

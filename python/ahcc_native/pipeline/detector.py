@@ -325,12 +325,12 @@ class Detector:
         return CascadeClassifier(path, stages)
 
     def _turf_hue(self, frame: np.ndarray) -> Optional[int]:
-        """:func:`turf_hue` by the native kernel (``_core.stream.turf_hue``, the same integers and rounding;
+        """:func:`turf_hue` by the native kernel (``_core.pipeline.turf_hue``, the same integers and rounding;
         the NumPy one took 1.1 ms of a 640x480 frame and 8 ms of a 1920x1080 one)."""
         from .. import _core
         from .._internal.layout import rows_contiguous
 
-        hue = _core.stream.turf_hue(rows_contiguous(frame))
+        hue = _core.pipeline.turf_hue(rows_contiguous(frame))
         return None if hue < 0 else hue
 
     def _median_value(self, frame: np.ndarray) -> int:

@@ -25,4 +25,10 @@ struct FieldMaskParams {
  */
 bool field_hull(const cv::Mat& green, cv::Mat& out, const FieldMaskParams& p);
 
+/// @brief The turf's hue (pipeline/detector.py, turf_hue; Detector.field_profile): the median OpenCV hue
+/// (0..179) of the saturated pixels (S > 60, V > 40) among every 4th pixel of every 4th row of the
+/// frame's lower half, in NumPy's arithmetic; -1 when fewer than 100 of them are saturated.
+/// @throws std::invalid_argument unless `bgr` is a non-empty CV_8UC3 image.
+int turf_hue(const cv::Mat& bgr);
+
 }  // namespace ahcc

@@ -56,10 +56,6 @@ Plan read_plan(const std::string& path);
 /// integer nearest to sqrt(H W / (640 x 480)) (halves up), at least 1, at most min(H, W).
 int analysis_scale_for(int height, int width);
 
-/// The Python Detector's turf_hue: the median OpenCV hue of the saturated pixels (S > 60, V > 40)
-/// among every 4th pixel of every 4th row of the frame's lower half; -1 when fewer than 100.
-int turf_hue(const cv::Mat& bgr);
-
 /// detect_balls with a plan's per-frame choices, as the Python Detector that wrote the plan makes them.
 class PlanDetector {
 public:
