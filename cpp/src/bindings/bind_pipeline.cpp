@@ -123,10 +123,13 @@ void bind_pipeline(py::module_& m) {
             {
                 py::gil_scoped_release nogil;
                 bands = ahcc::candidate_bands(c, min_size, max_size, density, &budget);
+                for (ahcc::CandidateBand& b : bands) {  // the masks at the frame's size, as the Python side reads them
+                    b.mask = ahcc::band_frame_mask(b);
+                    b.mask_scale = 1;
+                }
             }
             py::list out;
-            for (const ahcc::CandidateBand& b : bands)
-                out.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(ahcc::band_frame_mask(b))));
+            for (const ahcc::CandidateBand& b : bands) out.append(py::make_tuple(b.min_size, b.max_size, b.step, mask_or_none(b.mask)));
             return out;
         },
         py::arg("cand"), py::arg("min_size"), py::arg("max_size"), py::arg("density"), py::arg("window") = 24,
