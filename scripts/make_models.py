@@ -14,7 +14,8 @@
             into training frames of the three sets clear of their balls); all with ``--part all`` (every
             frame there is already a training frame). The candidate window budget is then lowered to
             ``WHITE_MAX_WINDOWS``, its capped frames keeping their ``WHITE_RANK`` cells, and the field
-            profile's lowest hue follows each frame's turf down to ``WHITE_FIELD_HUE_FLOOR`` (see there).
+            profile's lowest hue follows each frame's turf down to ``WHITE_FIELD_HUE_FLOOR``, and the colour
+            table is joined with the bright neutral whites of ``WHITE_NEUTRAL`` (see there).
 
 Held-out figures (index % 5 == 4 per folder, ``datasets.split``; no model saw them) come from the
 same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_ball, image level on
@@ -66,6 +67,20 @@ WHITE_RANK = "compact"
 # So the lowest hue follows each frame's turf (Detector.field_profile: its median saturated hue - 4, not
 # below this floor): 79.0 % of those positives, 13 of the negatives, and 52.6 % on robocup_msl unchanged.
 WHITE_FIELD_HUE_FLOOR = 28
+# The fit's colour table takes the ball's tinted pixels (soccer_posneg's daylight photos taught it that
+# neutral white is mostly lines and background): on rendered shaded white balls it passes 4 % of the
+# ball's pixels and puts 21 % of the balls on a candidate band, so a white ball of plain neutral
+# panels, on a field the fit never saw, goes unscanned. The table is therefore joined with the bright
+# neutral whites of this box (ColourModel.with_box). Chosen 2026-12-23 on training frames and rendered
+# scenes only, among the three boxes (S <= 47 / 30 / 20, V >= 88 / 130 / 150) and none, by the mean of
+# two F1s: image level on the soccer_posneg training photos the fit never used as positives (290) and
+# its 130 negative training photos, and object level on 300 rendered white-ball scenes on training-split
+# frames (ahcc synth --seed 61 --patterns pentagons modern, never used by the fit): none 86.1 / 25.5 %,
+# S <= 47 81.5 / 53.0 %, S <= 30 84.4 / 52.8 %, S <= 20 85.3 / 54.0 % (robocup_msl training frames,
+# fitted, object F1 52.6 / 36.0 / 40.7 / 44.1 %; those three boxes joined cells by 8 sample colours, the
+# cell rule as shipped, half of a cell's 512, gave 85.6 / 53.3 % and 44.8 %). docs/models.md has the
+# held-out figures.
+WHITE_NEUTRAL = ((0, 0, 150), (179, 20, 255))
 RENDERED = ["--n", "400", "--ball", "white", "--seed", "22", "--patterns", "pentagons", "pentagons", "modern", "modern",
             "coloured", "--clear-of-balls", "--no-progress"]
 
@@ -236,6 +251,7 @@ def main() -> None:
                 _fit_bundle(name, white_sets(data), "all", a.threads,
                             {"candidates": {"max_windows": WHITE_MAX_WINDOWS, "rank": WHITE_RANK},
                              "pipeline": {"field_hue_floor": WHITE_FIELD_HUE_FLOOR}})
+                join_neutral_whites(MODELS / name)
         if name in FITS and (not a.skip_fit or name not in entries):
             from ahcc_native.pipeline.bundle import load_bundle
 
@@ -285,7 +301,8 @@ def main() -> None:
                                "scripts/data/soccer_posneg_train_balls.txt) and its negative training images, the "
                                "robocup_msl training split and 400 rendered white-ball scenes; the candidate window "
                                f"budget lowered to {WHITE_MAX_WINDOWS:,.0f} for speed, capped frames keeping their "
-                               f"{WHITE_RANK} cells, the field's lowest hue following each frame's turf down to {WHITE_FIELD_HUE_FLOOR} (validation part of the fitted frames at the fit's budget: "
+                               f"{WHITE_RANK} cells, the field's lowest hue following each frame's turf down to {WHITE_FIELD_HUE_FLOOR}, the colour "
+                               f"table joined with the neutral whites {WHITE_NEUTRAL[0]}..{WHITE_NEUTRAL[1]} (validation part of the fitted frames at the fit's budget: "
                                f"precision {v['precision']:.3f}, recall {v['recall']:.3f}, F1 {v['f1']:.3f}).",
                 "training_data": [
                     {"set": "soccer_posneg", "use": "207 training-split positives with boxes (how they were made: the "
@@ -305,6 +322,24 @@ def main() -> None:
         e["figures"] = [held_out(name, s, level) for s, level in SCORED[name]]
         print(json.dumps({name: e["figures"]}, indent=1), flush=True)
         save(index, entries, index_path)
+
+
+def join_neutral_whites(folder: Path) -> None:
+    """The bundle's colour table joined with the ``WHITE_NEUTRAL`` box (see there), in place."""
+    from ahcc_native.pipeline.bundle import load_bundle
+    from ahcc_native.pipeline.color import HsvProfile
+
+    b = load_bundle(folder)
+    if b.colour is None:
+        raise ValueError(f"{folder}: the bundle has no colour table to join the neutral whites to")
+    b.colour.with_box(HsvProfile("neutral_white", *WHITE_NEUTRAL)).save(folder / "colour.lut")  # the same again: a no-op
+    record = json.loads((folder / "model.json").read_text())
+    what = f"neutral_white {WHITE_NEUTRAL[0]}..{WHITE_NEUTRAL[1]}"
+    record["colour_model"]["name"] = f"{b.colour.name.split('+')[0]}+{what}"
+    note = f"; the colour table joined with the bright neutral whites {what} (WHITE_NEUTRAL in scripts/make_models.py)"
+    if note not in record["description"]:
+        record["description"] += note
+    (folder / "model.json").write_text(json.dumps(record, indent=1))
 
 
 def _fit_bundle(name: str, sets: List[Path], part: str, threads: int, settings: Dict[str, Dict[str, Any]]) -> None:

@@ -92,3 +92,29 @@ def test_learned_from_labels(tmp_path: Path) -> None:
     assert lp.field.lower[0] > (hi if lo <= hi else 0)  # the field's hue starts above the ball's
     with pytest.raises(ValueError, match="no item has a ball box"):
         learn_colour_model([datasets.Item(items[0].path)])
+
+
+def test_table_joined_with_a_box(tmp_path: Path) -> None:
+    """``with_box``: a cell with at least half of its 512 colours in the box is ball colour at any
+    threshold, every other cell keeps its probability, and the union lives in the saved table."""
+    from ahcc_native.pipeline.color import HsvProfile
+
+    box = HsvProfile("neutral", (0, 0, 150), (179, 20, 255))
+    a = np.arange(1 << 24, dtype=np.uint32)
+    img = np.stack([(a >> 16) & 255, (a >> 8) & 255, a & 255], -1).astype(np.uint8).reshape(4096, 4096, 3)
+    share = np.bincount(colour_cells(img).ravel(), weights=(box.mask(img) > 0).ravel(), minlength=LUT_CELLS) / 512
+    rng = np.random.default_rng(3)
+    p = rng.integers(0, 200, LUT_CELLS).astype(np.uint8)
+    m = ColourModel(p, 150, "t").with_box(box, "t+neutral")
+    assert m.name == "t+neutral" and m.threshold == 150
+    full, none = share == 1.0, share == 0.0
+    assert full.sum() > 10 and none.sum() > 30000
+    assert (m.probabilities[full] == 255).all() and (m.table[full] == 1).all()
+    np.testing.assert_array_equal(m.probabilities[none], p[none])
+    joined = share >= 0.5  # a cell joins when at least half of its colours lie in the box
+    assert (m.probabilities[joined] == 255).all() and joined.sum() > full.sum()
+    np.testing.assert_array_equal(m.probabilities[~joined], p[~joined])
+    # the table's own cells stay, the box's join; the union survives another threshold and the file
+    assert (m.table >= ColourModel(p, 150).table).all() and m.with_threshold(254).table[full].all()
+    m.save(tmp_path / "u.lut")
+    np.testing.assert_array_equal(load_colour_model(tmp_path / "u.lut", 150).table, m.table)

@@ -196,6 +196,31 @@ def test_voc_as_published(tmp_path: Path) -> None:
         ds.load(tmp_path)
 
 
+def test_voc_other_layouts(tmp_path: Path) -> None:
+    """annotations/ + images/ in lower case with mirrored sub-folders; one folder per recording with no XML
+    at the top; a <filename> holding the labeller's path. Ball-free frames of those folders are kept."""
+    a = tmp_path / "lower"
+    _img(a / "images" / "run1" / "f0.jpg")
+    _img(a / "images" / "run1" / "f1.jpg")
+    _img(a / "images" / "f2.png")
+    _voc(a / "annotations" / "run1" / "f0.xml", "f0", ["ball:11,6,20,25"])
+    _voc(a / "annotations" / "f2.xml", "C:\\labels\\f2.png", ["ball:1,1,4,4"])
+    d = ds.load(a)
+    by = {it.path.relative_to(a).as_posix(): it for it in d.items}
+    assert d.kind == "voc" and set(by) == {"images/run1/f0.jpg", "images/f2.png", "images/run1/f1.jpg"}
+    assert by["images/run1/f0.jpg"].boxes.tolist() == [[10, 5, 10, 20]]
+    assert by["images/f2.png"].boxes.tolist() == [[0, 0, 4, 4]] and by["images/run1/f1.jpg"].label is False
+    b = tmp_path / "recordings"
+    for run in ("r1", "r2"):
+        _img(b / run / "x.jpg")
+        _img(b / run / "empty.jpg")
+        _voc(b / run / "x.xml", "x", ["ball:2,3,9,9"])
+    d = ds.load(b)
+    names = sorted(it.path.relative_to(b).as_posix() for it in d.items)
+    assert d.kind == "voc" and names == ["r1/empty.jpg", "r1/x.jpg", "r2/empty.jpg", "r2/x.jpg"]
+    assert sum(it.label for it in d.items) == 2
+
+
 def test_voc_errors(tmp_path: Path) -> None:
     (tmp_path / "bad.xml").write_text("<annotation><filename>")
     with pytest.raises(ValueError, match="bad.xml: not a well-formed VOC XML"):

@@ -175,6 +175,8 @@ def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="val_fraction"):
         fit([scenes], out, val_fraction=0.9, progress=None)
     with pytest.raises(TypeError, match="unknown fit option"):
+        fit([scenes], out, hue="red", progress=None)
+    with pytest.raises(ValueError, match="colour must be one of auto, table, box, got 'red'"):
         fit([scenes], out, colour="red", progress=None)
     with pytest.raises(ValueError, match="preset"):
         fit([scenes], out, preset="huge", progress=None)
@@ -211,6 +213,20 @@ def test_init_adapts_a_model_without_training(fitted: Path, tmp_path: Path, caps
     assert sorted(B.read_trained_on(a).values()) == sorted(p.name for p in (new / "images").iterdir())
     with pytest.raises(FileNotFoundError):
         fit([new], tmp_path / "b", init=str(tmp_path / "missing"), progress=None)
+
+
+@pytest.mark.parametrize("colour, source", [("box", "box "), ("table", "colour table >= ")])
+def test_the_candidates_colour_can_be_chosen(fitted: Path, scenes: Path, tmp_path: Path, colour: str,
+                                             source: str) -> None:
+    """``--colour box|table``: the candidate rule is judged on that colour alone (the bundle has a colour
+    table exactly when the table was asked for); ``auto`` (the default) judges both."""
+    assert main(["fit", str(scenes), "--out", str(tmp_path / "m"), "--init", str(fitted), "--preset", "fast",
+                 "--threads", "1", "--quiet", "--colour", colour]) == 0
+    b = B.load_bundle(tmp_path / "m")
+    assert b.record["validation"]["candidates"]["colour_source"].startswith(source)
+    assert b.record["fit"]["options"]["colour"] == colour
+    assert (b.colour is not None) == (colour == "table")
+    assert B.load_bundle(fitted).record["fit"]["options"]["colour"] == "auto"
 
 
 def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> None:

@@ -54,7 +54,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
 
     r = fit(args.datasets, args.out, preset=args.preset, part=args.part, name=args.name, on_error=args.on_error,
             progress=None if args.quiet else sys.stderr, init=args.init, val_fraction=args.val_fraction,
-            threads=args.threads, seed=args.seed, border=args.border)
+            threads=args.threads, seed=args.seed, border=args.border, colour=args.colour)
     v = r.validation
     print(json.dumps({"bundle": str(r.bundle), "seconds": r.seconds, "validation": {k: v.get(k) for k in
                       ("precision", "recall", "f1", "tp", "fp", "fn")}}))
@@ -121,5 +121,9 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
     f.add_argument("--border", type=_border_arg, default=None, metavar="auto|N",
                    help="black pixels scanned around the frame, so that balls cut by its edge are found: N, or auto "
                         "(twice the window when more than 2 %% of the labelled balls are cut; default 0)")
+    f.add_argument("--colour", choices=("auto", "table", "box"), default=None,
+                   help="the candidates' ball colour: auto (the learned colour table or HSV box, whichever keeps more "
+                        "balls within the window budget; default), table, or box (the HSV box alone: a table learns "
+                        "the ball colours the background lacks, which for a white ball are its tinted pixels only)")
     f.add_argument("--quiet", action="store_true", help="no progress output")
     f.set_defaults(func=cmd_fit)

@@ -10,12 +10,15 @@ Layouts (``Dataset.kind``):
     likewise for y and h (the rule ``scripts/make_proto_cascade.py`` used), clipped to the image; a
     box with no pixel inside the image is an error (naming the label file and line).
 ``"voc"``
-    Pascal VOC XML: ``DIR/Annotations/*.xml`` (images in ``DIR/JPEGImages/``), or ``*.xml`` files in
-    ``DIR`` with their images beside them. ``<object>`` entries whose ``<name>`` contains "ball"
-    (case-insensitive; or ``names=``) are balls. VOC boxes are 1-based and inclusive (the VOC devkit's
-    rule): ``x = xmin - 1``, ``w = xmax - xmin + 1``. The image is ``<filename>`` beside the XML (or in
-    ``JPEGImages/``); a ``<filename>`` without an image extension (as public sets write it) is looked up
-    with each extension. Images of the folder that no annotation names are ball-free frames.
+    Pascal VOC XML: ``DIR/Annotations/*.xml`` (images in ``DIR/JPEGImages/`` or ``DIR/images/``; the
+    folder names in any case, sub-folders of ``Annotations/`` mirrored there), ``*.xml`` files in
+    ``DIR`` with their images beside them, or, when ``DIR`` holds neither, ``*.xml`` files in its
+    sub-folders (one recording per folder, say), each with its images beside it. ``<object>`` entries
+    whose ``<name>`` contains "ball" (case-insensitive; or ``names=``) are balls. VOC boxes are 1-based
+    and inclusive (the VOC devkit's rule): ``x = xmin - 1``, ``w = xmax - xmin + 1``. The image is
+    ``<filename>`` (or its last path component) in the image folder or beside the XML; a ``<filename>``
+    without an image extension (as public sets write it) is looked up with each extension. Images of
+    those folders that no annotation names are ball-free frames.
 ``"info"``
     An OpenCV ``opencv_createsamples`` info file (a file, not a folder): ``path n x y w h [x y w h ...]``
     per line, paths relative to the info file's folder. Empty lines and lines starting with ``#`` are
@@ -47,7 +50,7 @@ import struct
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -343,32 +346,60 @@ def _is_ball(name: str, names: Optional[Sequence[str]]) -> bool:
     return name in names
 
 
-def _voc_image(x: Path, img_dir: Path, fn: str) -> Path:
-    """The image an annotation names: ``<filename>`` in the image folder or beside the XML; public sets
-    often write it without the extension, so a name without one is also tried with each image
-    suffix (lower and upper case)."""
-    names = [fn]
-    if not Path(fn).suffix or Path(fn).suffix.lower() not in IMAGE_SUFFIXES:
-        names += [fn + suf for suf in IMAGE_SUFFIXES] + [fn + suf.upper() for suf in IMAGE_SUFFIXES]
-    for folder in (img_dir, x.parent):
+def _child(folder: Path, *names: str) -> Optional[Path]:
+    """The sub-folder of ``folder`` whose name is one of ``names`` in any case (the first by name)."""
+    for c in sorted(folder.iterdir(), key=lambda f: f.name):
+        if c.is_dir() and c.name.lower() in names:
+            return c
+    return None
+
+
+def _voc_image(x: Path, folders: Sequence[Path], fn: str) -> Path:
+    """The image an annotation names: ``<filename>`` (or its last path component: some tools write the
+    labeller's path) in the first of ``folders`` that has it; public sets often write it without the
+    extension, so a name without one is also tried with each image suffix (lower and upper case)."""
+    stems = list(dict.fromkeys([fn, fn.replace("\\", "/").rsplit("/", 1)[-1]]))
+    names = []
+    for stem in stems:
+        names.append(stem)
+        if not Path(stem).suffix or Path(stem).suffix.lower() not in IMAGE_SUFFIXES:
+            names += [stem + suf for suf in IMAGE_SUFFIXES] + [stem + suf.upper() for suf in IMAGE_SUFFIXES]
+    for folder in folders:
         for n in names:
-            if _is_file(folder / n):
+            if n and _is_file(folder / n):
                 return folder / n
-    raise FileNotFoundError(f"{x}: image {img_dir / fn} (annotation/filename) does not exist"
+    raise FileNotFoundError(f"{x}: image {folders[0] / fn} (annotation/filename) does not exist"
                             + ("" if len(names) == 1 else f" (tried the extensions {', '.join(IMAGE_SUFFIXES)})"))
 
 
+def _voc_files(path: Path) -> Tuple[List[Path], Callable[[Path], List[Path]]]:
+    """The annotation files of a VOC folder and, per file, the folders its image may lie in."""
+    ann = _child(path, "annotations")
+    if ann is not None:
+        imgs = _child(path, "jpegimages", "images")
+        xmls = sorted(ann.rglob("*.xml"), key=lambda f: f.relative_to(ann).as_posix())
+
+        def folders(x: Path) -> List[Path]:
+            sub = x.parent.relative_to(ann)
+            return ([imgs / sub, imgs] if imgs is not None else []) + [x.parent]
+
+        return xmls, folders
+    xmls = sorted(path.glob("*.xml"), key=lambda f: f.name)
+    if not xmls:  # one folder per recording, say
+        xmls = sorted(path.rglob("*.xml"), key=lambda f: f.relative_to(path).as_posix())
+    return xmls, lambda x: [x.parent]
+
+
 def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item]:
-    """Items of a VOC set: a folder (``Annotations/`` or ``*.xml`` in it) or one XML file. In a folder,
-    images that no annotation names are ball-free frames (public sets publish those without XML)."""
+    """Items of a VOC set: a folder (see the module docstring) or one XML file. In a folder, images of
+    the image and annotation folders that no annotation names are ball-free frames (public sets
+    publish those without XML)."""
     path = Path(path)
+    where: Callable[[Path], List[Path]]
     if path.is_file():
-        xmls, img_dir = [path], path.parent
-    elif (path / "Annotations").is_dir():
-        xmls = sorted((path / "Annotations").glob("*.xml"), key=lambda f: f.name)
-        img_dir = path / "JPEGImages" if (path / "JPEGImages").is_dir() else path / "Annotations"
+        xmls, where = [path], (lambda x: [x.parent])
     else:
-        xmls, img_dir = sorted(path.glob("*.xml"), key=lambda f: f.name), path
+        xmls, where = _voc_files(path)
     items = []
     for x in xmls:
         try:
@@ -378,9 +409,9 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
         if root.tag != "annotation":
             raise ValueError(f"{x}: expected a VOC <annotation> root element, got <{root.tag}>")
         fn = root.findtext("filename")
-        if not fn:
+        if not fn or not fn.strip():
             raise ValueError(f"{x}: annotation/filename is missing")
-        img = _voc_image(x, img_dir, fn.strip())
+        img = _voc_image(x, where(x), fn.strip())
         rows = []
         for k, obj in enumerate(root.findall("object")):
             if not _is_ball((obj.findtext("name") or "").strip(), names):
@@ -403,7 +434,8 @@ def read_voc(path: PathLike, names: Optional[Sequence[str]] = None) -> List[Item
         items.append(Item(img, boxes, len(boxes) > 0))
     if not path.is_file():
         named = {it.path.resolve() for it in items}
-        for folder in sorted({img_dir, *(x.parent for x in xmls)}):
+        folders = sorted({f for x in xmls for f in where(x) if f.is_dir()})
+        for folder in folders:
             for f in _images(folder):
                 if f.resolve() not in named:
                     items.append(Item(f, _none(), False))
@@ -524,7 +556,7 @@ def read_masks(root: PathLike, min_area: int = 16) -> List[Item]:
 # --- detection -----------------------------------------------------------------------------------
 
 _EXPECTED = ("expected one of: images/ + labels/ (YOLO), images/ + masks/ (masks), positive/ + negative/ "
-             "(image-level), Annotations/ or *.xml files (VOC), or an OpenCV info or bg file")
+             "(image-level), Annotations/ or *.xml files in it or its sub-folders (VOC), or an OpenCV info or bg file")
 
 
 def load(path: PathLike, **options: Any) -> Dataset:
@@ -557,7 +589,7 @@ def load(path: PathLike, **options: Any) -> Dataset:
         kind, items = "masks", read_masks(p, **options)
     elif (p / "positive").is_dir() and (p / "negative").is_dir():
         kind, items = "posneg", read_posneg(p)
-    elif (p / "Annotations").is_dir() or any(p.glob("*.xml")):
+    elif _child(p, "annotations") is not None or any(p.glob("*.xml")) or any(p.glob("*/**/*.xml")):
         kind, items = "voc", read_voc(p, **options)
     else:
         found = sorted(c.name + ("/" if c.is_dir() else "") for c in p.iterdir())[:8]

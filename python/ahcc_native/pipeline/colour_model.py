@@ -7,6 +7,8 @@ probability that a pixel of that colour belongs to a ball (0..255, learned from 
 probability is at least the threshold. An HSV box (``HsvProfile``) can only take a convex block of
 colours; the table takes the shape the labelled balls have (a yellow ball's lit and shaded sides
 without the beige wall between), so the candidates it gives are fewer for the same recall.
+A table can also take an HSV box in (:meth:`ColourModel.with_box`): the union of the two, for balls
+whose colour is partly their own (a tinted patch) and partly what lines and robots share (white).
 
 On disk (a model bundle's ``colour.lut``): the 32,768 probability bytes, cell order.
 """
@@ -16,14 +18,24 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Union
+from typing import Any, Union
 
 import numpy as np
 
-__all__ = ["LUT_CELLS", "ColourModel", "load_colour_model", "colour_cells"]
+__all__ = ["LUT_CELLS", "ColourModel", "load_colour_model", "colour_cells", "box_cells"]
 
 LUT_CELLS = 32 * 32 * 32
 PathLike = Union[str, "os.PathLike[str]"]
+
+
+def box_cells(box: Any) -> np.ndarray:
+    """bool (32768,): the table cells that lie mostly in the HSV box ``box`` (an ``HsvProfile``): at
+    least half of the cell's 512 colours inside, by the box's own ``mask``."""
+    a = np.arange(1 << 24, dtype=np.uint32)
+    every = np.stack([a >> 16, (a >> 8) & 255, a & 255], -1).astype(np.uint8).reshape(4096, 4096, 3)
+    inside = (box.mask(every) > 0).reshape(32, 8, 32, 8, 32, 8).sum(axis=(1, 3, 5))  # B, G, R cells
+    out: np.ndarray = inside.ravel() >= 256
+    return out
 
 
 def colour_cells(bgr: np.ndarray) -> np.ndarray:
@@ -61,6 +73,13 @@ class ColourModel:
 
     def with_threshold(self, threshold: int) -> "ColourModel":
         return ColourModel(self.probabilities, threshold, self.name)
+
+    def with_box(self, box: Any, name: str = "") -> "ColourModel":
+        """This table joined with an HSV box (an ``HsvProfile``): every cell whose colours lie mostly in
+        the box (``box_cells``) gets probability 255, so that it is ball colour at any threshold; the
+        other cells keep theirs. The union is in the table itself (``colour.lut`` needs nothing more)."""
+        return ColourModel(np.where(box_cells(box), np.uint8(255), self.probabilities), self.threshold,
+                           name or self.name)
 
     def mask(self, frame: np.ndarray) -> np.ndarray:
         """uint8 (H, W), 255 where ``frame`` (BGR) has ball colour."""

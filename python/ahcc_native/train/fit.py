@@ -74,6 +74,9 @@ DENSITIES = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
 FRAME_CAP = 2.0
 #: Thresholds of the learned colour table tried for the candidates (ball probability x 255).
 COLOUR_THRESHOLDS = (128, 180, 217, 230, 242)
+#: Where the candidates' ball colour may come from (``FitOptions.colour``): the learned table at one of
+#: its thresholds or the learned HSV box, judged together ("auto"), or only one of the two.
+COLOUR_SOURCES = ("auto", "table", "box")
 
 
 @dataclass(frozen=True)
@@ -104,6 +107,7 @@ class FitOptions:
     bootstrap_stages: int = 10        # stages trained before the bootstrapping round (0: no round)
     max_hard_negatives: int = 4000
     border: Union[int, str] = 0       # black pixels scanned around the frame; "auto": from the labels (_border)
+    colour: str = "auto"              # the ball colour of the candidates: "auto" (tables or box, judged), "table", "box"
     threads: Optional[int] = None
     seed: int = 0
 
@@ -119,6 +123,8 @@ class FitOptions:
         if self.border != "auto" and (isinstance(self.border, bool) or not isinstance(self.border, int)
                                       or not 0 <= self.border <= MAX_BORDER):
             raise ValueError(f"border must be 'auto' or an int in 0..{MAX_BORDER}, got {self.border!r}")
+        if self.colour not in COLOUR_SOURCES:
+            raise ValueError(f"colour must be one of {', '.join(COLOUR_SOURCES)}, got {self.colour!r}")
 
 
 PRESETS: Dict[str, Dict[str, Any]] = {
@@ -912,7 +918,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     # HSV boxes) judged on the other half; the table kept is then learned on all of them
     half_a, half_b = labelled[::2], labelled[1::2] or labelled
     table = learn_colour_model(half_a, name=base.name)
-    colours: List[Any] = [table.with_threshold(t) for t in COLOUR_THRESHOLDS] + [lp.ball]
+    colours: List[Any] = ([table.with_threshold(t) for t in COLOUR_THRESHOLDS] if opt.colour != "box" else []) + \
+        ([lp.ball] if opt.colour != "table" else [])
     judge = _subset(half_b, opt.candidate_frames)
     rule, chosen, use_hull, cand_fig = _choose_candidates([read_image(it.path) for it in judge], judge, base, colours,
                                                           opt.window, opt.window_budget, log,
