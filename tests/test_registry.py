@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import ahcc_native as an
@@ -73,3 +74,15 @@ def test_cli_models(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["models", "-v"]) == 0
     out = capsys.readouterr().out
     assert "proto: " in out and "(prototype" in out and "robocup_msl" in out
+
+
+def test_white_takes_the_bright_neutral_whites() -> None:
+    """The bundled ``white``'s colour table holds the neutral whites S <= 20, V >= 150 besides what it
+    learned (scripts/make_models.py, WHITE_NEUTRAL): grey-white ball panels, which the learned table
+    leaves to lines and robots, reach the cascade. A saturated green stays out."""
+    from ahcc_native.pipeline.bundle import resolve_model
+
+    colour = resolve_model("white").colour
+    assert colour is not None and "neutral_white" in colour.name
+    greys = np.array([[[v, v, v] for v in (160, 190, 220, 250)] + [[200, 205, 210], [40, 160, 40]]], np.uint8)
+    assert (colour.mask(greys) > 0).tolist() == [[True] * 5 + [False]]
