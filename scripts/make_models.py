@@ -332,13 +332,13 @@ def join_neutral_whites(folder: Path) -> None:
     b = load_bundle(folder)
     if b.colour is None:
         raise ValueError(f"{folder}: the bundle has no colour table to join the neutral whites to")
-    b.colour.with_box(HsvProfile("neutral_white", *WHITE_NEUTRAL)).save(folder / "colour.lut")  # the same again: a no-op
+    b.colour.with_box(HsvProfile("neutral_white", *WHITE_NEUTRAL)).save(folder / "colour.lut")  # joining twice changes nothing
     record = json.loads((folder / "model.json").read_text())
-    what = f"neutral_white {WHITE_NEUTRAL[0]}..{WHITE_NEUTRAL[1]}"
-    record["colour_model"]["name"] = f"{b.colour.name.split('+')[0]}+{what}"
-    note = f"; the colour table joined with the bright neutral whites {what} (WHITE_NEUTRAL in scripts/make_models.py)"
-    if note not in record["description"]:
-        record["description"] += note
+    box = f"{WHITE_NEUTRAL[0]}..{WHITE_NEUTRAL[1]}"
+    record["colour_model"]["name"] = f"{b.colour.name.split('+')[0]}+neutral_white {box}"
+    note = "; the colour table joined with the bright neutral whites"
+    record["description"] = (record["description"].split(note)[0] +
+                             f"{note} {box} (WHITE_NEUTRAL in scripts/make_models.py)")
     (folder / "model.json").write_text(json.dumps(record, indent=1))
 
 
