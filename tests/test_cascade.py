@@ -195,6 +195,40 @@ def test_masked_work_falls_with_the_masked_area() -> None:
     assert part["pixels"] < 0.5 * full["pixels"]
 
 
+def dot_mask(shape, n: int, seed: int, spacing: int = 8) -> np.ndarray:
+    """``n`` single pixels at distinct points of a ``spacing`` grid: as many parts as a capped
+    candidate band of a large frame (with spacing >= 8, no two touch on the engine's 4-pixel cells)."""
+    rng = np.random.default_rng(seed)
+    h, w = shape
+    gw = w // spacing
+    m = np.zeros(shape, np.uint8)
+    points = rng.choice((h // spacing) * gw, size=n, replace=False)
+    m[(points // gw) * spacing, (points % gw) * spacing] = 255
+    return m
+
+
+@needs_cv2_cascade
+@pytest.mark.parametrize("n", [33, 120, 256, 257, 600])
+def test_scattered_parts_keep_exactly_the_raw_windows_centred_on_them(n: int) -> None:
+    # masks of more than 32 parts used to be scanned as one box; up to 256 parts each part is its own
+    # region (boxes merged where their windows meet), above that one box again: the same windows
+    ours, cv = classifiers(FACE)
+    g = cv2.resize(to_gray(photos()["soccer_posneg/file0DruCB.jpg"]), (960, 540), interpolation=cv2.INTER_AREA)
+    raw = cv.detectMultiScale(g, 1.2, 0)
+    m = cv2.dilate(dot_mask(g.shape, n, n, spacing=16), np.ones((3, 3), np.uint8))  # still n parts
+    m |= blob_mask(g.shape, 0.02, 2, n)  # and a few windows that are faces' raw hits
+    assert rect_set(ours.detect_multi_scale(g, 1.2, 0, mask=m)) == rect_set(centre_filter(raw, m))
+
+
+def test_scattered_parts_cost_their_own_pixels() -> None:
+    # 64 dots over a 1280x720 frame: their regions' pixels, not the whole frame's at every level
+    ours = an.CascadeClassifier(cascade(FACE))
+    g = cv2.resize(to_gray(photos()["soccer_posneg/1.jpg"]), (1280, 720), interpolation=cv2.INTER_AREA)
+    _, full = ours.detect_with_stats(g, 1.2, 0)
+    _, dots = ours.detect_with_stats(g, 1.2, 0, mask=dot_mask(g.shape, 64, 5))
+    assert dots["pixels"] < 0.4 * full["pixels"]  # 0.20; as one box around them (before 2026-12-23) 0.9995
+
+
 def at_each_simd_level(ours: an.CascadeClassifier, g: np.ndarray) -> list:
     """Detections (whole image, then under a blob mask) and the integral's sum, scalar then best level."""
     m = blob_mask(g.shape, 0.2, 3, 3)

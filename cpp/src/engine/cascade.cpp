@@ -635,19 +635,25 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_marg
     const auto area = [&](const Box& b) {
         return static_cast<long long>(b.x1 + W - std::max(0, b.x0 - left_margin)) * (b.y1 + H - b.y0);
     };
-    bool changed = true;
-    while (changed) {
+    const auto must_merge = [&](const Box& a, const Box& b, Box& u) {
+        u = Box{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+        return (a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1) || area(u) <= area(a) + area(b);
+    };
+    // Box i takes every later box it must merge with, looking again at the rest each time it grows;
+    // passes repeat until one merges nothing (a box grown late may reach an earlier one). Each merge
+    // removes a box, so a pass costs O(n^2) checks however many merges it makes.
+    for (bool changed = true; changed;) {
         changed = false;
-        for (size_t i = 0; i < boxes.size() && !changed; ++i) {
-            for (size_t j = i + 1; j < boxes.size(); ++j) {
-                const Box& a = boxes[i];
-                const Box& b = boxes[j];
-                const Box u{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-                if ((a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1) || area(u) <= area(a) + area(b)) {
+        for (size_t i = 0; i < boxes.size(); ++i) {
+            for (size_t j = i + 1; j < boxes.size();) {
+                Box u{};
+                if (must_merge(boxes[i], boxes[j], u)) {
                     boxes[i] = u;
                     boxes.erase(boxes.begin() + static_cast<long>(j));
                     changed = true;
-                    break;
+                    j = i + 1;
+                } else {
+                    ++j;
                 }
             }
         }
@@ -656,9 +662,16 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_marg
     return boxes;
 }
 
+// A mask of more parts than this is scanned as one box around them all. A capped candidate band of a
+// large frame holds some tens of scattered parts (a 1920x1080 frame's 50-80, where 640x480 has 15-35);
+// one box around them costs the whole frame's pixels at every level. Measured on a 1920x1080 frame
+// (a 19-stage cascade, scale factor 1.2): 64 scattered dots cost 4 ms as their own boxes against 39 ms
+// as one, 256 dots 16 ms against 41; at 1,000 the boxes would cost about what the one box does.
+constexpr size_t kMaxMaskRegions = 256;
+
 // Bounding boxes of the mask's 8-connected parts, measured on C x C cells of the mask (so a box may
-// exceed its part by up to C - 1 mask pixels; rows are trimmed to the exact mask later). Many parts
-// become one box. C is 4 for a mask at the image's size, less for a coarse one (mask_scale).
+// exceed its part by up to C - 1 mask pixels; rows are trimmed to the exact mask later). More than
+// kMaxMaskRegions parts become one box. C is 4 for a mask at the image's size, less for a coarse one (mask_scale).
 std::vector<cv::Rect> mask_regions(const cv::Mat& mask, int C) {
     const int gw = (mask.cols + C - 1) / C, gh = (mask.rows + C - 1) / C;
     std::vector<uint8_t> occ(static_cast<size_t>(gw) * static_cast<size_t>(gh), 0);
@@ -721,7 +734,7 @@ std::vector<cv::Rect> mask_regions(const cv::Mat& mask, int C) {
             out.emplace_back(x0 * C, y0 * C, std::min((x1 + 1) * C, mask.cols) - x0 * C, std::min((y1 + 1) * C, mask.rows) - y0 * C);
         }
     }
-    if (out.size() > 32) {
+    if (out.size() > kMaxMaskRegions) {
         cv::Rect all = out[0];
         for (const cv::Rect& r : out) all |= r;
         out.assign(1, all);
