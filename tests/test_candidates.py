@@ -74,6 +74,20 @@ def test_the_cap_keeps_compact_cells_before_dense_areas() -> None:
             impl.candidate_bands(m, 8, 15, 1.0, 24, 1.1, 1.5 * cost, "tight")
 
 
+@pytest.mark.parametrize("shape", [(1, 7), (9, 8), (13, 33), (50, 203)])
+@pytest.mark.parametrize("rank", ["dense", "compact"])
+def test_any_nonzero_value_counts_once_at_every_simd_level(simd: str, shape: tuple, rank: str) -> None:
+    # the mask's integral counts pixels that are not 0 (vector kernel: eight at a time, then the tail)
+    rng = np.random.default_rng(shape[1])
+    m = rng.choice(np.array([0, 0, 0, 1, 2, 128, 255], np.uint8), size=shape)
+    for cap in (0.0, 300.0):
+        a = native.candidate_bands(m, 2, 40, 0.2, 12, 1.2, cap, rank)
+        b = ref.candidate_bands((m != 0).astype(np.uint8) * 255, 2, 40, 0.2, 12, 1.2, cap, rank)
+        assert [x[:3] for x in a] == [x[:3] for x in b]
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x[3], y[3])
+
+
 def test_bands_on_a_real_frame_and_strided_views() -> None:
     img = cv2.imread(str(SAMPLES / "orange_ball" / "68.jpg"))
     m = cv2.inRange(cv2.cvtColor(img, cv2.COLOR_BGR2HSV), (0, 100, 100), (25, 255, 255))

@@ -39,9 +39,32 @@ void tilted_rows(const uint8_t* src, size_t src_step, int cols, int rows, T* t, 
 #if defined(AHCC_HAVE_AVX2)
 namespace detail {
 void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum, size_t stride);
+void count_integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* count, size_t stride);
 int split_row_avx2(const uint32_t* src, int cols, uint32_t* even, uint32_t* odd);
 }
 #endif
+
+void count_integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* count, size_t stride) {
+#if defined(AHCC_HAVE_AVX2)
+    if (simd_at_least(SimdLevel::avx2)) {
+        detail::count_integral_rows_avx2(src, src_step, cols, rows, count, stride);
+        return;
+    }
+#endif
+    const size_t W = static_cast<size_t>(cols);
+    for (size_t x = 0; x <= W; ++x) count[x] = 0;
+    for (int y = 0; y < rows; ++y) {
+        const uint8_t* s = src + static_cast<size_t>(y) * src_step;
+        uint32_t* out = count + static_cast<size_t>(y + 1) * stride;
+        const uint32_t* up = out - stride;
+        uint32_t run = 0;
+        out[0] = 0;
+        for (size_t x = 0; x < W; ++x) {
+            run += s[x] != 0;
+            out[x + 1] = up[x + 1] + run;
+        }
+    }
+}
 
 void split_columns(const uint32_t* src, size_t src_stride, int cols, int rows, uint32_t* dst, size_t dst_stride, int half) {
 #if defined(AHCC_HAVE_AVX2)

@@ -1,4 +1,5 @@
-// AVX2 sum and squared-sum integrals (modulo 2^32): eight pixels per step with an in-register prefix sum.
+// AVX2 sum and squared-sum integrals (modulo 2^32) and counts of non-zero pixels: eight pixels per step
+// with an in-register prefix sum.
 // Compiled with -mavx2; called only when the CPU has it. Integer arithmetic, so results equal the scalar path.
 #include <immintrin.h>
 
@@ -55,6 +56,32 @@ void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows,
             rq += p * p;
             so[x + 1] = si[x + 1] + rs;
             qo[x + 1] = qi[x + 1] + rq;
+        }
+    }
+}
+
+void count_integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* count, size_t stride) {
+    const size_t W = static_cast<size_t>(cols);
+    for (size_t x = 0; x <= W; ++x) count[x] = 0;
+    const __m128i one = _mm_set1_epi8(1);
+    for (int y = 0; y < rows; ++y) {
+        const uint8_t* s = src + static_cast<size_t>(y) * src_step;
+        uint32_t* out = count + static_cast<size_t>(y + 1) * stride;
+        const uint32_t* up = out - stride;
+        out[0] = 0;
+        __m256i carry = _mm256_setzero_si256();
+        size_t x = 0;
+        for (; x + 8 <= W; x += 8) {  // min(p, 1): 1 for every non-zero pixel
+            const __m128i p = _mm_min_epu8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(s + x)), one);
+            const __m256i run = _mm256_add_epi32(prefix8(_mm256_cvtepu8_epi32(p)), carry);
+            carry = last_lane(run);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 1 + x),
+                                _mm256_add_epi32(run, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(up + 1 + x))));
+        }
+        uint32_t r = static_cast<uint32_t>(_mm256_cvtsi256_si32(carry));
+        for (; x < W; ++x) {
+            r += s[x] != 0;
+            out[x + 1] = up[x + 1] + r;
         }
     }
 }

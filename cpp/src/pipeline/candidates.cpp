@@ -8,27 +8,21 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
+
+#include "ahcc/engine/integral.hpp"
 
 namespace ahcc {
 
 namespace {
 
-// (H + 1) x (W + 1) counts of non-zero pixels above and left of each position.
-std::vector<uint32_t> mask_integral(const cv::Mat& m) {
-    const int H = m.rows, W = m.cols;
-    const size_t stride = static_cast<size_t>(W) + 1;
-    std::vector<uint32_t> s(stride * (static_cast<size_t>(H) + 1), 0);
-    for (int y = 0; y < H; ++y) {
-        const uint8_t* p = m.ptr<uint8_t>(y);
-        const uint32_t* up = &s[static_cast<size_t>(y) * stride];
-        uint32_t* out = &s[static_cast<size_t>(y + 1) * stride];
-        uint32_t run = 0;
-        for (int x = 0; x < W; ++x) {
-            run += p[x] != 0;
-            out[x + 1] = up[x + 1] + run;
-        }
-    }
+// (H + 1) x (W + 1) counts of non-zero pixels above and left of each position. Every element is
+// written by the kernel, so the buffer is not cleared first (that took as long as the counting).
+std::unique_ptr<uint32_t[]> mask_integral(const cv::Mat& m) {
+    const size_t stride = static_cast<size_t>(m.cols) + 1;
+    std::unique_ptr<uint32_t[]> s(new uint32_t[stride * (static_cast<size_t>(m.rows) + 1)]);
+    count_integral_u32(m.data, m.step[0], m.cols, m.rows, s.get(), stride);
     return s;
 }
 
@@ -51,7 +45,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     const bool capped = budget && budget->max_windows > 0.0;
     if (capped && (budget->window < 1 || !(budget->scale_factor > 1.0))) throw std::invalid_argument("band budget: bad window or scale factor");
     const int H = cand.rows, W = cand.cols;
-    const std::vector<uint32_t> S = mask_integral(cand);
+    const std::unique_ptr<uint32_t[]> S = mask_integral(cand);
     const size_t stride = static_cast<size_t>(W) + 1;
     const auto at = [&](int y, int x) { return S[static_cast<size_t>(y) * stride + static_cast<size_t>(x)]; };
     struct Cell {

@@ -24,6 +24,13 @@ void integral(const cv::Mat& gray, cv::Mat& sum, cv::Mat& sqsum, cv::Mat& tilted
 void integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum,
                   int32_t* tilted, size_t stride);
 
+/// @brief Counts of non-zero pixels: count[y][x] = how many of src's pixels in [0,x) x [0,y) are not 0.
+///
+/// The candidate bands' integral of a mask (any non-zero value counts once). The buffer has (rows+1)
+/// rows of `stride` elements, stride >= cols+1; every element of row 0 and column 0 up to cols is set
+/// to 0, so the buffer need not be cleared first.
+void count_integral_u32(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* count, size_t stride);
+
 /// @brief Rows of 32-bit values split by column parity (the layout of the cascade's step-2 levels):
 /// row r of `dst` holds src[r][0], src[r][2], ... from element 0 and src[r][1], src[r][3], ... from
 /// element `half`. Needs half >= (cols + 1) / 2 and dst_stride >= half + cols / 2.
