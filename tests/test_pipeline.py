@@ -128,6 +128,26 @@ def test_analysis_scale_for_frame_sizes(h: int, w: int, f: int) -> None:
     assert analysis_scale_for(h, w) == f
 
 
+@pytest.mark.parametrize("h, w, min_size, f", [(720, 1280, 12, 3), (900, 1600, 12, 3), (1080, 1920, 12, 3), (1440, 2560, 12, 3),
+                                               (720, 1280, 16, 2), (1080, 1920, 16, 4), (1080, 1920, 24, 3), (2160, 3840, 12, 5),
+                                               (480, 640, 12, 1), (608, 800, 4, 1), (720, 1280, 0, 2), (720, 1280, 1, 2)])
+def test_analysis_scale_keeps_the_smallest_bands_grid(h: int, w: int, min_size: int, f: int) -> None:
+    # the smallest band's grid in frame pixels, f * max(1, max(min_size // f, 1) // 4), is no finer than
+    # at full resolution, max(1, min_size // 4): at 1280x720 with 12-pixel windows scale 2 gives 2 against 3
+    from ahcc_native import _core
+    from ahcc_native.pipeline.detector import analysis_scale_for
+
+    got = analysis_scale_for(h, w, min_size)
+    assert got == f
+    if min_size and got > 1:
+        assert got * max(1, max(min_size // got, 1) // 4) >= max(1, min_size // 4)
+    assert _core.stream.analysis_scale_for(h, w, min_size) == got
+    with pytest.raises(ValueError, match="min_size"):
+        analysis_scale_for(h, w, -1)
+    with pytest.raises(ValueError, match="min_size"):
+        _core.stream.analysis_scale_for(h, w, -1)
+
+
 def test_analysis_image_of_an_upscaled_frame_is_the_frame() -> None:
     """A frame enlarged 2x by repeating pixels: its analysis image at scale 2 is the frame, and the
     detector's colour masks and field hull there (margin in frame pixels: 10 for 5) are the frame's

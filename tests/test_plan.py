@@ -92,6 +92,8 @@ def test_turf_hue_and_analysis_scale_match_python() -> None:
     for h in (1, 2, 240, 479, 480, 720, 1080, 2160, 5000):
         for w in (1, 3, 320, 640, 1280, 1920, 3840):
             assert _core.stream.analysis_scale_for(h, w) == analysis_scale_for(h, w), (h, w)
+            for m in (2, 12, 16, 24, 40):
+                assert _core.stream.analysis_scale_for(h, w, m) == analysis_scale_for(h, w, m), (h, w, m)
 
 
 @pytest.mark.parametrize("params", [dict(), dict(max_coast=1, max_distance=40.0), dict(radius_ratio=None, gate=4.0),

@@ -54,7 +54,7 @@ void bind_stream(py::module_& m) {
             "field_for",
             [](const ahcc::PlanDetector& d, const py::array& frame) { return range_tuple(d.field_for(mat_u8(frame, "frame", 3))); },
             py::arg("frame"));
-    m.def("analysis_scale_for", &ahcc::analysis_scale_for, py::arg("height"), py::arg("width"));
+    m.def("analysis_scale_for", &ahcc::analysis_scale_for, py::arg("height"), py::arg("width"), py::arg("min_size") = 0);
     py::class_<ahcc::Tracker>(m, "Tracker")
         .def(py::init([](int max_coast, double gate, double max_distance, double radius_ratio, double measurement_std,
                          double accel_std, double init_velocity_std, double radius_alpha) {

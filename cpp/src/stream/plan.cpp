@@ -322,11 +322,16 @@ Plan read_plan(const std::string& path) {
     return parse_plan(s.str(), path);
 }
 
-int analysis_scale_for(int height, int width) {
+int analysis_scale_for(int height, int width, int min_size) {
     if (height < 1 || width < 1) throw std::invalid_argument("analysis_scale_for: sizes must be >= 1");
+    if (min_size < 0) throw std::invalid_argument("analysis_scale_for: min_size must be >= 0");
     long long f = 1;
     const long long px = 4LL * height * width;
     while ((2 * f + 1) * (2 * f + 1) * kAnalysisPixels <= px) ++f;
+    if (min_size > 0 && f > 1) {  // the smallest band's grid no finer in frame pixels than at full resolution
+        const long long full = std::max(1, min_size / 4);
+        while (f * std::max(1LL, std::max(min_size / f, 1LL) / 4) < full) ++f;
+    }
     return static_cast<int>(std::max(1LL, std::min({f, static_cast<long long>(height), static_cast<long long>(width)})));
 }
 
@@ -364,7 +369,7 @@ std::vector<BallDetection> PlanDetector::detect(const cv::Mat& bgr) const {
         p.ball = plan_.ball_choice == BallChoice::automatic ? (median_value(bgr) > plan_.switch_v ? plan_.outdoor : plan_.indoor)
                                                              : plan_.ball;
     }
-    p.analysis_scale = plan_.analysis_scale == 0 ? analysis_scale_for(bgr.rows, bgr.cols)
+    p.analysis_scale = plan_.analysis_scale == 0 ? analysis_scale_for(bgr.rows, bgr.cols, 2 * plan_.params.min_radius)
                                                  : std::min({plan_.analysis_scale, bgr.rows, bgr.cols});
     const int P = plan_.border;
     if (P == 0) {

@@ -38,8 +38,9 @@ Data flow of :meth:`Detector.detect` (DESIGN.md), each stage switchable with ``s
 Large frames: the colour masks, the field hull and the candidates (stages 1-2, and the blobs
 without the cascade) are computed on the *analysis image*, every ``f``-th pixel of every ``f``-th row
 (pixel ``(i, j)`` = frame pixel ``(min(f i + f // 2, H - 1), min(f j + f // 2, W - 1))``), with
-``f = analysis_scale`` or, by default, :func:`analysis_scale_for` the frame's size (1 up to about
-640x480 pixels, 2 at 1280x720, 3 at 1920x1080). The cascade, the Hough check and the grey score
+``f = analysis_scale`` or, by default, :func:`analysis_scale_for` the frame's size and ``2 min_radius``
+(1 up to about 640x480 pixels, 3 at 1280x720 and 1920x1080 with the bundled models' 12-pixel smallest
+windows, whose smallest band a scale of 2 would grid finer than full resolution does). The cascade, the Hough check and the grey score
 features stay at full resolution, and every size (radii, margin, blob area, the window budget) stays
 in frame pixels: the bands of the analysis image are mapped back to frame sizes, steps and masks
 (``cpp/include/ahcc/pipeline/pipeline.hpp``, ``detect_balls``). So the cost of stages 1-2 stays near
@@ -86,13 +87,25 @@ HOUGH_WINDOW = 64  # the Hough check's widest window at full resolution (cpp/src
 ANALYSIS_PIXELS = 640 * 480
 
 
-def analysis_scale_for(height: int, width: int) -> int:
+def analysis_scale_for(height: int, width: int, min_size: int = 0) -> int:
     """The default analysis scale of an ``height`` x ``width`` frame: the integer nearest to
     ``sqrt(H W / ANALYSIS_PIXELS)`` (halves up), at least 1 and at most ``min(H, W)``: 1 for 640x480
-    and 800x608, 2 for 1280x720, 3 for 1920x1080."""
+    and 800x608, 2 for 1280x720, 3 for 1920x1080.
+
+    With ``min_size`` (the smallest window searched, ``2 min_radius``) a scale above 1 is raised
+    until the smallest candidate band's grid is no finer in frame pixels than at full resolution (a
+    band of analysis size ``s`` has a grid of ``max(1, s // 4)`` analysis pixels): at min_size 12,
+    scale 2 would make it 2 frame pixels against 3, 2.25x the cells to rank and to scan, which cost
+    more than the whole pipeline at full resolution (1280x720 and 1600x900, every bundled model), so
+    1280x720 takes scale 3 there."""
+    min_size = check_int("min_size", min_size, minimum=0)
     f = 1
     while (2 * f + 1) ** 2 * ANALYSIS_PIXELS <= 4 * height * width:
         f += 1
+    if min_size > 0 and f > 1:
+        full = max(1, min_size // 4)
+        while f * max(1, max(min_size // f, 1) // 4) < full:
+            f += 1
     return max(1, min(f, height, width))
 
 
@@ -373,7 +386,7 @@ class Detector:
             raise TypeError(f"debug must be a bool, got {type(debug).__name__}")
         prof = self.ball_profile(img)
         H, W = img.shape[:2]
-        f = analysis_scale_for(H, W) if self.analysis_scale is None else min(self.analysis_scale, H, W)
+        f = analysis_scale_for(H, W, 2 * self.min_radius) if self.analysis_scale is None else min(self.analysis_scale, H, W)
         P = self.border
         if not P:
             return self._run(img, prof, bool(debug), f)

@@ -53,8 +53,10 @@ Plan parse_plan(const std::string& text, const std::string& source);
 Plan read_plan(const std::string& path);
 
 /// The Python Detector's default analysis scale (pipeline/detector.py, analysis_scale_for): the
-/// integer nearest to sqrt(H W / (640 x 480)) (halves up), at least 1, at most min(H, W).
-int analysis_scale_for(int height, int width);
+/// integer nearest to sqrt(H W / (640 x 480)) (halves up), at least 1, at most min(H, W); with
+/// min_size > 0 (2 min_radius) a scale above 1 is raised until the smallest candidate band's grid is
+/// no finer in frame pixels than at full resolution.
+int analysis_scale_for(int height, int width, int min_size = 0);
 
 /// detect_balls with a plan's per-frame choices, as the Python Detector that wrote the plan makes them.
 class PlanDetector {
