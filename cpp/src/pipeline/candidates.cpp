@@ -47,7 +47,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     const int H = cand.rows, W = cand.cols;
     const std::unique_ptr<uint32_t[]> S = mask_integral(cand);
     const size_t stride = static_cast<size_t>(W) + 1;
-    const auto at = [&](int y, int x) { return S[static_cast<size_t>(y) * stride + static_cast<size_t>(x)]; };
+    const auto row = [&](int y) { return S.get() + static_cast<size_t>(y) * stride; };
     struct Cell {
         double rank;  // BandBudget: the density, or the density minus the ring's
         int index;    // row-major over the band's grid
@@ -62,23 +62,31 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
         b.step = g;
         const int gw = (W + g - 1) / g;
         const int half = static_cast<int>(s / 2), grow = static_cast<int>(s / 4);
+        const bool compact = capped && budget->compact;
         std::vector<Cell> cells;
         for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
             const int cy = std::min(y0c + g / 2, H - 1);
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
             const int oy0 = std::max(cy - half - grow, 0), oy1 = static_cast<int>(std::min<long>(cy - half + s + grow, H));
+            const uint32_t *w0 = row(wy0), *w1 = row(wy1), *o0 = row(oy0), *o1 = row(oy1);
+            const double wh = static_cast<double>(wy1 - wy0), oh = static_cast<double>(oy1 - oy0);
+            // a cell whose window and ring lie inside the mask's columns: the same sums without clipping
+            const double inner_area = static_cast<double>(s) * wh, inner_floor = density * inner_area;
             for (int j = 0, x0c = 0; x0c < W; ++j, x0c += g) {
-                const int cx = std::min(x0c + g / 2, W - 1);
-                const int wx0 = std::max(cx - half, 0), wx1 = static_cast<int>(std::min<long>(cx - half + s, W));
-                const uint32_t n = at(wy1, wx1) - at(wy0, wx1) - at(wy1, wx0) + at(wy0, wx0);
-                const double area = static_cast<double>(wx1 - wx0) * static_cast<double>(wy1 - wy0);
-                if (n == 0 || static_cast<double>(n) < density * area) continue;
+                const long cx = std::min(x0c + g / 2, W - 1);
+                long wx0 = cx - half, wx1 = wx0 + s, ox0 = wx0 - grow, ox1 = wx1 + grow;
+                double area = inner_area, floor_n = inner_floor;
+                if (ox0 < 0 || ox1 > W) {
+                    wx0 = std::max(wx0, 0L), wx1 = std::min<long>(wx1, W), ox0 = std::max(ox0, 0L), ox1 = std::min<long>(ox1, W);
+                    area = static_cast<double>(wx1 - wx0) * wh;
+                    floor_n = density * area;
+                }
+                const uint32_t n = w1[wx1] - w0[wx1] - w1[wx0] + w0[wx0];
+                if (n == 0 || static_cast<double>(n) < floor_n) continue;
                 double rank = static_cast<double>(n) / area;
-                if (capped && budget->compact) {
-                    const int ox0 = std::max(cx - half - grow, 0);
-                    const int ox1 = static_cast<int>(std::min<long>(cx - half + s + grow, W));
-                    const uint32_t ring = at(oy1, ox1) - at(oy0, ox1) - at(oy1, ox0) + at(oy0, ox0) - n;
-                    const double ring_area = static_cast<double>(ox1 - ox0) * static_cast<double>(oy1 - oy0) - area;
+                if (compact) {
+                    const uint32_t ring = o1[ox1] - o0[ox1] - o1[ox0] + o0[ox0] - n;
+                    const double ring_area = static_cast<double>(ox1 - ox0) * oh - area;
                     if (ring_area > 0.0) rank -= static_cast<double>(ring) / ring_area;
                 }
                 cells.push_back(Cell{rank, i * gw + j});
