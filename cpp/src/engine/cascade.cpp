@@ -666,7 +666,8 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes, int W, int H, int left_marg
 // large frame holds some tens of scattered parts (a 1920x1080 frame's 50-80, where 640x480 has 15-35);
 // one box around them costs the whole frame's pixels at every level. Measured on a 1920x1080 frame
 // (a 19-stage cascade, scale factor 1.2): 64 scattered dots cost 4 ms as their own boxes against 39 ms
-// as one, 256 dots 16 ms against 41; at 1,000 the boxes would cost about what the one box does.
+// as one, 256 dots 16 ms against 41; 1,000 dots, above the limit, 35-39 ms as one box. The limit keeps
+// the merging of boxes, quadratic in their number, bounded.
 constexpr size_t kMaxMaskRegions = 256;
 
 // Bounding boxes of the mask's 8-connected parts, measured on C x C cells of the mask (so a box may
