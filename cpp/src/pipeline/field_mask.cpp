@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -34,8 +35,7 @@ bool row_spans(const cv::Mat& m, std::vector<Span>& spans) {
         if (lo == m.cols) continue;
         int hi = m.cols - 1;
         while (!p[hi]) --hi;
-        for (int x = lo; x <= hi; ++x)
-            if (!p[x]) return false;
+        if (std::memchr(p + lo, 0, static_cast<size_t>(hi - lo + 1))) return false;  // a gap: two spans
         spans[static_cast<size_t>(y)] = Span{lo, hi};
     }
     return true;
