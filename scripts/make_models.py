@@ -22,7 +22,10 @@ same code as ``ahcc eval``: object level (IoU >= 0.5) on robocup_msl and orange_
 soccer_posneg, with candidate recall and the searched share, the time per frame (median, p95) on
 this machine, into ``models/models.json``.
 
-Usage: python scripts/make_models.py [--only msl orange] [--skip-fit] [--threads 2]
+After each fit of ``msl`` and ``orange`` (and with ``--skip-fit --balls-again``), their ``max_balls`` and
+``min_score`` are chosen again on their validation part (:func:`choose_balls_again`, ``BALLS_AGAIN``).
+
+Usage: python scripts/make_models.py [--only msl orange] [--skip-fit [--balls-again]] [--threads 2]
 """
 
 from __future__ import annotations
@@ -31,7 +34,6 @@ import argparse
 import datetime
 import json
 import shutil
-import sys
 from pathlib import Path
 from typing import Any, Dict, List
 
@@ -205,7 +207,7 @@ def held_out(model: str, set_name: str, level: str) -> Dict[str, Any]:
 
     cv2.setNumThreads(1)
     items = datasets.load(DATA / set_name).part("test")
-    det = Detector(model=model)
+    det = Detector(model=MODELS / model)  # the bundle written here (the installed copy is the one before)
     recs = run(items, det.detect, show_progress=False)
     s = summarise(recs)
     ms = np.asarray([r.ms for r in recs])
@@ -233,8 +235,9 @@ def main() -> None:
     ap.add_argument("--only", nargs="+", default=["msl", "orange", "white"])
     ap.add_argument("--skip-fit", action="store_true", help="keep the bundles, only measure them again")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--balls-again", action="store_true", help=f"with --skip-fit: choose max_balls and min_score of "
+                    f"{' and '.join(BALLS_AGAIN)} again on their validation part (choose_balls_again)")
     a = ap.parse_args()
-    sys.path.insert(0, str(ROOT / "python"))
 
     index_path = MODELS / "models.json"
     index = json.loads(index_path.read_text())
@@ -252,6 +255,8 @@ def main() -> None:
                             {"candidates": {"max_windows": WHITE_MAX_WINDOWS, "rank": WHITE_RANK},
                              "pipeline": {"field_hue_floor": WHITE_FIELD_HUE_FLOOR}})
                 join_neutral_whites(MODELS / name)
+        if name in BALLS_AGAIN and (not a.skip_fit or a.balls_again):
+            print(json.dumps({name: {"operating_again": choose_balls_again(name, a.threads)}}), flush=True)
         if name in FITS and (not a.skip_fit or name not in entries):
             from ahcc_native.pipeline.bundle import load_bundle
 
@@ -322,6 +327,50 @@ def main() -> None:
         e["figures"] = [held_out(name, s, level) for s, level in SCORED[name]]
         print(json.dumps({name: e["figures"]}, indent=1), flush=True)
         save(index, entries, index_path)
+
+
+# One ball, one detection (2026-12-24): greedy grouping began to drop a window that holds a better one's
+# centre or whose centre a better one holds, not only one overlapping it by IoU >= 0.5 (a window on part of
+# a ball, or one around it, had counted as a second ball). A fit made since chooses max_balls and min_score
+# with the rule; the bundles fitted before it have theirs chosen again on their validation part by the fit's
+# own rule (`choose_balls_again`). `msl` (2026-12-24, 127 frames, 131 balls): max_balls 3 at min_score 0.398,
+# P 95.4 R 63.4 F1 76.1 % (max_balls 1, as fitted: 95.1 / 59.5 / 73.2 %); `orange` (251 frames, 322 balls,
+# at its 10,000-window budget): max_balls 3 at min_score 0.211, P 92.1 R 68.3 F1 78.4 %. `white` keeps
+# max_balls 1 and its min_score, which the rule leaves as they were (its first ball is always kept): its
+# validation part is mostly rendered scenes of two balls and robocup_msl frames of several, and `white` is
+# the model for a match, one ball on the field, so the rule's choice there (max_balls 3) would count
+# practice scenes as matches.
+BALLS_AGAIN = ("msl", "orange")
+
+
+def choose_balls_again(name: str, threads: int = 2) -> Dict[str, Any]:
+    """``max_balls`` and ``min_score`` of the bundled ``name`` chosen again on the validation part of its
+    fitted frames by the fit's own rule (``fit._operating``: the best F1 at precision >= 0.95 where that
+    costs at most 0.05 of F1, else the best F1; max_balls among 1 and the 99th percentile of the balls a
+    labelled fitting frame holds), everything else kept; written into its ``model.json``."""
+    from ahcc_native.data.datasets import read_image
+    from ahcc_native.pipeline.bundle import load_bundle
+    from ahcc_native.pipeline.detector import Detector
+    from ahcc_native.train import fit as F
+
+    folder = MODELS / name
+    b = load_bundle(folder)
+    opt = F.FitOptions()
+    fit_items, val = F.fit_split(fitted_items(name), opt.val_fraction, opt.seed)
+    counts = [len(it.boxes) for it in fit_items if len(it.boxes)]
+    many = int(np.searchsorted(np.cumsum(np.bincount(counts)) / max(len(counts), 1), 0.99))
+    runs = F._run(Detector(model=b.with_(max_balls=0, min_score=-1e12)), [read_image(it.path) for it in val], threads)
+    op = F._operating(runs, val, None, 0.0, sorted({1, max(1, many)}), opt.min_precision, opt.max_f1_cost)
+    record = json.loads((folder / "model.json").read_text())
+    record["max_balls"], record["min_score"] = int(op["max_balls"]), float(op["min_score"])
+    record["operating_again"] = {
+        "why": "greedy grouping's one-ball-one-detection rule (2026-12-24); chosen again by the fit's rule on the "
+               "validation part, everything else as fitted",
+        "split": record["validation"]["split"], "level": "object", "iou": 0.5,
+        **{k: op[k] for k in ("max_balls", "min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
+                              "meets_precision")}}
+    (folder / "model.json").write_text(json.dumps(record, indent=1) + "\n")
+    return record["operating_again"]
 
 
 def join_neutral_whites(folder: Path) -> None:

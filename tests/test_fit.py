@@ -258,6 +258,32 @@ def test_operating_point_keeps_the_precision_floor_only_where_it_is_cheap() -> N
     assert op["meets_precision"] and op["precision"] == 1.0 and op["recall"] == 1.0
 
 
+def test_operating_point_counts_one_detection_per_ball() -> None:
+    """The operating point scores the runs as the detector returns them: of a frame's windows, one that
+    holds a better one's centre (here a larger window around the ball, just below it in score) is the
+    same ball and is dropped before max_balls. Its scores lie among the other frames' balls, so no
+    threshold could drop it instead: counted as a second ball it would cost 9 false positives for all
+    10 balls; dropped, max_balls 2 finds every ball with no false one. With a learned score the order
+    is the learned one."""
+    from ahcc_native.data.datasets import Item
+    from ahcc_native.train.fit import _operating, _one_per_ball
+
+    truth = [np.array([[10 + 40 * i, 10, 20, 20]]) for i in range(10)]
+    items = [Item(Path(f"f{i}.jpg"), t) for i, t in enumerate(truth)]
+    empty = np.zeros((0, 3))
+    runs = [(np.vstack([t, [[t[0, 0] - 8, 2, 36, 36]]]).astype(np.int32), np.array([0.5 + 0.04 * i, 0.49 + 0.04 * i]), empty)
+            for i, t in enumerate(truth)]  # the large window: IoU 0.31 with the ball, its centre on the ball
+    op = _operating(runs, items, None, 0.0, [2], 0.95)
+    assert op["recall"] == 1.0 and op["precision"] == 1.0 and op["fp"] == 0
+    feats = np.array([[0.0], [1.0]])
+    learned = [(b, sc, feats) for b, sc, _ in runs]  # a learned score that ranks the large window first
+    op = _operating(learned, items, np.array([4.0]), -2.0, [2], 0.95)
+    assert op["recall"] == 0.0  # the ball is the same ball as a better window: dropped, and the large one misses
+    assert _one_per_ball(runs[0][0], np.array([1, 0])).tolist() == [1]
+    far = np.array([[0, 0, 20, 20], [100, 0, 20, 20]], np.int32)
+    assert _one_per_ball(far, np.array([1, 0])).tolist() == [1, 0]
+
+
 def test_the_precision_floor_is_weighed_against_the_best_f1_of_every_run() -> None:
     """Stage count A's floor point (F1 0.733) is within 0.04 of the other runs' best (B: 0.755) but
     not of A's own best-F1 point (0.783): the rule takes that point, not the floor. (Until 2026-12-21

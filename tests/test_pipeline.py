@@ -423,3 +423,45 @@ def test_native_pipeline_equals_python_orchestration_on_a_full_hd_frame() -> Non
             np.testing.assert_array_equal(getattr(ia, f), getattr(ib, f), err_msg=f"{m} {f}")
         assert [x[:3] for x in ia.bands] == [x[:3] for x in ib.bands], m
         np.testing.assert_allclose(ia.features, ib.features, rtol=1e-12, atol=1e-12)
+
+
+def test_one_ball_one_detection_with_greedy_grouping() -> None:
+    """Greedy grouping returns one detection per ball: of windows that overlap by IoU >= 0.5 or of
+    which one holds the other's centre (a window on part of a ball, or one around it), only the best.
+    On the bundled robocup_msl frame, ``msl`` at min_neighbors 1 finds its ball with three windows
+    (21, 23 and 38 pixels, IoU 0.31-0.58): OpenCV's grouping keeps them all, greedy grouping the best
+    one, natively as in the reference."""
+    from ahcc_native.pipeline.detector import same_ball
+
+    img = sample("robocup_msl/20190606_r2_cam0_20190606_204236.jpg")
+    opts = dict(model="msl", max_balls=0, min_score=-1e12, min_neighbors=1)
+
+    def pairs(dets: list) -> int:
+        bx = [(d.x, d.y, d.w, d.h) for d in dets]
+        return sum(same_ball(a, b) for i, a in enumerate(bx) for b in bx[i + 1:])
+
+    assert pairs(an.Detector(grouping="opencv", **opts).detect(img)) >= 2
+    greedy = an.Detector(**opts).detect(img)
+    assert pairs(greedy) == 0 and len(greedy) >= 2
+    ball = [d for d in greedy if 180 <= d.x <= 200 and 460 <= d.y <= 485]
+    assert len(ball) == 1 and ball[0] == greedy[0], "the best window on the ball, and no other"
+    crop = np.ascontiguousarray(img[420:580, 120:280])
+    a = an.Detector(**opts).detect(crop)
+    c = ref.Detector(**opts).detect(crop)
+    assert [(d.x, d.y, d.w, d.h) for d in a] == [(d.x, d.y, d.w, d.h) for d in c] and len(a) >= 1
+    assert [d.score for d in a] == pytest.approx([d.score for d in c], rel=1e-12, abs=1e-12)
+
+
+@pytest.mark.parametrize("a, b, same", [
+    ((10, 10, 20, 20), (10, 10, 20, 20), True),    # the same window
+    ((0, 0, 40, 40), (25, 25, 10, 10), True),      # a small window inside a large one (IoU 0.06)
+    ((0, 0, 10, 10), (4, 4, 12, 12), True),        # b's window holds a's centre (5, 5)
+    ((0, 0, 10, 10), (5, 0, 10, 10), True),        # b's left edge on a's centre: half-open, inside
+    ((0, 0, 10, 10), (6, 0, 10, 10), False),       # IoU 0.25, neither centre inside the other
+    ((0, 0, 11, 11), (0, 11, 11, 11), False),      # touching, not overlapping
+    ((0, 0, 10, 10), (0, 10, 10, 10), False),
+])
+def test_same_ball_rule(a: tuple, b: tuple, same: bool) -> None:
+    from ahcc_native.pipeline.detector import same_ball
+
+    assert same_ball(a, b) is same and same_ball(b, a) is same

@@ -460,12 +460,22 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         const double inter = ix * iy;
         return inter / (static_cast<double>(a.w) * a.h + static_cast<double>(b.w) * b.h - inter);
     };
+    // whether the centre of b's window lies inside a's (in half pixels, so that it stays exact)
+    const auto holds_centre = [](const BallDetection& a, const BallDetection& b) {
+        const int cx2 = 2 * b.x + b.w, cy2 = 2 * b.y + b.h;
+        return 2 * a.x <= cx2 && cx2 < 2 * (a.x + a.w) && 2 * a.y <= cy2 && cy2 < 2 * (a.y + a.h);
+    };
+    // one ball, one detection: windows that overlap this much, or of which one holds the other's
+    // centre (a window on part of a ball, or one around it with its surroundings), are one ball
+    const auto same_ball = [&](const BallDetection& a, const BallDetection& b) {
+        return iou(a, b) >= p.nms_iou || holds_centre(a, b) || holds_centre(b, a);
+    };
     for (size_t i : order) {
         if (dets[i].score < p.min_score) continue;
         if (p.max_balls > 0 && static_cast<int>(out.size()) >= p.max_balls) break;
         if (p.greedy_groups) {
             bool covered = false;
-            for (const BallDetection& o : out) covered = covered || iou(o, dets[i]) >= p.nms_iou;
+            for (const BallDetection& o : out) covered = covered || same_ball(o, dets[i]);
             if (covered) continue;
         }
         out.push_back(dets[i]);

@@ -20,8 +20,9 @@ that takes a model (``Detector(model=...)``, ``detect(frame, model=...)``, ``ahc
                    largest enlargement of crops for balls smaller than the cascade's window),
                    ``max_windows``, ``rank`` and ``tiles`` (``CandidateRule``)
 ``pipeline``       ``stages`` (a subset of hull, hsv, cascade, hough), ``grouping`` (``"opencv"``:
-                   cv2.groupRectangles; ``"greedy"``: groups without chains, and of two balls that
-                   overlap by IoU >= 0.5 only the better one) and the Detector's numbers:
+                   cv2.groupRectangles; ``"greedy"``: groups without chains, and one detection per
+                   ball: of two that overlap by IoU >= 0.5, or of which one holds the other's centre, only
+                   the better one) and the Detector's numbers:
                    scale_factor, min_neighbors, min_radius, max_radius, margin, min_blob_area,
                    hough_param1, hough_param2, tolerance, and ``field_hue_floor`` (0: the field
                    profile as it is; else each frame's field profile starts at the frame's turf

@@ -76,7 +76,7 @@ from ..engine.cascade import CascadeClassifier
 from .color import SWITCH_V, HsvProfile, PROFILES, get_profile, median_value
 
 __all__ = ["Detection", "turf_hue", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "ANALYSIS_PIXELS",
-           "analysis_scale_for", "detect", "draw", "panel"]
+           "analysis_scale_for", "same_ball", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
 # The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
@@ -158,6 +158,32 @@ class DebugInfo:
     features: np.ndarray = field(default_factory=lambda: np.zeros((0, 10)))
 
 
+#: With greedy grouping, a ball that overlaps a better one by this IoU is dropped (see ``same_ball``; the
+#: C++ pipeline's ``PipelineParams::nms_iou``).
+NMS_IOU = 0.5
+
+
+def holds_centre(a: Sequence[int], b: Sequence[int]) -> bool:
+    """Whether the centre of window ``b`` (``x, y, w, h``) lies inside window ``a`` (half-open, in half
+    pixels, so that it is exact)."""
+    cx2, cy2 = 2 * b[0] + b[2], 2 * b[1] + b[3]
+    return 2 * a[0] <= cx2 < 2 * (a[0] + a[2]) and 2 * a[1] <= cy2 < 2 * (a[1] + a[3])
+
+
+def same_ball(a: Sequence[int], b: Sequence[int]) -> bool:
+    """One ball, one detection (greedy grouping; the C++ pipeline's rule, of which this is the twin): two
+    windows (``x, y, w, h``) are one ball when they overlap by IoU >= ``NMS_IOU`` or one holds the
+    other's centre (a window on part of a ball, or one around it with its surroundings)."""
+    return _iou(a, b) >= NMS_IOU or holds_centre(a, b) or holds_centre(b, a)
+
+
+def _iou(a: Sequence[int], b: Sequence[int]) -> float:
+    ix = max(0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    iy = max(0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    inter = float(ix * iy)
+    return inter / (float(a[2]) * a[3] + float(b[2]) * b[3] - inter)
+
+
 def turf_hue(frame: np.ndarray) -> Optional[int]:
     """The median hue (OpenCV's 0..179) of the saturated pixels (S > 60, V > 40) among every 4th pixel of
     every 4th row of the frame's lower half, where a robot's camera sees its field; None when fewer than
@@ -227,8 +253,9 @@ class Detector:
         candidates: the candidate rule (``bundle.CandidateRule``).
         (A model's learned colour table, ``colour_model``, is the ball colour unless ``profile`` is given.)
         max_balls: at most this many balls per frame (0: no limit); min_score: the score threshold.
-        grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then of
-            two balls overlapping by IoU >= 0.5 only the better one).
+        grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then one
+            detection per ball: of two that overlap by IoU >= 0.5, or of which one holds the other's
+            window centre, only the better one; :func:`same_ball`).
         analysis_scale: colour, field and candidates on every ``f``-th pixel (module docstring, "Large
             frames"); None: :func:`analysis_scale_for` each frame's size; 1: always full resolution.
             A frame smaller than ``f`` on a side is analysed at ``min(H, W)``.

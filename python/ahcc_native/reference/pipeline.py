@@ -19,7 +19,7 @@ from typing import Any, Callable, List, Optional, Tuple
 import numpy as np
 
 from ..pipeline.color import HsvProfile
-from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector, turf_hue
+from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector, same_ball, turf_hue
 from .candidates import band_boxes, box_tiles, candidate_bands, score_features
 from .cascade import CascadeClassifier
 from .colour_lut import colour_lut_mask
@@ -127,15 +127,8 @@ def _upsampled(m: np.ndarray, f: int, shape: Tuple[int, int]) -> np.ndarray:
     return np.ascontiguousarray(m[np.arange(shape[0]) // f][:, np.arange(shape[1]) // f])
 
 
-#: With greedy grouping, a ball that overlaps a better one by this IoU is dropped.
-NMS_IOU = 0.5
-
-
-def _iou(a: Detection, b: Detection) -> float:
-    ix = max(0, min(a.x + a.w, b.x + b.w) - max(a.x, b.x))
-    iy = max(0, min(a.y + a.h, b.y + b.h) - max(a.y, b.y))
-    inter = float(ix * iy)
-    return inter / (float(a.w) * a.h + float(b.w) * b.h - inter)
+def _box(d: Detection) -> Tuple[int, int, int, int]:
+    return d.x, d.y, d.w, d.h
 
 
 def _lround(v: float) -> int:
@@ -325,7 +318,7 @@ class Detector(_Detector):
                 continue
             if self.max_balls and len(kept) >= self.max_balls:
                 break
-            if self.grouping == "greedy" and any(_iou(o[0], t[0]) >= NMS_IOU for o in kept):
+            if self.grouping == "greedy" and any(same_ball(_box(o[0]), _box(t[0])) for o in kept):
                 continue
             kept.append(t)
         found = kept

@@ -686,6 +686,21 @@ def _keep_neighbours(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
     return out
 
 
+def _one_per_ball(boxes: np.ndarray, order: np.ndarray) -> np.ndarray:
+    """``order`` (best first) without the windows that are one ball with a better one kept before them
+    (``pipeline.detector.same_ball``: the pipeline's rule with greedy grouping). The runs of the search
+    below were suppressed in the order of their plain scores; in the learned score's order this drops
+    what the detector with that score would drop (on the exact runs it drops nothing)."""
+    from ..pipeline.detector import same_ball
+
+    keep: List[int] = []
+    rows = boxes.tolist()
+    for i in order.tolist():
+        if not any(same_ball(rows[j], rows[i]) for j in keep):
+            keep.append(i)
+    return np.asarray(keep, np.int64)
+
+
 def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], items: Sequence[Any],
                weights: Optional[np.ndarray], bias: float, max_balls_choices: Sequence[int],
                min_precision: float, max_f1_cost: float = 1.0) -> Dict[str, Any]:
@@ -700,7 +715,7 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
         gts, ds, ss = [], [], []
         for (boxes, plain, feats), it in zip(val_runs, items):
             sc = plain if weights is None else 1.0 / (1.0 + np.exp(-(feats @ weights + bias))) if len(feats) else plain
-            o = np.argsort(-sc, kind="stable")
+            o = _one_per_ball(boxes, np.argsort(-sc, kind="stable"))
             if mb:
                 o = o[:mb]
             gts.append(it.boxes)

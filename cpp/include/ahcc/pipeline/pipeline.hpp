@@ -53,7 +53,8 @@ struct PipelineParams {
     double hough_param1 = 100.0, hough_param2 = 15.0;
     double group_eps = 0.2;
     bool greedy_groups = false;      ///< group_greedy instead of OpenCV's grouping, and the overlap rule below
-    double nms_iou = 0.5;            ///< with greedy groups: a ball overlapping a better one this much (IoU) is dropped
+    double nms_iou = 0.5;            ///< with greedy groups: a ball overlapping a better one this much (IoU), or
+                                     ///< holding its window's centre or held by it, is dropped (one ball, one detection)
     Scorer scorer;
     double min_score = 0.0;          ///< balls scoring below this are dropped
     int max_balls = 0;               ///< at most this many balls, best first (0: no limit)
