@@ -370,6 +370,16 @@ def choose_balls_again(name: str, threads: int = 2) -> Dict[str, Any]:
         **{k: op[k] for k in ("max_balls", "min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image",
                               "meets_precision")}}
     (folder / "model.json").write_text(json.dumps(record, indent=1) + "\n")
+    # the report's figures at the operating point follow it; the fit's own part (the points it tried, its log) stays
+    old = (folder / "report.md").read_text()
+    fit_part = old[old.index(f"# Model `{name}` (ahcc fit)"):] if f"# Model `{name}` (ahcc fit)" in old else ""
+    again = (f"After the fit, max_balls and min_score were chosen again on the validation part by the fit's own "
+             f"rule (`scripts/make_models.py`, `choose_balls_again`: greedy grouping's one detection per ball, "
+             f"2026-12-24): max_balls {op['max_balls']}, min_score {op['min_score']:.4f}; the fit's own choice follows.\n\n")
+    files = F.validation_report(load_bundle(folder), val, ROOT / "out" / "models" / f"{name}-report", again + fit_part,
+                                jobs=threads)
+    for fname, data in files.items():
+        (folder / fname).write_bytes(data)
     return record["operating_again"]
 
 
