@@ -15,6 +15,7 @@ from ahcc_native.pipeline import bundle as B
 from ahcc_native.cli.main import main
 from ahcc_native.train.fit import PRESETS, ball_free_rects, fit, fit_split
 from ahcc_native.data.synth import generate
+from support import SAMPLES, SHARED_DATA, needs_shared_data
 
 
 @pytest.fixture(scope="module")
@@ -384,3 +385,83 @@ def test_candidate_recall_counts_every_set_alike() -> None:
     assert pick["recall"] == pytest.approx(0.5) and pick["uncapped_recall"] == pytest.approx(0.5)
     assert all(t["recall"] == pytest.approx(np.mean(list(t["recall_by_set"].values()))) for t in by_set["rules"])
     assert pooled["chosen"]["recall"] == pytest.approx(4 / 6) and "recall_by_set" not in pooled["chosen"]
+
+
+def test_the_operating_point_search_scores_what_the_detector_returns() -> None:
+    """The search runs its detectors without the one-detection-per-ball rule and applies it itself in
+    the learned score's order: on real frames (``msl`` at min_neighbors 1, the bundled robocup_msl and
+    soccer_posneg samples), its figures at every max_balls equal those of the detector that carries
+    that score and applies the rule itself; the score's own windows are those of a detector without a
+    score. The rule matters on these frames: the unsuppressed runs hold more windows."""
+    from ahcc_native.data.datasets import Item, read_image
+    from ahcc_native.train.fit import _by_plain_score, _operating, _run
+
+    names = ["robocup_msl/20190606_r2_cam0_20190606_204236.jpg", "soccer_posneg/file0Ts34c.jpg", "soccer_posneg/1.jpg"]
+    frames = [read_image(SAMPLES / n) for n in names]
+    boxes = [np.array([[194, 470, 22, 33]]), np.zeros((0, 4), np.int64), np.zeros((0, 4), np.int64)]
+    items = [Item(SAMPLES / n, bx) for n, bx in zip(names, boxes)]
+    b = B.resolve_model("msl")
+    b = b.with_(max_balls=0, min_score=-1e12, params=dict(b.params, min_neighbors=1))
+    search = an.Detector(model=b.with_(scorer=None))
+    search._one_per_ball = False
+    runs = _run(search, frames)
+    plain = _run(an.Detector(model=b.with_(scorer=None)), frames)
+    exact = _run(an.Detector(model=b), frames)
+    assert sum(len(r[0]) for r in runs) > sum(len(r[0]) for r in plain) >= 10
+    assert b.scorer is not None
+    w, bias = np.asarray(b.scorer.weights), b.scorer.bias
+    for mb in (1, 2, 3):
+        got = _operating(runs, items, w, bias, [mb], 0.95)
+        want = _operating(exact, items, None, 0.0, [mb], 0.95)
+        for k in ("precision", "recall", "f1", "tp", "fp", "fn", "max_balls"):
+            assert got[k] == want[k], (mb, k)
+        assert got["min_score"] == pytest.approx(want["min_score"], rel=1e-12)
+    for (b1, s1, f1), (b2, s2, f2) in zip(_by_plain_score(runs), plain):
+        np.testing.assert_array_equal(b1, b2)
+        np.testing.assert_array_equal(s1, s2)
+        np.testing.assert_array_equal(f1, f2)
+
+
+@needs_shared_data
+def test_the_search_order_of_one_detection_per_ball_is_the_learned_one() -> None:
+    """On robocup_msl frames where it matters (training split; ``msl`` at min_neighbors 1): suppressed
+    in the plain scores' order, a frame keeps a window the learned score would have dropped (a 61-pixel
+    window on a ball of 70x76 instead of the 87-pixel one the detector returns), so the search must
+    suppress in the learned score's order itself; so it does, with the detector's result top for top."""
+    from ahcc_native.data import datasets
+    from ahcc_native.train.fit import _one_per_ball, _run
+
+    root = SHARED_DATA / "robocup_msl"
+    by_name = {it.path.name: it for it in datasets.load(root).items}
+    its = [by_name[n] for n in ("20220716_r6_cam0_20220716_071223.jpg", "20220715_r7_cam0_20220715_171127.jpg")]
+    frames = [datasets.read_image(it.path) for it in its]
+    b = B.resolve_model("msl")
+    b = b.with_(max_balls=0, min_score=-1e12, params=dict(b.params, min_neighbors=1))
+    assert b.scorer is not None
+    w, bias = np.asarray(b.scorer.weights), b.scorer.bias
+    search = an.Detector(model=b.with_(scorer=None))
+    search._one_per_ball = False
+    plain = _run(an.Detector(model=b.with_(scorer=None)), frames)
+    exact = _run(an.Detector(model=b), frames)
+    differs = False
+    for (bu, _, fu), (bp, _, fp), (be, _, _) in zip(_run(search, frames), plain, exact):
+        learned = 1.0 / (1.0 + np.exp(-(fu @ w + bias)))
+        np.testing.assert_array_equal(bu[_one_per_ball(bu, np.argsort(-learned, kind="stable"))], be)
+        lp = 1.0 / (1.0 + np.exp(-(fp @ w + bias)))
+        differs = differs or bp[np.argsort(-lp, kind="stable")][:3].tolist() != be[:3].tolist()
+    assert differs, "the frames must show the plain order's suppression going wrong"
+
+
+def test_the_vectorised_same_ball_matrix_is_the_rule() -> None:
+    """``fit._same_ball_matrix`` (the search's vectorised rule) agrees with ``same_ball`` on every pair
+    of 300 random windows, sizes 1-60, with many exact ties of edges and centres."""
+    from ahcc_native.pipeline.detector import same_ball
+    from ahcc_native.train.fit import _same_ball_matrix
+
+    rng = np.random.default_rng(5)
+    bx = np.c_[rng.integers(0, 40, (300, 2)), rng.integers(1, 30, (300, 1)).repeat(2, 1) * rng.integers(1, 3, (300, 2))]
+    m = _same_ball_matrix(bx)
+    rows = bx.tolist()
+    want = np.array([[same_ball(a, b) for b in rows] for a in rows])
+    np.testing.assert_array_equal(m, want)
+    assert 0.05 < want.mean() < 0.95

@@ -473,7 +473,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     for (size_t i : order) {
         if (dets[i].score < p.min_score) continue;
         if (p.max_balls > 0 && static_cast<int>(out.size()) >= p.max_balls) break;
-        if (p.greedy_groups) {
+        if (p.greedy_groups && p.one_per_ball) {
             bool covered = false;
             for (const BallDetection& o : out) covered = covered || same_ball(o, dets[i]);
             if (covered) continue;

@@ -265,6 +265,11 @@ class Detector:
             in view), while ``cx, cy, r`` keep the whole ball, whose centre may lie outside the frame.
     """
 
+    #: With greedy grouping, one detection per ball (:func:`same_ball`). ``ahcc fit``'s operating-point
+    #: search turns it off on its own detectors, to apply the rule itself in the order of the score it
+    #: learns from their windows (``train.fit._one_per_ball``).
+    _one_per_ball: bool = True
+
     def __init__(
         self,
         cascade: Optional[Union[str, "Path"]] = None,
@@ -434,7 +439,8 @@ class Detector:
             self.max_radius, self.min_blob_area, self.scale_factor, self.min_neighbors, self.num_threads,
             self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
             c.rank == "compact", c.tiles, [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
-            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", f, debug)
+            None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", f, debug,
+            self._one_per_ball)
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:
             return dets

@@ -318,7 +318,7 @@ class Detector(_Detector):
                 continue
             if self.max_balls and len(kept) >= self.max_balls:
                 break
-            if self.grouping == "greedy" and any(same_ball(_box(o[0]), _box(t[0])) for o in kept):
+            if self.grouping == "greedy" and self._one_per_ball and any(same_ball(_box(o[0]), _box(t[0])) for o in kept):
                 continue
             kept.append(t)
         found = kept

@@ -44,7 +44,9 @@
    ``min_score`` that give the best F1 among the points with precision >= ``min_precision`` (0.95)
    when that floor costs at most ``max_f1_cost`` (0.05) of the best F1 of every point tried (floor or
    not), else the best F1 (a floor met only by a few detections, recall near zero, is no point a
-   robot can use). Then, by the same rule at that point, which cells a frame over its window budget
+   robot can use). The balls of each point are counted as the detector with its learned score returns
+   them: one detection per ball, in that score's order (``_one_per_ball``). Then, by the same rule at
+   that point, which cells a frame over its window budget
    keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie), and whether a
    group of candidate cells too long for one enlarged crop is cut into tiles (``candidates.tiles``;
    not on a tie).
@@ -686,19 +688,56 @@ def _keep_neighbours(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
     return out
 
 
+def _same_ball_matrix(boxes: np.ndarray) -> np.ndarray:
+    """bool (N, N): which pairs of windows ``x, y, w, h`` are one ball (``pipeline.detector.same_ball``,
+    vectorised: the same IoU in float64 and the same centre test in half pixels)."""
+    from ..pipeline.detector import NMS_IOU
+
+    bx = np.asarray(boxes, np.int64).reshape(-1, 4)
+    x0, y0, w, h = bx[:, 0], bx[:, 1], bx[:, 2], bx[:, 3]
+    x1, y1 = x0 + w, y0 + h
+    ix = np.maximum(0, np.minimum(x1[:, None], x1[None]) - np.maximum(x0[:, None], x0[None]))
+    iy = np.maximum(0, np.minimum(y1[:, None], y1[None]) - np.maximum(y0[:, None], y0[None]))
+    inter = (ix * iy).astype(np.float64)
+    area = w.astype(np.float64) * h
+    with np.errstate(invalid="ignore", divide="ignore"):
+        overlap = inter / (area[:, None] + area[None] - inter) >= NMS_IOU
+    cx2, cy2 = 2 * x0 + w, 2 * y0 + h  # centres in half pixels
+    holds = ((2 * x0[:, None] <= cx2[None]) & (cx2[None] < 2 * x1[:, None]) &
+             (2 * y0[:, None] <= cy2[None]) & (cy2[None] < 2 * y1[:, None]))  # [a, b]: a holds b's centre
+    same: np.ndarray = overlap | holds | holds.T
+    return same
+
+
 def _one_per_ball(boxes: np.ndarray, order: np.ndarray) -> np.ndarray:
     """``order`` (best first) without the windows that are one ball with a better one kept before them
-    (``pipeline.detector.same_ball``: the pipeline's rule with greedy grouping). The runs of the search
-    below were suppressed in the order of their plain scores; in the learned score's order this drops
-    what the detector with that score would drop (on the exact runs it drops nothing)."""
-    from ..pipeline.detector import same_ball
-
+    (``pipeline.detector.same_ball``: the pipeline's rule with greedy grouping). The search's runs keep
+    every group (``Detector._one_per_ball`` off), so that this drops, in the learned score's order,
+    what the detector with that score drops; on runs the detector suppressed itself (the exact runs)
+    it drops nothing."""
+    order = np.asarray(order, np.int64)
+    if len(order) < 2:
+        return order
+    same = _same_ball_matrix(boxes)
+    alive = np.ones(len(same), bool)
     keep: List[int] = []
-    rows = boxes.tolist()
     for i in order.tolist():
-        if not any(same_ball(rows[j], rows[i]) for j in keep):
+        if alive[i]:
             keep.append(i)
+            alive &= ~same[i]
     return np.asarray(keep, np.int64)
+
+
+def _by_plain_score(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]]) -> List[Tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """The runs with one detection per ball in the order of their plain scores, as a detector without a
+    learned score returns them: the windows the score is learned from (a second window on a matched ball
+    would be a negative there)."""
+    out = []
+    for bx, sc, f in runs:
+        k = _one_per_ball(bx, np.argsort(-sc, kind="stable"))
+        k.sort()
+        out.append((bx[k], sc[k], f[k]) if len(f) else (bx, sc, f))
+    return out
 
 
 def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], items: Sequence[Any],
@@ -710,12 +749,14 @@ def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], it
     (the best-F1 point itself), so that ``_by_rule`` can weigh it against other runs' points."""
     from ..evaluate.metrics import object_metrics
 
+    ranked = []  # per frame: its scores and its windows best first, one per ball
+    for boxes, plain, feats in val_runs:
+        sc = plain if weights is None else 1.0 / (1.0 + np.exp(-(feats @ weights + bias))) if len(feats) else plain
+        ranked.append((sc, _one_per_ball(boxes, np.argsort(-sc, kind="stable"))))
     points: List[Dict[str, Any]] = []  # per max_balls: its best-F1 point and its best point at the floor
     for mb in max_balls_choices:
         gts, ds, ss = [], [], []
-        for (boxes, plain, feats), it in zip(val_runs, items):
-            sc = plain if weights is None else 1.0 / (1.0 + np.exp(-(feats @ weights + bias))) if len(feats) else plain
-            o = _one_per_ball(boxes, np.argsort(-sc, kind="stable"))
+        for (boxes, _, _), (sc, o), it in zip(val_runs, ranked, items):
             if mb:
                 o = o[:mb]
             gts.append(it.boxes)
@@ -977,11 +1018,12 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
             st = stages + (("hough",) if hough else ())
             b = base.with_(cascade=casc, cascade_stages=k, stages=st, params=dict(params, min_neighbors=1))
             det = Detector(model=b)
+            det._one_per_ball = False  # every group: _operating applies the rule in the learned score's order
             fr, vr = _run(det, score_frames, threads), _run(det, val_frames, threads)
             for mn in opt.neighbour_choices:
                 # min_neighbors mn keeps the groups of more than mn windows: approximated here by the
                 # neighbour count (feature 0); the chosen point is run again exactly below
-                frm, vrm = _keep_neighbours(fr, mn), _keep_neighbours(vr, mn)
+                frm, vrm = _by_plain_score(_keep_neighbours(fr, mn)), _keep_neighbours(vr, mn)
                 X = [f for (_, _, f) in frm if len(f)]
                 Y = [match(it.boxes, bx, sc)[0] for (bx, sc, f), it in zip(frm, score_items) if len(f)]
                 weights, bias = None, 0.0

@@ -55,6 +55,7 @@ struct PipelineParams {
     bool greedy_groups = false;      ///< group_greedy instead of OpenCV's grouping, and the overlap rule below
     double nms_iou = 0.5;            ///< with greedy groups: a ball overlapping a better one this much (IoU), or
                                      ///< holding its window's centre or held by it, is dropped (one ball, one detection)
+    bool one_per_ball = true;        ///< with greedy groups: apply that rule (off: every group, for ahcc fit's search)
     Scorer scorer;
     double min_score = 0.0;          ///< balls scoring below this are dropped
     int max_balls = 0;               ///< at most this many balls, best first (0: no limit)
