@@ -392,7 +392,9 @@ def test_the_operating_point_search_scores_what_the_detector_returns() -> None:
     the learned score's order: on real frames (``msl`` at min_neighbors 1, the bundled robocup_msl and
     soccer_posneg samples), its figures at every max_balls equal those of the detector that carries
     that score and applies the rule itself; the score's own windows are those of a detector without a
-    score. The rule matters on these frames: the unsuppressed runs hold more windows."""
+    score. The rule matters on these frames: the unsuppressed runs hold more windows. (On these three
+    frames the plain scores' order happens to give the same figures; the robocup_msl frames of the next
+    test, which need shared/data, are ones where it does not.)"""
     from ahcc_native.data.datasets import Item, read_image
     from ahcc_native.train.fit import _by_plain_score, _operating, _run
 
