@@ -25,7 +25,10 @@ this machine, into ``models/models.json``.
 After each fit of ``msl`` and ``orange`` (and with ``--skip-fit --balls-again``), their ``max_balls`` and
 ``min_score`` are chosen again on their validation part (:func:`choose_balls_again`, ``BALLS_AGAIN``).
 
-Usage: python scripts/make_models.py [--only msl orange] [--skip-fit [--balls-again]] [--threads 2]
+With ``--skip-fit --box-again`` the bundles fitted before the mean box take it (:func:`mean_box_again`,
+``BOX_AGAIN``); with ``--balls-again`` too, ``msl`` and ``orange`` then choose their points with it.
+
+Usage: python scripts/make_models.py [--only msl orange] [--skip-fit [--box-again] [--balls-again]] [--threads 2]
 """
 
 from __future__ import annotations
@@ -237,6 +240,8 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--balls-again", action="store_true", help=f"with --skip-fit: choose max_balls and min_score of "
                     f"{' and '.join(BALLS_AGAIN)} again on their validation part (choose_balls_again)")
+    ap.add_argument("--box-again", action="store_true", help=f"with --skip-fit: give {', '.join(BOX_AGAIN)} the mean "
+                    "box (mean_box_again; then --balls-again chooses their points with it)")
     a = ap.parse_args()
 
     index_path = MODELS / "models.json"
@@ -255,6 +260,8 @@ def main() -> None:
                             {"candidates": {"max_windows": WHITE_MAX_WINDOWS, "rank": WHITE_RANK},
                              "pipeline": {"field_hue_floor": WHITE_FIELD_HUE_FLOOR}})
                 join_neutral_whites(MODELS / name)
+        if name in BOX_AGAIN and a.skip_fit and a.box_again:
+            print(json.dumps({name: {"box_again": mean_box_again(name, a.threads)}}), flush=True)
         if name in BALLS_AGAIN and (not a.skip_fit or a.balls_again):
             print(json.dumps({name: {"operating_again": choose_balls_again(name, a.threads)}}), flush=True)
         if name in FITS and (not a.skip_fit or name not in entries):
@@ -360,7 +367,7 @@ def choose_balls_again(name: str, threads: int = 2) -> Dict[str, Any]:
     counts = [len(it.boxes) for it in fit_items if len(it.boxes)]
     many = int(np.searchsorted(np.cumsum(np.bincount(counts)) / max(len(counts), 1), 0.99))
     runs = F._run(Detector(model=b.with_(max_balls=0, min_score=-1e12)), [read_image(it.path) for it in val], threads)
-    op = F._operating(runs, val, None, 0.0, sorted({1, max(1, many)}), opt.min_precision, opt.max_f1_cost)
+    op = F._operating(runs, val, None, 0.0, sorted({1, max(1, many)}), opt.min_precision, opt.max_f1_cost, box=None)
     record = json.loads((folder / "model.json").read_text())
     record["max_balls"], record["min_score"] = int(op["max_balls"]), float(op["min_score"])
     record["operating_again"] = {
@@ -376,11 +383,68 @@ def choose_balls_again(name: str, threads: int = 2) -> Dict[str, Any]:
     again = (f"After the fit, max_balls and min_score were chosen again on the validation part by the fit's own "
              f"rule (`scripts/make_models.py`, `choose_balls_again`: greedy grouping's one detection per ball, "
              f"2026-12-24): max_balls {op['max_balls']}, min_score {op['min_score']:.4f}; the fit's own choice follows.\n\n")
+    if "box_again" in record:
+        ba = record["box_again"]
+        again = ("After the fit, a ball's box became the score-weighted mean of its windows (`scripts/make_models.py`, "
+                 f"`mean_box_again`, 2026-12-24): validation F1 at the point then {100 * ba['best']['f1']:.1f} % with its "
+                 f"best window, {100 * ba['mean']['f1']:.1f} % with the mean. " + again)
     files = F.validation_report(load_bundle(folder), val, ROOT / "out" / "models" / f"{name}-report", again + fit_part,
                                 jobs=threads)
     for fname, data in files.items():
         (folder / fname).write_bytes(data)
     return record["operating_again"]
+
+
+# A ball's box, the score-weighted mean of its windows (2026-12-24): a fit made since writes `box` "mean"
+# (fit.FitOptions.box); the bundles fitted before it take it here (`mean_box_again`), their validation figures
+# with either box recorded, and `msl` and `orange` then have max_balls and min_score chosen again by the
+# fit's rule (`choose_balls_again`). On the validation parts, at the points the bundles had: `msl` F1 76.1 ->
+# 77.1 %, `orange` 78.4 -> 79.9 %, `white` 53.7 -> 54.6 %.
+BOX_AGAIN = ("msl", "orange", "white")
+
+
+def mean_box_again(name: str, threads: int = 2) -> Dict[str, Any]:
+    """The bundled ``name`` with ``pipeline.box`` "mean", everything else kept; its validation part's
+    object figures at its operating point with either box are recorded in ``model.json``
+    (``box_again``), and (unless ``name`` is in ``BALLS_AGAIN``, whose report ``choose_balls_again`` writes)
+    its report is written again."""
+    from ahcc_native.data.datasets import read_image
+    from ahcc_native.evaluate.metrics import object_metrics
+    from ahcc_native.pipeline.bundle import load_bundle
+    from ahcc_native.pipeline.detector import Detector
+    from ahcc_native.train import fit as F
+
+    folder = MODELS / name
+    b = load_bundle(folder)
+    opt = F.FitOptions()
+    _, val = F.fit_split(fitted_items(name), opt.val_fraction, opt.seed)
+    frames = [read_image(it.path) for it in val]
+    figs: Dict[str, Any] = {}
+    for box in ("best", "mean"):
+        det = Detector(model=b.with_(params=dict(b.params, box=box)))
+        found = [det.detect(f) for f in frames]
+        om = object_metrics([it.boxes for it in val],
+                            [np.asarray([(d.x, d.y, d.w, d.h) for d in ds], np.float64).reshape(-1, 4) for ds in found],
+                            [np.asarray([d.score for d in ds], np.float64) for ds in found]).at(-1e18)
+        figs[box] = {k: (round(float(om[k]), 4) if isinstance(om[k], float) else om[k])
+                     for k in ("precision", "recall", "f1", "tp", "fp", "fn")}
+    record = json.loads((folder / "model.json").read_text())
+    record["pipeline"]["box"] = "mean"
+    record["box_again"] = {"why": "a ball's box is the score-weighted mean of its windows (2026-12-24); the "
+                                  "validation part's figures at the operating point with either box",
+                           "split": record["validation"]["split"], "level": "object", "iou": 0.5, **figs}
+    (folder / "model.json").write_text(json.dumps(record, indent=1) + "\n")
+    if name not in BALLS_AGAIN:
+        old = (folder / "report.md").read_text()
+        fit_part = old[old.index(f"# Model `{name}` (ahcc fit)"):] if f"# Model `{name}` (ahcc fit)" in old else old
+        again = ("After the fit, a ball's box became the score-weighted mean of its windows (`scripts/make_models.py`, "
+                 f"`mean_box_again`, 2026-12-24): validation F1 {100 * figs['best']['f1']:.1f} % with its best window, "
+                 f"{100 * figs['mean']['f1']:.1f} % with the mean; the fit's own report follows.\n\n")
+        files = F.validation_report(load_bundle(folder), val, ROOT / "out" / "models" / f"{name}-report", again + fit_part,
+                                    jobs=threads)
+        for fname, data in files.items():
+            (folder / fname).write_bytes(data)
+    return record["box_again"]
 
 
 def join_neutral_whites(folder: Path) -> None:

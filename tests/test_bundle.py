@@ -18,7 +18,7 @@ def _bundle(tmp_path: Path, **changes: object) -> B.ModelBundle:
     base = B.resolve_model("proto")
     table = ColourModel(np.tile(np.arange(256, dtype=np.uint8), LUT_CELLS // 256), 200, "test")
     b = base.with_(name="t", candidates=B.CandidateRule(True, True, 0.2, 2.0, tiles=True), stages=("hsv", "cascade", "hough"),
-                   params=dict(B.PARAM_DEFAULTS, min_neighbors=2, max_radius=40, grouping="greedy"),
+                   params=dict(B.PARAM_DEFAULTS, min_neighbors=2, max_radius=40, grouping="greedy", box="mean"),
                    scorer=B.Scorer(tuple(float(i) for i in range(10)), -3.0), colour=table, max_balls=1, min_score=0.25,
                    record={"description": "a test", "data": {"sets": []}, "validation": {"f1": 0.5},
                            "trained_on": "trained_on.txt"})
@@ -40,6 +40,10 @@ def test_round_trip(tmp_path: Path) -> None:
     assert B.resolve_model(str(out)).name == "t"
     d = an.Detector(model=str(out))
     assert (d.min_neighbors, d.max_radius, d.max_balls, d.min_score, d.grouping) == (2, 40, 1, 0.25, "greedy")
+    assert d.box == "mean"
+    (tmp_path / "nobox").mkdir()  # a bundle written before pipeline.box existed: each ball its best window
+    nobox = B.load_bundle(_write(tmp_path / "nobox", lambda d: d["pipeline"].pop("box")))
+    assert nobox.params["box"] == "best" and an.Detector(model=nobox).box == "best"
     assert d.colour_model is not None and d.stages == ("hsv", "cascade", "hough")
     # explicit arguments override the bundle; a profile replaces its colour table
     d = an.Detector(model=str(out), min_neighbors=4, max_balls=0, profile="indoor", stages=("cascade",))
@@ -96,6 +100,7 @@ def _write(tmp_path: Path, edit: object) -> Path:
     (lambda d: d["pipeline"].update(speed=3), "pipeline.speed: unknown parameter"),
     (lambda d: d["pipeline"].update(min_neighbors=1.5), "pipeline.min_neighbors"),
     (lambda d: d["pipeline"].update(grouping="mean"), "pipeline.grouping"),
+    (lambda d: d["pipeline"].update(box="median"), "pipeline.box: expected one of best, mean"),
     (lambda d: d["pipeline"].update(min_radius=50, max_radius=40), "max_radius must be >= min_radius"),
     (lambda d: d["score"].update(weights=[1, 2]), "score"),
     (lambda d: d["colour_model"].update(threshold=0), "colour_model.threshold"),

@@ -36,7 +36,7 @@ def fitted(scenes: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def test_fit_writes_a_complete_bundle(fitted: Path, scenes: Path) -> None:
     b = B.load_bundle(fitted)
-    assert b.name == "model" and b.cascade.is_file() and b.params["grouping"] == "greedy"
+    assert b.name == "model" and b.cascade.is_file() and b.params["grouping"] == "greedy" and b.params["box"] == "mean"
     assert 1 <= (b.cascade_stages or 0) <= 4 and b.max_balls >= 1
     v = b.record["validation"]
     assert {"precision", "recall", "f1", "split"} <= set(v) and "validation part" in v["split"]
@@ -179,6 +179,8 @@ def test_fit_bad_input(scenes: Path, tmp_path: Path) -> None:
         fit([scenes], out, hue="red", progress=None)
     with pytest.raises(ValueError, match="colour must be one of auto, table, box, got 'red'"):
         fit([scenes], out, colour="red", progress=None)
+    with pytest.raises(ValueError, match="box must be one of best, mean, got 'median'"):
+        fit([scenes], out, box="median", progress=None)
     with pytest.raises(ValueError, match="preset"):
         fit([scenes], out, preset="huge", progress=None)
     assert not out.exists()
@@ -283,6 +285,35 @@ def test_operating_point_counts_one_detection_per_ball() -> None:
     assert _one_per_ball(runs[0][0], np.array([1, 0])).tolist() == [1]
     far = np.array([[0, 0, 20, 20], [100, 0, 20, 20]], np.int32)
     assert _one_per_ball(far, np.array([1, 0])).tolist() == [1, 0]
+
+
+def test_operating_point_counts_the_mean_boxes_the_detector_returns() -> None:
+    """With ``box="mean"`` the operating point counts each ball at the score-weighted mean of its
+    windows (``_ball_boxes``), whatever their scores: here the best window on each ball is too large
+    (IoU 0.44), and the ball's two other windows, one of them below every threshold, pull the mean onto
+    it (IoU 0.69), so every ball is found with the mean and none with the best window. ``box=None``
+    takes the runs as a detector's own balls: nothing dropped, nothing averaged."""
+    from ahcc_native.data.datasets import Item
+    from ahcc_native.train.fit import _ball_boxes, _operating, _one_per_ball
+
+    truth = [np.array([[10 + 60 * i, 10, 20, 20]]) for i in range(6)]
+    items = [Item(Path(f"f{i}.jpg"), t) for i, t in enumerate(truth)]
+    empty = np.zeros((0, 3))
+    runs = []
+    for i, t in enumerate(truth):
+        x = int(t[0, 0])
+        runs.append((np.array([[x - 5, 5, 30, 30], [x + 1, 11, 18, 18], [x, 10, 19, 19]], np.int32),
+                     np.array([0.9, 0.8, 0.01]), empty))
+    assert _operating(runs, items, None, 0.0, [1], 0.95, box="best")["recall"] == 0.0
+    op = _operating(runs, items, None, 0.0, [1], 0.95, box="mean")
+    assert op["recall"] == 1.0 and op["precision"] == 1.0
+    bx, sc, _ = runs[0]
+    order = np.argsort(-sc, kind="stable")
+    keep = _one_per_ball(bx, order)
+    assert keep.tolist() == [0]
+    # corners: x0 (0.9 * 5 + 0.8 * 11 + 0.01 * 10) / 1.71 = 7.84 -> 8, x1 (0.9 * 35 + 0.8 * 29 + 0.01 * 29) / 1.71 -> 32
+    assert _ball_boxes(bx, sc, order, keep)[0].tolist() == [8, 8, 24, 24]
+    assert _operating(runs, items, None, 0.0, [3], 0.95, box=None)["fp"] > 0  # three balls a frame, as given
 
 
 def test_the_precision_floor_is_weighed_against_the_best_f1_of_every_run() -> None:
@@ -407,14 +438,16 @@ def test_the_operating_point_search_scores_what_the_detector_returns() -> None:
     search = an.Detector(model=b.with_(scorer=None))
     search._one_per_ball = False
     runs = _run(search, frames)
-    plain = _run(an.Detector(model=b.with_(scorer=None)), frames)
+    # the score is learned on the windows themselves (their features), each ball's best, not on mean boxes
+    plain = _run(an.Detector(model=b.with_(scorer=None), box="best"), frames)
     exact = _run(an.Detector(model=b), frames)
     assert sum(len(r[0]) for r in runs) > sum(len(r[0]) for r in plain) >= 10
     assert b.scorer is not None
     w, bias = np.asarray(b.scorer.weights), b.scorer.bias
+    assert b.params["box"] == "mean"  # counted at the balls' mean boxes, as the detector returns them
     for mb in (1, 2, 3):
-        got = _operating(runs, items, w, bias, [mb], 0.95)
-        want = _operating(exact, items, None, 0.0, [mb], 0.95)
+        got = _operating(runs, items, w, bias, [mb], 0.95, box="mean")
+        want = _operating(exact, items, None, 0.0, [mb], 0.95, box=None)
         for k in ("precision", "recall", "f1", "tp", "fp", "fn", "max_balls"):
             assert got[k] == want[k], (mb, k)
         assert got["min_score"] == pytest.approx(want["min_score"], rel=1e-12)
@@ -431,7 +464,7 @@ def test_the_search_order_of_one_detection_per_ball_is_the_learned_one() -> None
     window on a ball of 70x76 instead of the 87-pixel one the detector returns), so the search must
     suppress in the learned score's order itself; so it does, with the detector's result top for top."""
     from ahcc_native.data import datasets
-    from ahcc_native.train.fit import _one_per_ball, _run
+    from ahcc_native.train.fit import _ball_boxes, _one_per_ball, _run
 
     root = SHARED_DATA / "robocup_msl"
     by_name = {it.path.name: it for it in datasets.load(root).items}
@@ -448,7 +481,11 @@ def test_the_search_order_of_one_detection_per_ball_is_the_learned_one() -> None
     differs = False
     for (bu, _, fu), (bp, _, fp), (be, _, _) in zip(_run(search, frames), plain, exact):
         learned = 1.0 / (1.0 + np.exp(-(fu @ w + bias)))
-        np.testing.assert_array_equal(bu[_one_per_ball(bu, np.argsort(-learned, kind="stable"))], be)
+        order = np.argsort(-learned, kind="stable")
+        keep = _one_per_ball(bu, order)
+        assert b.params["box"] == "mean"  # the boxes too: the score-weighted means of the balls' windows
+        np.testing.assert_array_equal(_ball_boxes(bu, learned, order, keep)[keep], be)
+        assert not np.array_equal(bu[keep], be) or len(keep) == len(bu)
         lp = 1.0 / (1.0 + np.exp(-(fp @ w + bias)))
         differs = differs or bp[np.argsort(-lp, kind="stable")][:3].tolist() != be[:3].tolist()
     assert differs, "the frames must show the plain order's suppression going wrong"

@@ -434,7 +434,7 @@ def test_one_ball_one_detection_with_greedy_grouping() -> None:
     from ahcc_native.pipeline.detector import same_ball
 
     img = sample("robocup_msl/20190606_r2_cam0_20190606_204236.jpg")
-    opts = dict(model="msl", max_balls=0, min_score=-1e12, min_neighbors=1)
+    opts = dict(model="msl", max_balls=0, min_score=-1e12, min_neighbors=1, box="best")
 
     def pairs(dets: list) -> int:
         bx = [(d.x, d.y, d.w, d.h) for d in dets]
@@ -450,6 +450,77 @@ def test_one_ball_one_detection_with_greedy_grouping() -> None:
     c = ref.Detector(**opts).detect(crop)
     assert [(d.x, d.y, d.w, d.h) for d in a] == [(d.x, d.y, d.w, d.h) for d in c] and len(a) >= 1
     assert [d.score for d in a] == pytest.approx([d.score for d in c], rel=1e-12, abs=1e-12)
+
+
+def test_a_balls_mean_box_is_the_score_weighted_mean_of_its_windows() -> None:
+    """With ``box="mean"`` a ball's box and circle are the score-weighted mean of every window that is
+    that ball (each joining the best ball kept that it is the same ball as, whatever its score), the
+    corners rounded half up; with ``"best"`` they are its best window's. On the bundled robocup_msl
+    frame where ``msl`` sees its ball with three windows (21, 23 and 38 pixels): the mean is computed
+    here from the windows of a detector that keeps every group, it differs from the best window, and
+    native and reference pipelines agree on it."""
+    from ahcc_native.pipeline.detector import mean_window, same_ball
+
+    img = sample("robocup_msl/20190606_r2_cam0_20190606_204236.jpg")
+    opts = dict(model="msl", max_balls=0, min_score=-1e12, min_neighbors=1)
+    every = an.Detector(**opts)
+    every._one_per_ball = False
+    wins = every.detect(img)
+    best = an.Detector(box="best", **opts).detect(img)
+    mean = an.Detector(box="mean", **opts).detect(img)
+    assert len(mean) == len(best) >= 2
+    box = lambda d: (d.x, d.y, d.w, d.h)  # noqa: E731
+    members: dict = {box(b): [b] for b in best}
+    for w in wins:
+        if box(w) not in members:
+            owner = next((b for b in best if same_ball(box(b), box(w))), None)
+            if owner is not None:
+                members[box(owner)].append(w)
+    assert max(len(m) for m in members.values()) >= 3, "the frame must show a ball seen by several windows"
+    for b, m in zip(best, mean):
+        ms = members[box(b)]
+        want = mean_window([(d.x, d.y, d.w, d.h, d.cx, d.cy, d.r) for d in ms], [d.score for d in ms])
+        assert (m.x, m.y, m.w, m.h) == want[:4]
+        assert (m.cx, m.cy, m.r) == pytest.approx(want[4:], rel=1e-12)
+        assert m.score == b.score
+    assert [box(d) for d in mean] != [box(d) for d in best]
+    crop = np.ascontiguousarray(img[420:580, 120:280])
+    a, c = an.Detector(box="mean", **opts).detect(crop), ref.Detector(box="mean", **opts).detect(crop)
+    assert [box(d) for d in a] == [box(d) for d in c] and len(a) >= 1
+    assert [v for d in a for v in (d.cx, d.cy, d.r, d.score)] == pytest.approx([v for d in c for v in (d.cx, d.cy, d.r, d.score)],
+                                                                               rel=1e-12)
+    assert [box(d) for d in a] != [box(d) for d in an.Detector(box="best", **opts).detect(crop)]
+
+
+def test_mean_window_rounds_half_up_and_keeps_the_box_in_its_windows() -> None:
+    """``mean_window``: corners averaged and rounded half up (0.5 -> 1, not Python's banker's 0), so
+    a mean of windows inside a frame stays inside it and at least a pixel wide; weights summing to no
+    more than 0 keep the best window as it is."""
+    from ahcc_native.pipeline.detector import mean_window
+
+    two = [(0, 0, 3, 3, 1.5, 1.5, 1.5), (1, 1, 2, 2, 2.0, 2.0, 1.0)]
+    assert mean_window(two, [1.0, 1.0]) == (1, 1, 2, 2, 1.75, 1.75, 1.25)  # x0 0.5 -> 1, x1 3.0 -> 3
+    one = mean_window([(2, 4, 10, 10, 7.0, 9.0, 5.0)], [0.3])
+    assert one[:4] == (2, 4, 10, 10) and one[4:] == pytest.approx((7.0, 9.0, 5.0), rel=1e-15)
+    assert mean_window(two, [0.0, 0.0]) == two[0]
+    assert mean_window([(0, 0, 1, 1, 0.5, 0.5, 0.5), (1, 0, 1, 1, 1.5, 0.5, 0.5)], [1.0, 1.0])[2] == 1
+    rng = np.random.default_rng(3)
+    for _ in range(500):
+        n = int(rng.integers(1, 6))
+        wins = []
+        for _ in range(n):
+            x, y = int(rng.integers(0, 30)), int(rng.integers(0, 30))
+            w, h = int(rng.integers(1, 31 - x)) if x < 30 else 1, int(rng.integers(1, 31 - y)) if y < 30 else 1
+            wins.append((x, y, w, h, x + w / 2, y + h / 2, w / 2))
+        x, y, w, h, *_ = mean_window(wins, rng.random(n).tolist())
+        assert 0 <= x and 0 <= y and w >= 1 and h >= 1 and x + w <= 31 and y + h <= 31
+
+
+def test_box_is_checked() -> None:
+    with pytest.raises(ValueError, match="box must be one of"):
+        an.Detector(model="msl", box="median")
+    with pytest.raises(ValueError, match="box must be one of"):
+        an.Detector(model="msl", box=1)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("a, b, same", [

@@ -45,6 +45,9 @@ DETECTORS: Dict[str, Dict[str, Any]] = {
     "white-full-resolution": dict(model="white", analysis_scale=1),
     # a border around the frame (boxes clipped back to it), every window kept
     "msl-border": dict(model="msl", border=48, min_score=-1.0, max_balls=0),
+    # every ball kept, each the mean of its windows (the bundle's box) or its best window
+    "msl-mean-boxes": dict(model="msl", min_score=-1.0, max_balls=0, min_neighbors=1, box="mean"),
+    "msl-best-boxes": dict(model="msl", min_score=-1.0, max_balls=0, min_neighbors=1, box="best"),
 }
 
 
@@ -157,6 +160,7 @@ def _edit(key: str, value: str) -> str:
     (_edit("scorer", "2 1.0 2.0 0.0"), "0 or 10 weights"),
     (_edit("colour_lut", "hex 00ff"), "colour_lut"),
     (_edit("grouping", "average"), "grouping must be"),
+    (_edit("box", "median"), "box must be 'best' or 'mean'"),
     (_edit("border", "600"), "border must be in [0, 512]"),
 ])
 def test_a_bad_plan_is_a_clear_error_naming_its_line(tmp_path: Path, text: str, says: str) -> None:
@@ -176,6 +180,21 @@ def test_a_plan_of_six_candidate_values_reads_as_no_tiles(tmp_path: Path) -> Non
     native = _core.stream.PlanDetector(_plan(tmp_path, text.replace(line, line[:-2])))
     for img in SMALL:
         assert np.array_equal(native.detect(img), _array(det.detect(img)))
+
+
+def test_a_plan_without_box_reads_as_the_best_window(tmp_path: Path) -> None:
+    """Plans written before ``box`` existed load, each ball its best window; with ``box mean`` the
+    plan's detector gives the Python detector's mean boxes, which differ from them on these frames."""
+    kw = dict(model="msl", min_score=-1.0, max_balls=0, min_neighbors=1)
+    best, mean = an.Detector(box="best", **kw), an.Detector(box="mean", **kw)
+    text = plan_text(mean)
+    assert "\nbox mean\n" in text
+    old = _core.stream.PlanDetector(_plan(tmp_path, text.replace("\nbox mean\n", "\n")))
+    differs = False
+    for img in SMALL:
+        assert np.array_equal(old.detect(img), _array(best.detect(img)))
+        differs = differs or not np.array_equal(_array(best.detect(img)), _array(mean.detect(img)))
+    assert differs, "the frames must tell the two boxes apart"
 
 
 def test_tiles_reach_the_plan(tmp_path: Path) -> None:

@@ -49,7 +49,7 @@ void bind_pipeline(py::module_& m) {
            double hough_param2, bool cand_colour, bool cand_not_field, double density, double enlarge, double max_windows,
            bool cand_compact, bool cand_tiles,
            const std::vector<double>& score_weights, double score_bias, double min_score, int max_balls, const py::object& colour_lut,
-           bool greedy_groups, int analysis_scale, bool debug, bool one_per_ball) -> py::tuple {
+           bool greedy_groups, int analysis_scale, bool debug, bool one_per_ball, bool mean_box) -> py::tuple {
             const cv::Mat img = mat_u8(frame, "frame", 3);
             ahcc::PipelineParams p;
             p.use_hull = use_hull, p.use_hsv = use_hsv, p.use_cascade = use_cascade, p.use_hough = use_hough;
@@ -64,6 +64,7 @@ void bind_pipeline(py::module_& m) {
             p.candidates.compact = cand_compact, p.candidates.tiles = cand_tiles;
             p.scorer.weights = score_weights, p.scorer.bias = score_bias;
             p.min_score = min_score, p.max_balls = max_balls, p.greedy_groups = greedy_groups, p.one_per_ball = one_per_ball;
+            p.mean_box = mean_box;
             p.analysis_scale = analysis_scale;
             py::array_t<uint8_t, py::array::c_style> lut;
             if (!colour_lut.is_none()) {
@@ -104,7 +105,8 @@ void bind_pipeline(py::module_& m) {
         py::arg("cand_colour"), py::arg("cand_not_field"), py::arg("density"), py::arg("enlarge"), py::arg("max_windows"),
         py::arg("cand_compact"), py::arg("cand_tiles"), py::arg("score_weights"),
         py::arg("score_bias"), py::arg("min_score"), py::arg("max_balls"), py::arg("colour_lut").none(true),
-        py::arg("greedy_groups"), py::arg("analysis_scale"), py::arg("debug"), py::arg("one_per_ball") = true);
+        py::arg("greedy_groups"), py::arg("analysis_scale"), py::arg("debug"), py::arg("one_per_ball") = true,
+        py::arg("mean_box") = false);
     m.def(
         "circle_support",
         [](const py::array& patch, double cx, double cy, double r, double param1) {

@@ -272,6 +272,29 @@ double circle_support(const cv::Mat& patch, double cx, double cy, double r, doub
     return static_cast<double>(hits) / 64.0;
 }
 
+namespace {
+
+/// The score-weighted mean of one ball's windows (``which``: its best first, then the others best
+/// first): the corners averaged and rounded half up (so the box stays inside the frame and at least a
+/// pixel wide), the circle averaged, the best window's score. The best window as it is when the
+/// weights sum to no more than 0. Python's twin: pipeline.detector.mean_window.
+BallDetection mean_ball(const std::vector<BallDetection>& dets, const std::vector<size_t>& which) {
+    double sw = 0.0, x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0, cx = 0.0, cy = 0.0, r = 0.0;
+    for (size_t i : which) {
+        const BallDetection& d = dets[i];
+        const double s = d.score;
+        sw += s, x0 += s * d.x, y0 += s * d.y, x1 += s * (d.x + d.w), y1 += s * (d.y + d.h);
+        cx += s * d.cx, cy += s * d.cy, r += s * d.r;
+    }
+    BallDetection best = dets[which.front()];
+    if (!(sw > 0.0) || !std::isfinite(sw)) return best;
+    const auto half_up = [&](double v) { return static_cast<int>(std::floor(v / sw + 0.5)); };
+    const int bx0 = half_up(x0), by0 = half_up(y0);
+    return BallDetection{bx0, by0, half_up(x1) - bx0, half_up(y1) - by0, cx / sw, cy / sw, r / sw, best.score};
+}
+
+}  // namespace
+
 std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* cascade, const PipelineParams& p,
                                         PipelineDebug* debug) {
     if (bgr.type() != CV_8UC3 || bgr.empty()) throw std::invalid_argument("frame must be a non-empty uint8 (H, W, 3) image");
@@ -470,6 +493,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     const auto same_ball = [&](const BallDetection& a, const BallDetection& b) {
         return iou(a, b) >= p.nms_iou || holds_centre(a, b) || holds_centre(b, a);
     };
+    std::vector<size_t> kept;
     for (size_t i : order) {
         if (dets[i].score < p.min_score) continue;
         if (p.max_balls > 0 && static_cast<int>(out.size()) >= p.max_balls) break;
@@ -479,7 +503,24 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
             if (covered) continue;
         }
         out.push_back(dets[i]);
+        kept.push_back(i);
         if (debug) out_feats.push_back(feats[i]);
+    }
+    if (p.greedy_groups && p.one_per_ball && p.mean_box && !out.empty()) {
+        // every other window (whatever its score) joins the first ball kept that it is the same ball as
+        std::vector<std::vector<size_t>> members(out.size());
+        std::vector<bool> is_kept(dets.size(), false);
+        for (size_t k = 0; k < kept.size(); ++k) members[k].push_back(kept[k]), is_kept[kept[k]] = true;
+        for (size_t i : order) {
+            if (is_kept[i]) continue;
+            for (size_t k = 0; k < out.size(); ++k)
+                if (same_ball(out[k], dets[i])) {
+                    members[k].push_back(i);
+                    break;
+                }
+        }
+        for (size_t k = 0; k < out.size(); ++k)
+            if (members[k].size() > 1) out[k] = mean_ball(dets, members[k]);  // one window: itself, exactly
     }
     if (debug) {  // the masks at the frame's size
         debug->ball_mask = upsampled(ball, f, H, W);

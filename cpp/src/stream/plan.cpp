@@ -30,7 +30,8 @@ const std::set<std::string> kCascadeArrays = {"stage_thresholds", "stage_tree_co
 const std::set<std::string> kKeys = {"name", "stages", "cascade", "ball", "colour_lut", "field", "field_hue_floor",
                                      "margin", "min_radius", "max_radius", "min_blob_area", "scale_factor",
                                      "min_neighbors", "num_threads", "hough_param1", "hough_param2", "candidates",
-                                     "scorer", "min_score", "max_balls", "grouping", "analysis_scale", "border"};
+                                     "scorer", "min_score", "max_balls", "grouping", "box", "analysis_scale",
+                                     "border"};
 
 /// One `key value...` line: its tokens after the key, its number and its raw remainder.
 struct Line {
@@ -306,6 +307,11 @@ Plan parse_plan(const std::string& text, const std::string& source) {
         const Line& l = rd.take("grouping", 1);
         if (l.tokens[0] != "greedy" && l.tokens[0] != "opencv") rd.fail(l, "grouping must be 'greedy' or 'opencv'");
         p.greedy_groups = l.tokens[0] == "greedy";
+    }
+    if (rd.has("box")) {  // a plan written before the key: the best window
+        const Line& l = rd.take("box", 1);
+        if (l.tokens[0] != "best" && l.tokens[0] != "mean") rd.fail(l, "box must be 'best' or 'mean'");
+        p.mean_box = l.tokens[0] == "mean";
     }
     plan.analysis_scale = static_cast<int>(rd.int_key("analysis_scale", 0, 64));
     plan.border = static_cast<int>(rd.int_key("border", 0, 512));

@@ -63,6 +63,7 @@ def detect_balls(
     analysis_scale: int,
     debug: bool,
     one_per_ball: bool = ...,
+    mean_box: bool = ...,
 ) -> Tuple[npt.NDArray[np.float64], Optional[Dict[str, Any]]]: ...
 def circle_support(patch: npt.NDArray[np.uint8], cx: float, cy: float, r: float, param1: float) -> float: ...
 def candidate_bands(

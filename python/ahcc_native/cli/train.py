@@ -54,7 +54,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
 
     r = fit(args.datasets, args.out, preset=args.preset, part=args.part, name=args.name, on_error=args.on_error,
             progress=None if args.quiet else sys.stderr, init=args.init, val_fraction=args.val_fraction,
-            threads=args.threads, seed=args.seed, border=args.border, colour=args.colour)
+            threads=args.threads, seed=args.seed, border=args.border, colour=args.colour, box=args.box)
     v = r.validation
     print(json.dumps({"bundle": str(r.bundle), "seconds": r.seconds, "validation": {k: v.get(k) for k in
                       ("precision", "recall", "f1", "tp", "fp", "fn")}}))
@@ -125,5 +125,8 @@ def add_parsers(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> N
                    help="the candidates' ball colour: auto (the learned colour table or HSV box, whichever keeps more "
                         "balls within the window budget; default), table, or box (the HSV box alone: a table learns "
                         "the ball colours the background lacks, which for a white ball are its tinted pixels only)")
+    f.add_argument("--box", choices=("mean", "best"), default=None,
+                   help="a ball's box: mean (the score-weighted mean of the cascade's windows on it; default) or best "
+                        "(its best-scored window)")
     f.add_argument("--quiet", action="store_true", help="no progress output")
     f.set_defaults(func=cmd_fit)

@@ -22,7 +22,9 @@ that takes a model (``Detector(model=...)``, ``detect(frame, model=...)``, ``ahc
 ``pipeline``       ``stages`` (a subset of hull, hsv, cascade, hough), ``grouping`` (``"opencv"``:
                    cv2.groupRectangles; ``"greedy"``: groups without chains, and one detection per
                    ball: of two that overlap by IoU >= 0.5, or of which one holds the other's centre, only
-                   the better one) and the Detector's numbers:
+                   the better one), ``box`` (with greedy grouping, a ball's box: ``"best"``, its
+                   best-scored window, what a bundle without the key means; ``"mean"``, the
+                   score-weighted mean of its windows) and the Detector's numbers:
                    scale_factor, min_neighbors, min_radius, max_radius, margin, min_blob_area,
                    hough_param1, hough_param2, tolerance, and ``field_hue_floor`` (0: the field
                    profile as it is; else each frame's field profile starts at the frame's turf
@@ -64,6 +66,9 @@ FORMAT = "ahcc-model/1"
 BUNDLE_FILE = "model.json"
 PIPELINE_STAGES = ("hull", "hsv", "cascade", "hough")
 GROUPINGS = ("opencv", "greedy")
+#: A ball's box with greedy grouping (``pipeline.box``): its best-scored window, or the score-weighted
+#: mean of its windows (``detector.mean_window``).
+BOXES = ("best", "mean")
 #: The features of the learned score, in order (``cpp/include/ahcc/pipeline/pipeline.hpp``, score_features).
 SCORE_FEATURES = ("log_neighbours", "ball_disc", "ball_ring", "field_disc", "field_ring", "grey_contrast",
                   "grey_std", "log_width", "centre_y", "hough_support")
@@ -72,8 +77,8 @@ MAX_BORDER = 512
 #: The Detector's numeric parameters a bundle may set, with their defaults.
 PARAM_DEFAULTS: Dict[str, Any] = {"scale_factor": 1.1, "min_neighbors": 3, "min_radius": 6, "max_radius": 160,
                                   "margin": 16, "min_blob_area": 12, "hough_param1": 100.0, "hough_param2": 15.0,
-                                  "tolerance": 0.0, "grouping": "opencv", "field_hue_floor": 0,
-                                  "border": 0}
+                                  "tolerance": 0.0, "grouping": "opencv", "box": "best",
+                                  "field_hue_floor": 0, "border": 0}
 PathLike = Union[str, "os.PathLike[str]"]
 
 
@@ -256,8 +261,13 @@ def load_bundle(path: PathLike) -> ModelBundle:
                 raise BundleError(f"{w}: pipeline.grouping: expected one of {', '.join(GROUPINGS)}, got {v!r}")
             params[k] = v
             continue
+        if k == "box":
+            if v not in BOXES:
+                raise BundleError(f"{w}: pipeline.box: expected one of {', '.join(BOXES)}, got {v!r}")
+            params[k] = v
+            continue
         if k not in _PARAM_RANGES:
-            raise BundleError(f"{w}: pipeline.{k}: unknown parameter (known: grouping, {', '.join(_PARAM_RANGES)})")
+            raise BundleError(f"{w}: pipeline.{k}: unknown parameter (known: grouping, box, {', '.join(_PARAM_RANGES)})")
         lo, hi, integer = _PARAM_RANGES[k]
         params[k] = _number(f"{w}: pipeline.{k}", v, lo, hi, integer)
     if params["max_radius"] < params["min_radius"]:

@@ -57,11 +57,17 @@ ten features of ``bundle.SCORE_FEATURES`` (``reference/candidates.score_features
 confirming circle that lie on a Canny edge (thresholds ``hough_param1 / 2``, ``hough_param1``, dilated
 3x3) of the patch, and ``neighbours`` without ``"hough"``. Detections are sorted by score, then by
 ``(y, x)``; those below ``min_score`` are dropped and at most ``max_balls`` kept (0: all). ``cx, cy, r``
-are the circle's (frame coordinates) or the window's centre and half its width.
+are the circle's (frame coordinates) or the window's centre and half its width. With greedy grouping
+a ball is one detection (:func:`same_ball`); with ``box="mean"`` (a bundle's ``pipeline.box``) its box
+and circle are then the score-weighted mean of every window that is that ball, whatever their scores
+(each joins the best ball kept that it is the same ball as; :func:`mean_window`), rather than those of
+its best window: the cascade's windows on one ball scatter around it in place and size, and the best
+scored of them is not always the best placed.
 """
 
 from __future__ import annotations
 
+import math
 import numbers
 import threading
 from dataclasses import dataclass, field
@@ -73,10 +79,11 @@ import numpy as np
 
 from .._internal.validate import check_image, check_int, check_scale_factor
 from ..engine.cascade import CascadeClassifier
+from .bundle import BOXES  # what a ball's box is with greedy grouping: its best window, or the mean (mean_window)
 from .color import SWITCH_V, HsvProfile, PROFILES, get_profile, median_value
 
 __all__ = ["Detection", "turf_hue", "DebugInfo", "Detector", "STAGES", "ABLATION", "DEFAULT_MODEL", "ANALYSIS_PIXELS",
-           "analysis_scale_for", "same_ball", "detect", "draw", "panel"]
+           "analysis_scale_for", "same_ball", "mean_window", "BOXES", "detect", "draw", "panel"]
 
 STAGES = ("hull", "hsv", "cascade", "hough")
 # The paper's Table 4 rows (its order): HCC, +HSV, +HSV+hull, +Hough (all four).
@@ -177,6 +184,29 @@ def same_ball(a: Sequence[int], b: Sequence[int]) -> bool:
     return _iou(a, b) >= NMS_IOU or holds_centre(a, b) or holds_centre(b, a)
 
 
+def mean_window(windows: Sequence[Tuple[int, int, int, int, float, float, float]],
+                weights: Sequence[float]) -> Tuple[int, int, int, int, float, float, float]:
+    """The score-weighted mean of one ball's windows ``(x, y, w, h, cx, cy, r)``, its best first (the
+    C++ pipeline's ``mean_ball``, of which this is the twin, summing in the same order): the corners
+    averaged and rounded half up, so that the box stays inside the frame and at least a pixel wide, and
+    the circle averaged. The best window as it is when the weights sum to no more than 0."""
+    sw = x0 = y0 = x1 = y1 = cx = cy = r = 0.0
+    for (x, y, w, h, c_x, c_y, rr), s in zip(windows, weights):
+        s = float(s)
+        sw += s
+        x0 += s * x
+        y0 += s * y
+        x1 += s * (x + w)
+        y1 += s * (y + h)
+        cx += s * c_x
+        cy += s * c_y
+        r += s * rr
+    if not (sw > 0.0) or not math.isfinite(sw):
+        return tuple(windows[0])  # type: ignore[return-value]
+    bx0, by0 = math.floor(x0 / sw + 0.5), math.floor(y0 / sw + 0.5)
+    return bx0, by0, math.floor(x1 / sw + 0.5) - bx0, math.floor(y1 / sw + 0.5) - by0, cx / sw, cy / sw, r / sw
+
+
 def _iou(a: Sequence[int], b: Sequence[int]) -> float:
     ix = max(0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
     iy = max(0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
@@ -256,6 +286,8 @@ class Detector:
         grouping: ``"opencv"`` (cv2.groupRectangles) or ``"greedy"`` (``kernels.group_greedy``, then one
             detection per ball: of two that overlap by IoU >= 0.5, or of which one holds the other's
             window centre, only the better one; :func:`same_ball`).
+        box: with greedy grouping, a ball's box: ``"best"`` (its best-scored window) or ``"mean"`` (the
+            score-weighted mean of its windows, :func:`mean_window`); a model that does not say: best.
         analysis_scale: colour, field and candidates on every ``f``-th pixel (module docstring, "Large
             frames"); None: :func:`analysis_scale_for` each frame's size; 1: always full resolution.
             A frame smaller than ``f`` on a side is analysed at ``min(H, W)``.
@@ -291,6 +323,7 @@ class Detector:
         max_balls: Optional[int] = None,
         min_score: Optional[float] = None,
         grouping: Optional[str] = None,
+        box: Optional[str] = None,
         analysis_scale: Optional[int] = None,
         border: Optional[int] = None,
     ) -> None:
@@ -357,6 +390,9 @@ class Detector:
         self.grouping = prm["grouping"] if grouping is None else grouping
         if self.grouping not in ("opencv", "greedy"):
             raise ValueError(f"grouping must be 'opencv' or 'greedy', got {self.grouping!r}")
+        self.box = prm.get("box", "best") if box is None else box
+        if not isinstance(self.box, str) or self.box not in BOXES:
+            raise ValueError(f"box must be one of {', '.join(map(repr, BOXES))}, got {self.box!r}")
         self.analysis_scale = None if analysis_scale is None else check_int("analysis_scale", analysis_scale, minimum=1)
         if self.analysis_scale is not None and self.analysis_scale > 64:
             raise ValueError(f"analysis_scale must be <= 64, got {self.analysis_scale}")
@@ -440,7 +476,7 @@ class Detector:
             self.hough_param1, self.hough_param2, c.colour, c.not_field, c.density, c.enlarge, c.max_windows,
             c.rank == "compact", c.tiles, [] if sc is None else list(sc.weights), 0.0 if sc is None else sc.bias, self.min_score, self.max_balls,
             None if self.colour_model is None else self.colour_model.table, self.grouping == "greedy", f, debug,
-            self._one_per_ball)
+            self._one_per_ball, self.box == "mean")
         dets = [Detection(int(x), int(y), int(w), int(h), cx, cy, r, score) for x, y, w, h, cx, cy, r, score in arr.tolist()]
         if not debug:
             return dets

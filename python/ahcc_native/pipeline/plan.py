@@ -18,8 +18,9 @@ outdoor bounds, widened by the tolerance), ``colour_lut`` (``none`` or ``hex`` a
 ``field`` (six bounds), ``field_hue_floor``, the pipeline's numbers (``margin`` ... ``hough_param2``),
 ``candidates`` (colour not_field density enlarge max_windows compact tiles; a plan without ``tiles``
 reads as 0), ``scorer`` (count, weights,
-bias), ``min_score``, ``max_balls``, ``grouping``, ``analysis_scale`` (0: chosen per frame size) and
-``border`` (black pixels around the frame, ``Detector(border=...)``).
+bias), ``min_score``, ``max_balls``, ``grouping``, ``box`` (``best`` or ``mean``; a plan without it
+reads as ``best``), ``analysis_scale`` (0: chosen per frame size) and ``border`` (black pixels around
+the frame, ``Detector(border=...)``).
 """
 
 from __future__ import annotations
@@ -94,7 +95,7 @@ def plan_text(detector: Any) -> str:
               f"candidates {int(c.colour)} {int(c.not_field)} {float(c.density)!r} {float(c.enlarge)!r} "
               f"{float(c.max_windows)!r} {int(c.rank == 'compact')} {int(c.tiles)}",
               "scorer 0 0.0" if sc is None else f"scorer {len(sc.weights)} {_nums(float(w) for w in sc.weights)} {float(sc.bias)!r}",
-              f"min_score {float(d.min_score)!r}", f"max_balls {d.max_balls}", f"grouping {d.grouping}",
+              f"min_score {float(d.min_score)!r}", f"max_balls {d.max_balls}", f"grouping {d.grouping}", f"box {d.box}",
               f"analysis_scale {0 if d.analysis_scale is None else d.analysis_scale}", f"border {d.border}"]
     return "\n".join(lines) + "\n"
 

@@ -19,7 +19,8 @@ from typing import Any, Callable, List, Optional, Tuple
 import numpy as np
 
 from ..pipeline.color import HsvProfile
-from ..pipeline.detector import GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector, same_ball, turf_hue
+from ..pipeline.detector import (GROUP_EPS, HOUGH_WINDOW, DebugInfo, Detection, Detector as _Detector, mean_window,
+                                 same_ball, turf_hue)
 from .candidates import band_boxes, box_tiles, candidate_bands, score_features
 from .cascade import CascadeClassifier
 from .colour_lut import colour_lut_mask
@@ -313,14 +314,26 @@ class Detector(_Detector):
             found.append((Detection(x, y, w, h, cx, cy, r, score), feats))
         found.sort(key=lambda t: (-t[0].score, t[0].y, t[0].x))
         kept: List[Tuple[Detection, List[float]]] = []
+        one_per_ball = self.grouping == "greedy" and self._one_per_ball
         for t in found:
             if t[0].score < self.min_score:
                 continue
             if self.max_balls and len(kept) >= self.max_balls:
                 break
-            if self.grouping == "greedy" and self._one_per_ball and any(same_ball(_box(o[0]), _box(t[0])) for o in kept):
+            if one_per_ball and any(same_ball(_box(o[0]), _box(t[0])) for o in kept):
                 continue
             kept.append(t)
+        if one_per_ball and self.box == "mean" and kept:
+            # every other window, whatever its score, joins the first ball kept that it is the same ball as
+            members: List[List[Detection]] = [[d] for d, _ in kept]
+            ids = {id(d) for d, _ in kept}
+            for d, _ in found:
+                if id(d) not in ids:
+                    owner = next((j for j, (o, _) in enumerate(kept) if same_ball(_box(o), _box(d))), None)
+                    if owner is not None:
+                        members[owner].append(d)
+            kept = [(Detection(*mean_window([(m.x, m.y, m.w, m.h, m.cx, m.cy, m.r) for m in ms], [m.score for m in ms]),
+                               score=d.score) if len(ms) > 1 else d, fs) for ms, (d, fs) in zip(members, kept)]
         found = kept
         dets = [d for d, _ in found]
         if not debug:

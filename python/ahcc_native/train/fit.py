@@ -45,7 +45,8 @@
    when that floor costs at most ``max_f1_cost`` (0.05) of the best F1 of every point tried (floor or
    not), else the best F1 (a floor met only by a few detections, recall near zero, is no point a
    robot can use). The balls of each point are counted as the detector with its learned score returns
-   them: one detection per ball, in that score's order (``_one_per_ball``). Then, by the same rule at
+   them: one detection per ball, in that score's order (``_one_per_ball``), its box the score-weighted
+   mean of the windows on it (``box``, default ``"mean"``: ``_ball_boxes``). Then, by the same rule at
    that point, which cells a frame over its window budget
    keeps (``candidates.RANKS``: the densest or the most compact; "dense" on a tie), and whether a
    group of candidate cells too long for one enlarged crop is cut into tiles (``candidates.tiles``;
@@ -110,6 +111,7 @@ class FitOptions:
     max_hard_negatives: int = 4000
     border: Union[int, str] = 0       # black pixels scanned around the frame; "auto": from the labels (_border)
     colour: str = "auto"              # the ball colour of the candidates: "auto" (tables or box, judged), "table", "box"
+    box: str = "mean"                 # a ball's box: "mean" of its windows by score, or its "best" window (Detector(box=...))
     threads: Optional[int] = None
     seed: int = 0
 
@@ -125,6 +127,10 @@ class FitOptions:
         if self.border != "auto" and (isinstance(self.border, bool) or not isinstance(self.border, int)
                                       or not 0 <= self.border <= MAX_BORDER):
             raise ValueError(f"border must be 'auto' or an int in 0..{MAX_BORDER}, got {self.border!r}")
+        from ..pipeline.bundle import BOXES
+
+        if self.box not in BOXES:
+            raise ValueError(f"box must be one of {', '.join(BOXES)}, got {self.box!r}")
         if self.colour not in COLOUR_SOURCES:
             raise ValueError(f"colour must be one of {', '.join(COLOUR_SOURCES)}, got {self.colour!r}")
 
@@ -728,10 +734,36 @@ def _one_per_ball(boxes: np.ndarray, order: np.ndarray) -> np.ndarray:
     return np.asarray(keep, np.int64)
 
 
+def _ball_boxes(boxes: np.ndarray, scores: np.ndarray, order: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """``boxes`` with each kept window (``keep``, from ``_one_per_ball`` in ``order``) replaced by the
+    score-weighted mean of the windows that are that ball (``pipeline.detector.mean_window``, the
+    detector's ``box="mean"``): every other window joins the first kept window, in ``order``, that it is
+    the same ball as, whatever its score, as the detector has it."""
+    from ..pipeline.detector import mean_window
+
+    out = np.array(boxes, np.int64).reshape(-1, 4)
+    if len(keep) == 0 or len(keep) == len(out):
+        return out
+    same = _same_ball_matrix(out)
+    members: Dict[int, List[int]] = {int(k): [int(k)] for k in keep}
+    kept = [int(k) for k in keep]
+    for i in np.asarray(order, np.int64).tolist():
+        if i not in members:
+            k = next((k for k in kept if same[k, i]), None)
+            if k is not None:
+                members[k].append(i)
+    for k, ms in members.items():
+        if len(ms) > 1:
+            win = [(int(out[i, 0]), int(out[i, 1]), int(out[i, 2]), int(out[i, 3]), 0.0, 0.0, 0.0) for i in ms]
+            out[k] = mean_window(win, [float(scores[i]) for i in ms])[:4]
+    return out
+
+
 def _by_plain_score(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]]) -> List[Tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """The runs with one detection per ball in the order of their plain scores, as a detector without a
     learned score returns them: the windows the score is learned from (a second window on a matched ball
-    would be a negative there)."""
+    would be a negative there), each ball its best window itself (the features are the window's), not
+    the mean of its windows (``box="mean"``)."""
     out = []
     for bx, sc, f in runs:
         k = _one_per_ball(bx, np.argsort(-sc, kind="stable"))
@@ -742,25 +774,33 @@ def _by_plain_score(runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]]) -
 
 def _operating(val_runs: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]], items: Sequence[Any],
                weights: Optional[np.ndarray], bias: float, max_balls_choices: Sequence[int],
-               min_precision: float, max_f1_cost: float = 1.0) -> Dict[str, Any]:
+               min_precision: float, max_f1_cost: float = 1.0, box: Optional[str] = "best") -> Dict[str, Any]:
     """The best (max_balls, min_score) on the validation runs: the best F1 among points with precision
     >= min_precision whose F1 is within max_f1_cost of the best F1, else the best F1; ties to the
     higher threshold. The point carries ``best_f1`` (the best F1 of every point) and ``unfloored``
-    (the best-F1 point itself), so that ``_by_rule`` can weigh it against other runs' points."""
+    (the best-F1 point itself), so that ``_by_rule`` can weigh it against other runs' points.
+    ``box``: the runs keep every group, and the windows are counted as the detector with that ``box``
+    returns them (one per ball, ``_one_per_ball``; with ``"mean"`` the kept windows' boxes are
+    ``_ball_boxes``); None: the runs are a detector's own balls, counted as they are."""
     from ..evaluate.metrics import object_metrics
 
-    ranked = []  # per frame: its scores and its windows best first, one per ball
+    ranked = []  # per frame: its scores, its balls best first and their boxes
     for boxes, plain, feats in val_runs:
         sc = plain if weights is None else 1.0 / (1.0 + np.exp(-(feats @ weights + bias))) if len(feats) else plain
-        ranked.append((sc, _one_per_ball(boxes, np.argsort(-sc, kind="stable"))))
+        order = np.argsort(-sc, kind="stable")
+        if box is None:
+            ranked.append((sc, order, boxes))
+            continue
+        keep = _one_per_ball(boxes, order)
+        ranked.append((sc, keep, _ball_boxes(boxes, sc, order, keep) if box == "mean" else boxes))
     points: List[Dict[str, Any]] = []  # per max_balls: its best-F1 point and its best point at the floor
     for mb in max_balls_choices:
         gts, ds, ss = [], [], []
-        for (boxes, _, _), (sc, o), it in zip(val_runs, ranked, items):
+        for (sc, o, shown), it in zip(ranked, items):
             if mb:
                 o = o[:mb]
             gts.append(it.boxes)
-            ds.append(boxes[o])
+            ds.append(shown[o])
             ss.append(sc[o])
         om = object_metrics(gts, ds, ss)
         thr, p, r = om.pr_curve()
@@ -967,7 +1007,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         log(f"border: {border} black pixels around the frame ({border_fig.get('cut_balls', '?')} balls cut by the "
             "frame's edge)")
     params = dict(PARAM_DEFAULTS, min_radius=r_lo, max_radius=r_hi, scale_factor=opt.scale_factor, min_neighbors=1,
-                  grouping="greedy", border=border)
+                  grouping="greedy", box=opt.box, border=border)
     base = ModelBundle(name or outdir.name, Path("."), None, lp.ball, lp.field, CandidateRule(enlarge=enlarge),
                        ("hull", "hsv", "cascade"), params)
     # the ball colour: a table learned on half of the labelled fitting frames, its thresholds (and the
@@ -1031,7 +1071,8 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
                     Xc, Yc = np.concatenate(X), np.concatenate(Y).astype(np.float64)
                     if 5 <= Yc.sum() < len(Yc):
                         weights, bias = _logistic(Xc, Yc)
-                op = _operating(vrm, val_items, weights, bias, max_balls_choices, opt.min_precision, opt.max_f1_cost)
+                op = _operating(vrm, val_items, weights, bias, max_balls_choices, opt.min_precision, opt.max_f1_cost,
+                                box=opt.box)
                 choices.append({"stages": k, "hough": hough, "min_neighbors": mn, "weights": weights, "bias": bias, **op})
     best = _by_rule(choices, opt.max_f1_cost, lambda c: -c["stages"])
     log(f"operating point: {best['stages']} stages, min_neighbors {best['min_neighbors']}, Hough "
@@ -1045,7 +1086,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
     # the exact run keeps the rule's verdict: at the floor where the floor was chosen, else the best F1
     exact_cost = opt.max_f1_cost if best["meets_precision"] else 0.0
     exact = _operating(_run(Detector(model=chosen), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
-                       exact_cost)
+                       exact_cost, box=None)
     # the exact run's own threshold (its scores are the scorer's, so no weights are applied again)
     exact_keys = ("min_score", "precision", "recall", "f1", "tp", "fp", "fn", "fp_per_image", "meets_precision")
     best.update({k: exact[k] for k in exact_keys if k in exact})
@@ -1060,7 +1101,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         other = next(r for r in RANKS if r != chosen.candidates.rank)
         alt = chosen.with_(candidates=replace(chosen.candidates, rank=other))
         ex = _operating(_run(Detector(model=alt), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
-                        exact_cost)
+                        exact_cost, box=None)
         runs = {chosen.candidates.rank: exact, other: ex}
         won = _by_rule([dict(op, rank=r) for r, op in runs.items()], exact_cost, lambda op: op["rank"] == "dense")
         pick = won["rank"]
@@ -1079,7 +1120,7 @@ def fit(datasets: Sequence[PathLike], out: PathLike, *, preset: str = "default",
         # tiles on a tie: they cost time)
         alt = chosen.with_(candidates=replace(chosen.candidates, tiles=True))
         ex = _operating(_run(Detector(model=alt), val_frames, threads), val_items, None, 0.0, [best["max_balls"]], opt.min_precision,
-                        exact_cost)
+                        exact_cost, box=None)
         won = _by_rule([dict(current, tiles=False), dict(ex, tiles=True)], exact_cost, lambda op: not op["tiles"])
         if won["tiles"]:
             chosen = alt

@@ -56,6 +56,8 @@ struct PipelineParams {
     double nms_iou = 0.5;            ///< with greedy groups: a ball overlapping a better one this much (IoU), or
                                      ///< holding its window's centre or held by it, is dropped (one ball, one detection)
     bool one_per_ball = true;        ///< with greedy groups: apply that rule (off: every group, for ahcc fit's search)
+    bool mean_box = false;           ///< with that rule: a ball's window and circle are the score-weighted mean of
+                                     ///< the windows that are that ball (its best window first), not its best window
     Scorer scorer;
     double min_score = 0.0;          ///< balls scoring below this are dropped
     int max_balls = 0;               ///< at most this many balls, best first (0: no limit)
