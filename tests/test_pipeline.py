@@ -425,6 +425,28 @@ def test_native_pipeline_equals_python_orchestration_on_a_full_hd_frame() -> Non
         np.testing.assert_allclose(ia.features, ib.features, rtol=1e-12, atol=1e-12)
 
 
+def test_the_field_mask_is_computed_when_the_score_weighs_it() -> None:
+    """Without the hull or the not-field rule the field-colour mask serves only the score, so the
+    pipeline computes it only when the score gives the field's share a weight (or with ``debug``).
+    ``msl`` gives it none: its balls are the same either way; with a weight on the field's share
+    around the window the scores change, and native and reference pipelines agree on them."""
+    img = sample("robocup_msl/20190606_r2_cam0_20190606_204236.jpg")
+    msl = an.pipeline.bundle.resolve_model("msl")
+    assert msl.scorer is not None and msl.scorer.weights[3] == msl.scorer.weights[4] == 0.0
+    assert "hull" not in msl.stages and not msl.candidates.not_field
+    w = list(msl.scorer.weights)
+    w[4] = -3.0
+    plain = msl.with_(max_balls=0, min_score=-1.0, params=dict(msl.params, min_neighbors=1))
+    weighed = plain.with_(scorer=an.pipeline.bundle.Scorer(tuple(w), msl.scorer.bias))
+    a, b = an.Detector(model=weighed).detect(img), ref.Detector(model=weighed).detect(img)
+    assert [d.score for d in a] == pytest.approx([d.score for d in b], rel=1e-12, abs=1e-12) and len(a) >= 3
+    dbg, info = an.Detector(model=weighed).detect(img, debug=True)
+    assert dbg == a and info.features[:, 4].max() > 0, "the field lies around some window"
+    base = an.Detector(model=plain).detect(img)
+    assert sorted(d.score for d in base) != sorted(d.score for d in a)
+    assert an.Detector(model=plain).detect(img, debug=True)[0] == base
+
+
 def test_one_ball_one_detection_with_greedy_grouping() -> None:
     """Greedy grouping returns one detection per ball: of windows that overlap by IoU >= 0.5 or of
     which one holds the other's centre (a window on part of a ball, or one around it), only the best.

@@ -318,9 +318,12 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
     FieldMaskParams field_params = p.field_params;
     field_params.margin = (field_params.margin + f - 1) / f;
 
-    // colour masks: the field's for the hull, the not-field rule and the score; the ball's for the
-    // colour rule and the score (one HSV pass when both are needed)
-    const bool need_field = p.use_hull || (p.use_hsv && rule.not_field) || (p.use_hsv && scored);
+    // colour masks: the field's for the hull, the not-field rule and the score (when the score weighs
+    // the field's share, or its features are asked for); the ball's for the colour rule and the score
+    // (one HSV pass when both are needed). A score that gives the field no weight is the same without
+    // it: its features there add 0 * share, and 0 * 0 is the same zero.
+    const bool field_weighed = scored && (p.scorer.weights[kFieldDisc] != 0.0 || p.scorer.weights[kFieldRing] != 0.0);
+    const bool need_field = p.use_hull || (p.use_hsv && rule.not_field) || (p.use_hsv && (field_weighed || (scored && debug)));
     const bool need_ball = p.use_hsv && (rule.colour || scored);
     cv::Mat green, ball, roi;  // roi empty = the whole frame
     if (need_ball && p.colour_lut) {

@@ -36,6 +36,8 @@ struct Scorer {
 
 /// Number of score features (see score_features).
 constexpr int kScoreFeatures = 10;
+/// The score features that read the field-colour mask: its share on the window's disc and around it.
+constexpr int kFieldDisc = 3, kFieldRing = 4;
 
 /// Parameters of detect_balls; the Python Detector validates them.
 struct PipelineParams {
