@@ -132,3 +132,40 @@ def test_resize_to_more_than_int32_pixels_is_refused(impl: str) -> None:
     for size in ((65, 2**31 - 1), (2**16, 2**16), (2**31 - 1, 2)):
         with pytest.raises(ValueError, match=r"dsize must have at most 2\*\*31 - 1 pixels"):
             mod.resize_linear_exact(g, size)
+
+
+def test_grouping_rectangles_near_the_int32_limits() -> None:
+    # fuzz_image_api crash3 (UBSan): group_rectangles summed two heights of 2**31 - 1 in int (OpenCV's
+    # arithmetic; signed overflow). Sums and differences are now 64-bit and the averages saturate to
+    # int32, natively as in the NumPy reference; rectangles whose sums fit in int32 group as before.
+    import importlib
+
+    import numpy as np
+
+    import ahcc_native as an
+    from ahcc_native import reference as ref
+    from ahcc_native.engine import kernels
+
+    rg = importlib.import_module("ahcc_native.reference.group_rectangles")
+    top = 2**31 - 1
+    cases = [
+        [[0, 0, 101, top], [0, 0, 102, top]],                    # the crash: 101 + (2**31 - 1)
+        [[top - 5, 0, 10, 10], [top - 6, 0, 10, 10], [top - 5, 1, 10, 10]],  # x + w past int32
+        [[-2**31, -2**31, top, top], [-2**31 + 1, -2**31, top, top]],
+        [[top, top, top, top]] * 3,                               # an average float rounds past 2**31
+        [[5, 5, 20, 20], [6, 5, 20, 20], [5, 6, 21, 20], [200, 200, 30, 30]],
+    ]
+    want = {0: [[0, 0, 102, top]], 3: [[top, top, top, top]], 4: [[5, 5, 20, 20]]}
+    for k, rects in enumerate(cases):
+        for mn in (1, 2):
+            got = an.group_rectangles(rects, mn, 0.2)
+            np.testing.assert_array_equal(got, ref.group_rectangles(rects, mn, 0.2), err_msg=f"case {k}")
+            if k in want and mn == 1:
+                assert got.tolist() == want[k], k
+            g, c = kernels.group_greedy(rects, mn - 1, 0.2)
+            rg_g, rg_c = rg.group_greedy(np.asarray(rects, np.int64), mn - 1, 0.2)
+            np.testing.assert_array_equal(g, rg_g)
+            np.testing.assert_array_equal(c, rg_c)
+    # an eps so large that every rectangle is similar: one class, natively and in the reference
+    assert an.group_rectangles([[0, 0, 10, 10]] * 3, 1, 1e308).tolist() == [[0, 0, 10, 10]]
+    assert ref.group_rectangles([[0, 0, 10, 10]] * 3, 1, 1e308).tolist() == [[0, 0, 10, 10]]

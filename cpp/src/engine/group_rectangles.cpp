@@ -3,18 +3,35 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <utility>
 
 namespace ahcc {
 namespace {
 
-bool similar(const cv::Rect& a, const cv::Rect& b, double eps) {
-    const double delta = eps * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
-    return std::abs(a.x - b.x) <= delta && std::abs(a.y - b.y) <= delta &&
-           std::abs(a.x + a.width - b.x - b.width) <= delta && std::abs(a.y + a.height - b.y - b.height) <= delta;
+// Sums and differences of coordinates are taken in 64 bits (and sizes summed as doubles): any int32
+// rectangle is accepted, and for those whose sums fit in 32 bits (every window) the results are
+// OpenCV's, whose int arithmetic overflows beyond them.
+using Wide = long long;
+
+// OpenCV's delta: eps * (min w + min h) / 2.
+double similarity_delta(const cv::Rect& a, const cv::Rect& b, double eps) {
+    return eps * (static_cast<double>(std::min(a.width, b.width)) + std::min(a.height, b.height)) * 0.5;
 }
 
-int round_half_even(float v) { return static_cast<int>(std::lrint(v)); }
+// OpenCV's SimilarRects: every edge within delta of the other's.
+bool similar(const cv::Rect& a, const cv::Rect& b, double eps) {
+    const double delta = similarity_delta(a, b, eps);
+    const auto off = [](Wide u, Wide v) { return static_cast<double>(std::llabs(u - v)); };
+    return off(a.x, b.x) <= delta && off(a.y, b.y) <= delta && off(Wide{a.x} + a.width, Wide{b.x} + b.width) <= delta &&
+           off(Wide{a.y} + a.height, Wide{b.y} + b.height) <= delta;
+}
+
+// cvRound of a float, saturated to int32 (OpenCV's turns a value past it, a coordinate within 64 of
+// 2^31 that float rounds up, into INT_MIN)
+int round_half_even(float v) {
+    return static_cast<int>(std::clamp<long long>(std::llrint(v), std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+}
 
 // Union-find over the similarity relation. Labels are numbered by the first member of each class
 // in input order; which root survives a union, and the order in which similar pairs are found, do not
@@ -66,7 +83,7 @@ int partition(const std::vector<cv::Rect>& rects, double eps, std::vector<int>& 
         for (size_t gb = ga; gb < groups; ++gb) {
             const cv::Rect& sb = rect(order[start[gb]]);
             if (static_cast<double>(sb.width) - static_cast<double>(sa.width) > w_reach) break;
-            const double delta = eps * (std::min(sa.width, sb.width) + std::min(sa.height, sb.height)) * 0.5;
+            const double delta = similarity_delta(sa, sb, eps);
             if (!(delta >= 0.0) || std::abs(static_cast<double>(sa.width) - sb.width) > 2.0 * delta ||
                 std::abs(static_cast<double>(sa.height) - sb.height) > 2.0 * delta)
                 continue;
@@ -110,7 +127,10 @@ void group_rectangles(std::vector<cv::Rect>& rects, int min_neighbors, double ep
     std::vector<int> labels;
     const int nclasses = partition(rects, eps, labels);
     const size_t nc = static_cast<size_t>(nclasses);
-    std::vector<cv::Rect> sums(nc, cv::Rect(0, 0, 0, 0));
+    struct Sum {
+        Wide x = 0, y = 0, width = 0, height = 0;
+    };
+    std::vector<Sum> sums(nc);
     std::vector<int> counts(nc, 0);
     for (size_t i = 0; i < rects.size(); ++i) {
         const size_t c = static_cast<size_t>(labels[i]);
@@ -137,10 +157,11 @@ void group_rectangles(std::vector<cv::Rect>& rects, int min_neighbors, double ep
             const int n2 = counts[j];
             if (j == i || n2 <= min_neighbors) continue;
             const cv::Rect r2 = avg[j];
-            const int dx = static_cast<int>(std::lrint(r2.width * eps));  // saturate_cast<int>(double)
-            const int dy = static_cast<int>(std::lrint(r2.height * eps));
-            inside = r1.x >= r2.x - dx && r1.y >= r2.y - dy && r1.x + r1.width <= r2.x + r2.width + dx &&
-                     r1.y + r1.height <= r2.y + r2.height + dy && (n2 > std::max(3, n1) || n1 < 3);
+            // cvRound(w * eps), bounded so that it stays a 64-bit number for any eps
+            const auto grow = [eps](int w) { return std::llrint(std::clamp(w * eps, -4e18, 4e18)); };
+            const Wide dx = grow(r2.width), dy = grow(r2.height);
+            inside = r1.x >= r2.x - dx && r1.y >= r2.y - dy && Wide{r1.x} + r1.width <= Wide{r2.x} + r2.width + dx &&
+                     Wide{r1.y} + r1.height <= Wide{r2.y} + r2.height + dy && (n2 > std::max(3, n1) || n1 < 3);
         }
         if (!inside) out.push_back(r1);
     }
@@ -159,16 +180,13 @@ std::vector<cv::Rect> group_greedy(const std::vector<cv::Rect>& rects, int min_n
     std::vector<std::vector<int>> nb(n);
     for (size_t i = 0; i < n; ++i) {
         const cv::Rect& a = rects[i];
-        const double reach = eps * (a.width + a.height) + 1.0;
-        const auto lo = std::lower_bound(widths.begin(), widths.end(), static_cast<int>(std::floor(a.width - reach)));
-        const auto hi = std::upper_bound(widths.begin(), widths.end(), static_cast<int>(std::ceil(a.width + reach)));
+        const double reach = eps * (static_cast<double>(a.width) + a.height) + 1.0;
+        const double w_lo = std::floor(a.width - reach), w_hi = std::ceil(a.width + reach);
+        const auto lo = std::lower_bound(widths.begin(), widths.end(), w_lo, [](int w, double v) { return w < v; });
+        const auto hi = std::upper_bound(widths.begin(), widths.end(), w_hi, [](double v, int w) { return v < w; });
         for (auto it = lo; it != hi; ++it) {
             const size_t j = by_w[static_cast<size_t>(it - widths.begin())];
-            const cv::Rect& b = rects[j];
-            const double delta = eps * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
-            if (std::abs(a.x - b.x) <= delta && std::abs(a.y - b.y) <= delta && std::abs(a.x + a.width - b.x - b.width) <= delta &&
-                std::abs(a.y + a.height - b.y - b.height) <= delta)
-                nb[i].push_back(static_cast<int>(j));
+            if (similar(a, rects[j], eps)) nb[i].push_back(static_cast<int>(j));
         }
         std::sort(nb[i].begin(), nb[i].end());
     }

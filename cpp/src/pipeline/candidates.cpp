@@ -53,7 +53,10 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
         int index;    // row-major over the band's grid
     };
     std::vector<CandidateBand> out;
-    std::vector<std::vector<Cell>> dense;
+    // each band's dense cells, in buffers this thread keeps between calls (grown anew for every
+    // frame, they were copied about twice over on the way)
+    thread_local std::vector<std::vector<Cell>> dense;
+    size_t nbands = 0;
     for (long s = min_size; s <= max_size; s *= 2) {
         CandidateBand b;
         b.min_size = static_cast<int>(s);
@@ -63,7 +66,9 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
         const int gw = (W + g - 1) / g;
         const int half = static_cast<int>(s / 2), grow = static_cast<int>(s / 4);
         const bool compact = capped && budget->compact;
-        std::vector<Cell> cells;
+        if (dense.size() <= nbands) dense.emplace_back();
+        std::vector<Cell>& cells = dense[nbands++];
+        cells.clear();
         for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
             const int cy = std::min(y0c + g / 2, H - 1);
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
@@ -93,7 +98,6 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             }
         }
         out.push_back(std::move(b));
-        dense.push_back(std::move(cells));
         if (s > max_size / 2) break;  // the next band would start past max_size (and s * 2 may overflow)
     }
     if (capped) {

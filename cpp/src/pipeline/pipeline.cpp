@@ -346,7 +346,7 @@ std::vector<BallDetection> detect_balls(const cv::Mat& bgr, const Cascade* casca
         if (rule.colour && rule.not_field)
             cv::bitwise_or(ball, ~green, c);
         else if (rule.colour)
-            c = ball.clone();
+            c = roi.empty() ? ball : ball.clone();  // nothing writes into the ball mask's buffer then
         else
             cv::bitwise_not(green, c);
         if (!roi.empty()) cv::bitwise_and(c, roi, c);

@@ -18,7 +18,8 @@ def _similar(r: np.ndarray, i: int, cand: np.ndarray, eps: float) -> np.ndarray:
     """
     x, y, w, h = (r[cand, k] for k in range(4))
     xi, yi, wi, hi = (int(v) for v in r[i])
-    delta = eps * (np.minimum(w, wi) + np.minimum(h, hi)).astype(np.float64) * 0.5
+    with np.errstate(over="ignore"):  # a huge eps: delta inf, every rectangle similar
+        delta = eps * (np.minimum(w, wi) + np.minimum(h, hi)).astype(np.float64) * 0.5
     similar: np.ndarray = (
         (np.abs(x - xi) <= delta)
         & (np.abs(y - yi) <= delta)
@@ -44,7 +45,9 @@ def partition_rects(rects: np.ndarray, eps: float) -> np.ndarray:
     n = len(r)
     order = np.argsort(r[:, 0], kind="stable")
     xs = r[order, 0]
-    reach = np.ceil(np.maximum(eps * (r[:, 2] + r[:, 3]) * 0.5, 0.0)).astype(np.int64) + 1
+    # bounded (a search past every int32 x finds them all) so that a huge eps stays an int64
+    with np.errstate(over="ignore"):
+        reach = np.ceil(np.clip(eps * (r[:, 2] + r[:, 3]) * 0.5, 0.0, 2.0**33)).astype(np.int64) + 1
 
     labels = np.full(n, -1, np.int64)
     nclasses = 0
@@ -82,7 +85,10 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
        appearance).
     3. Each class is averaged: the int sums ``Sx, Sy, Sw, Sh`` of its ``n`` members are
        multiplied by the float32 ``s = 1.0f / n`` in float32 (the int sum is first converted
-       to float32) and rounded half to even (``saturate_cast<int>(float)``).
+       to float32) and rounded half to even (``saturate_cast<int>(float)``). The sums are 64-bit
+       and the rounded values saturate to int32 (OpenCV's int sums overflow, and its rounding turns
+       a value that float carries past 2**31 into INT_MIN): the same results wherever OpenCV's
+       arithmetic stays in int32, as every cascade's windows do.
     4. Classes with ``n <= min_neighbors`` are dropped.
     5. A surviving class i is also dropped when it lies inside another class j with
        ``n_j > min_neighbors`` (j is any other class, whether or not j itself survives this
@@ -104,7 +110,8 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
     counts = np.bincount(labels, minlength=nclasses)
 
     s = np.float32(1.0) / counts.astype(np.float32)
-    avg = np.rint(sums.astype(np.float32) * s[:, None]).astype(np.int64)
+    # saturated to int32 where float rounds a coordinate near 2**31 past it (OpenCV: INT_MIN there)
+    avg = np.clip(np.rint(sums.astype(np.float32) * s[:, None]).astype(np.int64), -2**31, 2**31 - 1)
 
     kept = []
     for i in range(nclasses):
@@ -118,8 +125,8 @@ def group_rectangles(rects: np.ndarray, min_neighbors: int, eps: float = 0.2) ->
             if j == i or n2 <= thr:
                 continue
             x2, y2, w2, h2 = avg[j].tolist()
-            dx = int(np.rint(w2 * eps))
-            dy = int(np.rint(h2 * eps))
+            dx = int(np.rint(np.clip(w2 * eps, -4e18, 4e18)))  # bounded for any eps, as natively
+            dy = int(np.rint(np.clip(h2 * eps, -4e18, 4e18)))
             if (
                 x1 >= x2 - dx
                 and y1 >= y2 - dy
