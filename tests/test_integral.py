@@ -62,3 +62,23 @@ def test_bad_input() -> None:
         an.integral(np.zeros((4, 4, 3), np.uint8))
     with pytest.raises(ValueError, match="gray"):
         an.integral(np.zeros((0, 4), np.uint8))
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (1, 15), (2, 16), (3, 17), (5, 31), (7, 32), (9, 33), (31, 47), (97, 129), (120, 641)])
+@pytest.mark.parametrize("pad", [0, 3])
+def test_integral_split_is_the_plain_integral_split_by_column_parity(shape, pad, simd) -> None:
+    """The cascade's step-2 integrals, written straight into rows split by column parity, equal
+    cv2.integral's sum and squared sum (mod 2^32) split so, and nothing past those columns is written."""
+    from ahcc_native import _core
+
+    rng = np.random.default_rng(shape[0] * 1000 + shape[1])
+    for gray in (rng.integers(0, 256, shape, dtype=np.uint8), np.full(shape, 255, np.uint8)):
+        got_sum, got_sq, half = _core.engine._integral_split(gray, pad)
+        s, q = cv2.integral2(gray, sdepth=cv2.CV_64F)[:2]
+        plain = [(s.astype(np.int64) % 2**32).astype(np.uint32), (q.astype(np.int64) % 2**32).astype(np.uint32)]
+        cols = shape[1] + 1
+        for got, want in zip((got_sum, got_sq), plain):
+            expect = np.full_like(got, 0xA5A5A5A5)
+            expect[:, :(cols + 1) // 2] = want[:, 0::2]
+            expect[:, half:half + cols // 2] = want[:, 1::2]
+            np.testing.assert_array_equal(got, expect)

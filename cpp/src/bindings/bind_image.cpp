@@ -1,4 +1,6 @@
 // Bindings of the image kernels (integral, exact resize, grey conversion) and of the SIMD selection.
+#include <algorithm>
+
 #include <opencv2/imgproc.hpp>
 
 #include "ahcc/engine/cpu_features.hpp"
@@ -27,6 +29,28 @@ void bind_image(py::module_& m) {
             return py::make_tuple(sum, sq, tilted);
         },
         py::arg("gray"));
+    // The cascade's step-2 integrals (integral_split_u32), for its tests: (sum, sqsum) as (H + 1, stride)
+    // uint32 rows, half = (W + 2) / 2 + pad and stride = half + (W + 1) / 2 + pad; the elements the
+    // kernel must not write keep the value 0xA5A5A5A5.
+    m.def(
+        "_integral_split",
+        [](const py::array& gray, int pad) {
+            const cv::Mat g = mat_u8(gray, "gray", 1);
+            if (pad < 0 || pad > 64) throw py::value_error("pad must be in 0..64");
+            if (!g.isContinuous()) throw py::value_error("gray must be C-contiguous");
+            const int half = (g.cols + 2) / 2 + pad, stride = half + (g.cols + 1) / 2 + pad;
+            const auto H = static_cast<py::ssize_t>(g.rows + 1);
+            py::array_t<uint32_t> sum({H, static_cast<py::ssize_t>(stride)}), sq({H, static_cast<py::ssize_t>(stride)});
+            std::fill(sum.mutable_data(), sum.mutable_data() + sum.size(), 0xA5A5A5A5u);
+            std::fill(sq.mutable_data(), sq.mutable_data() + sq.size(), 0xA5A5A5A5u);
+            {
+                py::gil_scoped_release nogil;
+                ahcc::integral_split_u32(g.data, g.step, g.cols, g.rows, sum.mutable_data(), sq.mutable_data(),
+                                         static_cast<size_t>(stride), half);
+            }
+            return py::make_tuple(sum, sq, half);
+        },
+        py::arg("gray"), py::arg("pad") = 0);
     m.def(
         "resize_linear_exact",
         [](const py::array& gray, int width, int height) {

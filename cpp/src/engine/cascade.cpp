@@ -351,7 +351,21 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
     p.pixels.resize(pstride * static_cast<size_t>(roi.height));
     (*job.resizers)[static_cast<size_t>(&L - job.levels->data())]->run(*job.gray, roi, p.pixels.data(), pstride);
     const int half = job.eval->half;
-    if (half > 0) {  // integrate in plain rows, then split them by column parity
+    if (half > 0 && !m.has_tilted) {  // integrate straight into rows split by column parity
+        const size_t ds = static_cast<size_t>(job.stride);
+        // vector kernels read up to 8 elements past a row's last window, plus the window's width
+        const size_t dsize = ds * static_cast<size_t>(roi.height + 1) + 64;
+        if (p.dsum.size() < dsize) {
+            p.dsum.resize(dsize);
+            p.dsqsum.resize(dsize);
+        }
+        integral_split_u32(p.pixels.data(), pstride, roi.width, roi.height, reinterpret_cast<uint32_t*>(p.dsum.data()),
+                           p.dsqsum.data(), ds, half);
+        out.pixels += static_cast<long long>(roi.width) * roi.height;
+        out.pyramid_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return LevelBuffers{p.dsum.data(), p.dsqsum.data(), nullptr};
+    }
+    if (half > 0) {  // with a tilted sum: integrate in plain rows, then split them by column parity
         const size_t ps = pstride + 1, rows = static_cast<size_t>(roi.height + 1);
         if (p.sum.size() < ps * rows + 64) {
             p.sum.resize(ps * rows + 64);

@@ -1,6 +1,7 @@
 #include "ahcc/engine/integral.hpp"
 
 #include "ahcc/engine/cpu_features.hpp"
+#include "integral_split.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -41,6 +42,8 @@ namespace detail {
 void integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, int32_t* sum, uint32_t* sqsum, size_t stride);
 void count_integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* count, size_t stride);
 int split_row_avx2(const uint32_t* src, int cols, uint32_t* even, uint32_t* odd);
+void integral_split_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* sum, uint32_t* sqsum,
+                              size_t stride, int half);
 }
 #endif
 
@@ -83,6 +86,25 @@ void split_columns(const uint32_t* src, size_t src_stride, int cols, int rows, u
             odd[x / 2] = a[x + 1];
         }
         if (x < cols) even[x / 2] = a[x];
+    }
+}
+
+void integral_split_u32(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* sum, uint32_t* sqsum,
+                        size_t stride, int half) {
+#if defined(AHCC_HAVE_AVX2)
+    if (simd_at_least(SimdLevel::avx2)) {
+        detail::integral_split_rows_avx2(src, src_step, cols, rows, sum, sqsum, stride, half);
+        return;
+    }
+#endif
+    const size_t W = static_cast<size_t>(cols), h = static_cast<size_t>(half);
+    detail::split_zero_row(sum, sqsum, W, h);
+    for (int y = 0; y < rows; ++y) {
+        uint32_t* so = sum + static_cast<size_t>(y + 1) * stride;
+        uint32_t* qo = sqsum + static_cast<size_t>(y + 1) * stride;
+        so[0] = 0;
+        qo[0] = 0;
+        detail::split_row_tail(src + static_cast<size_t>(y) * src_step, 0, W, h, 0, 0, so, qo, so - stride, qo - stride);
     }
 }
 

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "integral_split.hpp"
+
 namespace ahcc {
 namespace detail {
 namespace {
@@ -83,6 +85,57 @@ void count_integral_rows_avx2(const uint8_t* src, size_t src_step, int cols, int
             r += s[x] != 0;
             out[x + 1] = up[x + 1] + r;
         }
+    }
+}
+
+// integral_rows_avx2's sum and squared sum with each row written straight into split_columns' layout
+// (see integral_split_u32): sixteen pixels a step, their prefix sums split by parity in registers.
+// Column j of the plain row is element j / 2 of the row's even half (j even) or of its odd half, which
+// starts `half` elements later; pixel x ends plain column x + 1.
+void integral_split_rows_avx2(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* sum, uint32_t* sqsum,
+                              size_t stride, int half) {
+    const size_t W = static_cast<size_t>(cols), h = static_cast<size_t>(half);
+    split_zero_row(sum, sqsum, W, h);
+    const auto odd_lanes = [](__m256i a, __m256i b) {  // lanes 0, 2, 4, 6 of a, then of b
+        const __m256 v = _mm256_shuffle_ps(_mm256_castsi256_ps(a), _mm256_castsi256_ps(b), _MM_SHUFFLE(2, 0, 2, 0));
+        return _mm256_permute4x64_epi64(_mm256_castps_si256(v), _MM_SHUFFLE(3, 1, 2, 0));
+    };
+    const auto even_lanes = [](__m256i a, __m256i b) {  // lanes 1, 3, 5, 7 of a, then of b
+        const __m256 v = _mm256_shuffle_ps(_mm256_castsi256_ps(a), _mm256_castsi256_ps(b), _MM_SHUFFLE(3, 1, 3, 1));
+        return _mm256_permute4x64_epi64(_mm256_castps_si256(v), _MM_SHUFFLE(3, 1, 2, 0));
+    };
+    const auto add_store = [](uint32_t* out, const uint32_t* up, __m256i v) {
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+                            _mm256_add_epi32(v, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(up))));
+    };
+    for (int y = 0; y < rows; ++y) {
+        const uint8_t* s = src + static_cast<size_t>(y) * src_step;
+        uint32_t* so = sum + static_cast<size_t>(y + 1) * stride;
+        uint32_t* qo = sqsum + static_cast<size_t>(y + 1) * stride;
+        const uint32_t* si = so - stride;
+        const uint32_t* qi = qo - stride;
+        so[0] = 0;
+        qo[0] = 0;
+        __m256i cs = _mm256_setzero_si256(), cq = _mm256_setzero_si256();
+        size_t x = 0;
+        for (; x + 16 <= W; x += 16) {
+            const __m256i va = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(s + x)));
+            const __m256i vb = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(s + x + 8)));
+            const __m256i sa = _mm256_add_epi32(prefix8(va), cs);
+            const __m256i sb = _mm256_add_epi32(prefix8(vb), last_lane(sa));
+            const __m256i qa = _mm256_add_epi32(prefix8(_mm256_mullo_epi32(va, va)), cq);
+            const __m256i qb = _mm256_add_epi32(prefix8(_mm256_mullo_epi32(vb, vb)), last_lane(qa));
+            cs = last_lane(sb);
+            cq = last_lane(qb);
+            // plain columns x + 1 .. x + 16: the odd ones (x + 1, x + 3, ...) are odd-half elements x / 2 ..,
+            // the even ones (x + 2, ..., x + 16) even-half elements x / 2 + 1 ..
+            add_store(so + h + x / 2, si + h + x / 2, odd_lanes(sa, sb));
+            add_store(qo + h + x / 2, qi + h + x / 2, odd_lanes(qa, qb));
+            add_store(so + x / 2 + 1, si + x / 2 + 1, even_lanes(sa, sb));
+            add_store(qo + x / 2 + 1, qi + x / 2 + 1, even_lanes(qa, qb));
+        }
+        split_row_tail(s, x, W, h, static_cast<uint32_t>(_mm256_cvtsi256_si32(cs)), static_cast<uint32_t>(_mm256_cvtsi256_si32(cq)),
+                       so, qo, si, qi);
     }
 }
 

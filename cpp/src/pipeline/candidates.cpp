@@ -74,6 +74,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
             const int oy0 = std::max(cy - half - grow, 0), oy1 = static_cast<int>(std::min<long>(cy - half + s + grow, H));
             const uint32_t *w0 = row(wy0), *w1 = row(wy1), *o0 = row(oy0), *o1 = row(oy1);
+            if (w1[W] == w0[W]) continue;  // no candidate pixel in these rows: every cell of the row has n == 0
             const double wh = static_cast<double>(wy1 - wy0), oh = static_cast<double>(oy1 - oy0);
             // a cell whose window and ring lie inside the mask's columns: the same sums without clipping
             const double inner_area = static_cast<double>(s) * wh, inner_floor = density * inner_area;

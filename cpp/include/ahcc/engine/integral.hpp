@@ -36,4 +36,11 @@ void count_integral_u32(const uint8_t* src, size_t src_step, int cols, int rows,
 /// element `half`. Needs half >= (cols + 1) / 2 and dst_stride >= half + cols / 2.
 void split_columns(const uint32_t* src, size_t src_stride, int cols, int rows, uint32_t* dst, size_t dst_stride, int half);
 
+/// @brief integral_u32's sum and squared sum (no tilted sum) written straight into split_columns'
+/// layout: equal to integral_u32 into plain rows of cols + 1 elements followed by split_columns of
+/// those cols + 1 columns and rows + 1 rows, without the plain rows. Needs half >= (cols + 2) / 2
+/// and stride >= half + (cols + 1) / 2; elements past those columns are not written.
+void integral_split_u32(const uint8_t* src, size_t src_step, int cols, int rows, uint32_t* sum, uint32_t* sqsum,
+                        size_t stride, int half);
+
 }  // namespace ahcc
