@@ -223,3 +223,35 @@ def test_sheet_and_new_arguments(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert "100% of them into 10 real frames" in said and (tmp_path / "c.png").is_file()
     assert main(["synth", "--out", str(out), "--n", "0", "--sheet", str(tmp_path / "only.png")]) == 0
     assert (tmp_path / "only.png").is_file()
+
+
+def test_on_field_and_max_balls(tmp_path: Path) -> None:
+    """``on_field``: balls stand on the turf, so a real frame without field pixels never carries them
+    (its crops are drawn again, then the scene is a rendered field); ``max_balls`` caps each scene's."""
+    from ahcc_native.pipeline.color import PROFILES
+
+    grey = tmp_path / "grey"
+    (grey / "negative").mkdir(parents=True)
+    (grey / "positive").mkdir()
+    for k in range(6):  # a hall without a field: walls and a ceiling
+        cv2.imwrite(str(grey / "negative" / f"n{k}.jpg"), np.full((300, 400, 3), 60 + 20 * k, np.uint8))
+    frames = synth.backdrops([grey])
+    field = PROFILES["field"]
+
+    def green_share(img: np.ndarray) -> float:
+        hsv = cv2.cvtColor(img, cv2.COLOR_BGR2HSV)
+        return float((cv2.inRange(hsv, np.array(field.lower, np.uint8), np.array(field.upper, np.uint8)) > 0).mean())
+
+    kw = dict(negatives=0.0, backgrounds=frames, real_share=1.0, keep_balls=False)
+    off = synth.generate(tmp_path / "off", 6, "white", seed=5, **kw)
+    on = synth.generate(tmp_path / "on", 6, "white", seed=5, on_field=True, max_balls=1, **kw)
+    off_items, on_items = ds.load(off).items, ds.load(on).items
+    assert max(green_share(ds.read_image(it.path)) for it in off_items) < 0.05  # balls rendered into the grey hall
+    assert min(green_share(ds.read_image(it.path)) for it in on_items) > 0.3   # rendered fields instead
+    assert [len(it.boxes) for it in on_items] == [1] * 6
+    many = synth.generate(tmp_path / "many", 12, "white", seed=5, negatives=0.0, max_balls=4)
+    assert max(len(it.boxes) for it in ds.load(many).items) > 2
+    with pytest.raises(ValueError, match="max_balls"):
+        synth.generate(tmp_path / "bad", 1, "white", max_balls=0)
+    with pytest.raises(TypeError, match="on_field"):
+        synth.generate(tmp_path / "bad", 1, "white", on_field=1)

@@ -83,7 +83,8 @@ def cmd_synth(args: argparse.Namespace) -> int:
     real = backdrops(args.backgrounds, "train") if args.backgrounds else ()
     out = generate(args.out, args.n, args.ball, args.seed, (args.width, args.height), args.negatives,
                    patterns=args.patterns, backgrounds=real, real_share=args.real_share,
-                   keep_balls=not args.clear_of_balls, show_progress=not args.no_progress)
+                   keep_balls=not args.clear_of_balls, show_progress=not args.no_progress, max_balls=args.max_balls,
+                   on_field=args.on_field)
     where = f", {args.real_share:.0%} of them into {len(real)} real frames" if real else ""
     print(f"{args.n} {args.ball}-ball scenes (seed {args.seed}{where}) written to {out}/images, YOLO labels in {out}/labels")
     if args.sheet:
@@ -288,6 +289,10 @@ def add_parsers(sub: Any) -> None:
                    help="crop the real frames clear of their labelled balls: only the rendered balls are labels")
     s.add_argument("--sheet", metavar="PNG", help="also write a picture sheet (frames and ball crops) to this file; "
                                                   "with --n 0, only the sheet of the --out folder")
+    s.add_argument("--max-balls", type=int, default=2, help="rendered balls a scene holds at most (default 2)")
+    s.add_argument("--on-field", action="store_true",
+                   help="balls stand on the turf: real frames' crops without field pixels are drawn again, and scenes "
+                        "without a real frame are rendered fields, never clutter")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_synth)
 

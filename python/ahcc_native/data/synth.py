@@ -437,7 +437,7 @@ def _crop_backdrop(rng: np.random.Generator, img: np.ndarray, boxes: np.ndarray,
 def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0, size: Tuple[int, int] = (640, 480),
              negatives: float = 0.15, quality: int = 92, patterns: Sequence[str] = ("pentagons",),
              backgrounds: Sequence[Tuple[Union[str, Path], np.ndarray]] = (), real_share: float = 0.7,
-             keep_balls: bool = True, show_progress: bool = False) -> Path:
+             keep_balls: bool = True, show_progress: bool = False, max_balls: int = 2, on_field: bool = False) -> Path:
     """Write ``n`` scenes as ``out/images/synth_<ball>_<seed>_<i>.jpg`` + ``out/labels/*.txt`` + ``classes.txt``.
 
     A fraction ``negatives`` of the scenes (every scene whose own generator draws below it) has no
@@ -446,8 +446,11 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
     renders into a random crop of one of those real frames, keeping the balls it shows as labels
     (``keep_balls=False``: a crop clear of them, so that only rendered balls are labels; a scene
     whose frame has no such crop is rendered on a synthetic background).
-    These choices come from a second generator ``default_rng([seed, i, 1])``, so the defaults give
-    the same scenes as before they existed. Returns ``out``.
+    A scene holds 1..``max_balls`` rendered balls. With ``on_field`` they stand on the turf, as a robot's
+    camera sees them: a real frame's crop that shows no field-coloured pixel is drawn again (up to ten
+    times, then the scene is a rendered field), and a scene without a real frame is a rendered field,
+    never clutter. These choices come from a second generator ``default_rng([seed, i, 1])``, so the
+    defaults give the same scenes as before they existed. Returns ``out``.
     """
     from .._internal.validate import check_int
     from .datasets import read_image
@@ -455,6 +458,9 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
 
     n = check_int("n", n, minimum=1)
     seed = check_int("seed", seed, minimum=0)
+    max_balls = check_int("max_balls", max_balls, minimum=1)
+    if not isinstance(on_field, bool):
+        raise TypeError(f"on_field must be a bool, got {type(on_field).__name__}")
     if ball not in BALLS:
         raise ValueError(f"ball must be one of {', '.join(BALLS)}, got {ball!r}")
     if not 0.0 <= float(negatives) <= 1.0:
@@ -482,7 +488,15 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
         if backgrounds and pick.random() < real_share:
             path, bxs = backgrounds[int(pick.integers(0, len(backgrounds)))]
             backdrop = _crop_backdrop(pick, read_image(path), bxs, (W, H), keep_balls)
-        img, boxes = render_scene(rng, ball, (W, H), negative=neg, pattern=pattern, backdrop=backdrop)
+            for _ in range(10 if on_field else 0):  # a crop that shows the field for the balls to stand on
+                if backdrop is not None and len(_field_points(backdrop.image)):
+                    break
+                path, bxs = backgrounds[int(pick.integers(0, len(backgrounds)))]
+                backdrop = _crop_backdrop(pick, read_image(path), bxs, (W, H), keep_balls)
+            if on_field and (backdrop is None or not len(_field_points(backdrop.image))):
+                backdrop = None
+        img, boxes = render_scene(rng, ball, (W, H), background="field" if on_field and backdrop is None else None,
+                                  max_balls=max_balls, negative=neg, pattern=pattern, backdrop=backdrop)
         stem = f"synth_{ball}_{seed}_{i:05d}"
         if not cv2.imwrite(str(root / "images" / (stem + ".jpg")), img, [cv2.IMWRITE_JPEG_QUALITY, int(quality)]):
             raise ValueError(f"out: cannot write {root / 'images' / (stem + '.jpg')}")
