@@ -251,7 +251,8 @@ def test_on_field_and_max_balls(tmp_path: Path) -> None:
     assert [len(it.boxes) for it in on_items] == [1] * 6
     many = synth.generate(tmp_path / "many", 12, "white", seed=5, negatives=0.0, max_balls=4)
     assert max(len(it.boxes) for it in ds.load(many).items) > 2
-    with pytest.raises(ValueError, match="max_balls"):
-        synth.generate(tmp_path / "bad", 1, "white", max_balls=0)
+    for bad in (0, synth.MAX_BALLS + 1):
+        with pytest.raises(ValueError, match="max_balls"):
+            synth.generate(tmp_path / "bad", 1, "white", max_balls=bad)
     with pytest.raises(TypeError, match="on_field"):
         synth.generate(tmp_path / "bad", 1, "white", on_field=1)

@@ -35,9 +35,11 @@ from typing import Any, List, Optional, Sequence, Tuple, Union
 import cv2
 import numpy as np
 
-__all__ = ["BALLS", "BACKGROUNDS", "PATTERNS", "Backdrop", "backdrops", "render_scene", "generate", "sheet"]
+__all__ = ["BALLS", "BACKGROUNDS", "MAX_BALLS", "PATTERNS", "Backdrop", "backdrops", "render_scene", "generate", "sheet"]
 
 BALLS = ("orange", "white")
+#: The most rendered balls ``generate`` puts in one scene.
+MAX_BALLS = 20
 BACKGROUNDS = ("field", "clutter")
 #: what a white ball wears: a 32-panel ball's black pentagons, a modern design's few large patches
 #: and curved bands, coloured pentagons, or nothing
@@ -446,7 +448,7 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
     renders into a random crop of one of those real frames, keeping the balls it shows as labels
     (``keep_balls=False``: a crop clear of them, so that only rendered balls are labels; a scene
     whose frame has no such crop is rendered on a synthetic background).
-    A scene holds 1..``max_balls`` rendered balls. With ``on_field`` they stand on the turf, as a robot's
+    A scene holds 1..``max_balls`` (at most ``MAX_BALLS``) rendered balls. With ``on_field`` they stand on the turf, as a robot's
     camera sees them: a real frame's crop that shows no field-coloured pixel is drawn again (up to ten
     times, then the scene is a rendered field), and a scene without a real frame is a rendered field,
     never clutter. These choices come from a second generator ``default_rng([seed, i, 1])``, so the
@@ -459,6 +461,8 @@ def generate(out: Union[str, Path], n: int, ball: str = "orange", seed: int = 0,
     n = check_int("n", n, minimum=1)
     seed = check_int("seed", seed, minimum=0)
     max_balls = check_int("max_balls", max_balls, minimum=1)
+    if max_balls > MAX_BALLS:
+        raise ValueError(f"max_balls must be at most {MAX_BALLS}, got {max_balls}")
     if not isinstance(on_field, bool):
         raise TypeError(f"on_field must be a bool, got {type(on_field).__name__}")
     if ball not in BALLS:
