@@ -32,6 +32,23 @@ def test_bands_equal_reference(shape: tuple, sizes: tuple, density: float) -> No
         np.testing.assert_array_equal(x[3], y[3])
 
 
+@pytest.mark.parametrize("density", [1 / 16, 0.25, 0.5, 15 / 16])
+@pytest.mark.parametrize("cap, rank", [(0.0, "dense"), (3000.0, "dense"), (3000.0, "compact")])
+def test_one_pixel_grids_equal_reference_at_the_density_floor(density: float, cap: float, rank: str) -> None:
+    """Bands of sizes 4-7 have a grid of one pixel, whose inner cells are counted four at a time: sparse
+    random masks put many 4x4 windows exactly on ``density * 16`` pixels, the floor that keeps a cell,
+    and cells at every column offset from the frame's edges (widths 64 .. 71)."""
+    rng = np.random.default_rng(int(density * 16) + int(cap))
+    for w in range(64, 72):
+        m = np.where(rng.random((37, w)) < density, 255, 0).astype(np.uint8)
+        a = native.candidate_bands(m, 4, 30, density, 12, 1.2, cap, rank)
+        b = ref.candidate_bands(m, 4, 30, density, 12, 1.2, cap, rank)
+        assert [x[:3] for x in a] == [x[:3] for x in b] and a[0][2] == 1
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x[3], y[3])
+        assert 0 < (a[0][3] > 0).mean() < 1  # the floor keeps some cells and drops others
+
+
 @pytest.mark.parametrize("rank", ["dense", "compact"])
 @pytest.mark.parametrize("cap", [1.0, 500.0, 4000.0, 1e9])
 @pytest.mark.parametrize("window, sf", [(24, 1.1), (12, 1.25)])

@@ -120,6 +120,26 @@ def test_native_equals_reference_on_the_analysis_image(stages: tuple, scale: int
     assert all(step % scale == 0 for _, _, step, _ in ia.bands)
 
 
+@pytest.mark.parametrize("scale", [2, 3, 4, 5])
+def test_analysis_image_at_every_width_modulo_the_scale(scale: int) -> None:
+    """Each frame width modulo the scale, so that the analysis image's last column is sometimes past
+    the frame's last pixel column (it then takes the last column): the colour mask, read on the
+    analysis image and shown at the frame's size, is the reference's; noise makes every pixel count."""
+    clamped = 0
+    for extra in range(scale):
+        w = 8 * scale + extra
+        img = np.random.default_rng(w).integers(0, 256, (3 * scale + extra, w, 3), dtype=np.uint8)
+        img[:, -1] = (0, 120, 250)  # the last column is ball-coloured, its neighbour random
+        kw = dict(stages=("hsv",), min_blob_area=1, analysis_scale=scale, model="orange")
+        _, ia = an.Detector(**kw).detect(img, debug=True)
+        _, ib = ref.Detector(**kw).detect(img, debug=True)
+        np.testing.assert_array_equal(ia.ball_mask, ib.ball_mask)
+        if scale * (-(-w // scale) - 1) + scale // 2 > w - 1:  # the last analysis column is the frame's last
+            clamped += 1
+            assert ia.ball_mask[:, -1].all()
+    assert clamped >= 1
+
+
 @pytest.mark.parametrize("h, w, f", [(480, 640, 1), (608, 800, 1), (360, 640, 1), (720, 1280, 2), (1080, 1920, 3),
                                      (2160, 3840, 5), (960, 1280, 2), (1, 1_000_000, 1), (3, 3, 1)])
 def test_analysis_scale_for_frame_sizes(h: int, w: int, f: int) -> None:

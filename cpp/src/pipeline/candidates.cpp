@@ -11,6 +11,10 @@
 #include <memory>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "ahcc/engine/integral.hpp"
 
 namespace ahcc {
@@ -46,6 +50,8 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     if (capped && (budget->window < 1 || !(budget->scale_factor > 1.0))) throw std::invalid_argument("band budget: bad window or scale factor");
     const int H = cand.rows, W = cand.cols;
     const std::unique_ptr<uint32_t[]> S = mask_integral(cand);
+    // every count fits an int32 lane (the SSE2 cells below compare them signed)
+    [[maybe_unused]] const bool small_counts = static_cast<long long>(H) * W < (1LL << 31);
     const size_t stride = static_cast<size_t>(W) + 1;
     const auto row = [&](int y) { return S.get() + static_cast<size_t>(y) * stride; };
     struct Cell {
@@ -76,19 +82,11 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             const uint32_t *w0 = row(wy0), *w1 = row(wy1), *o0 = row(oy0), *o1 = row(oy1);
             if (w1[W] == w0[W]) continue;  // no candidate pixel in these rows: every cell of the row has n == 0
             const double wh = static_cast<double>(wy1 - wy0), oh = static_cast<double>(oy1 - oy0);
-            // a cell whose window and ring lie inside the mask's columns: the same sums without clipping
+            // a cell whose window and ring lie inside the mask's columns (j_lo..j_hi below): no clipping
             const double inner_area = static_cast<double>(s) * wh, inner_floor = density * inner_area;
-            for (int j = 0, x0c = 0; x0c < W; ++j, x0c += g) {
-                const long cx = std::min(x0c + g / 2, W - 1);
-                long wx0 = cx - half, wx1 = wx0 + s, ox0 = wx0 - grow, ox1 = wx1 + grow;
-                double area = inner_area, floor_n = inner_floor;
-                if (ox0 < 0 || ox1 > W) {
-                    wx0 = std::max(wx0, 0L), wx1 = std::min<long>(wx1, W), ox0 = std::max(ox0, 0L), ox1 = std::min<long>(ox1, W);
-                    area = static_cast<double>(wx1 - wx0) * wh;
-                    floor_n = density * area;
-                }
-                const uint32_t n = w1[wx1] - w0[wx1] - w1[wx0] + w0[wx0];
-                if (n == 0 || static_cast<double>(n) < floor_n) continue;
+            // for a whole n, n >= inner_floor (compared in double) is n >= ceil(inner_floor); and n > 0
+            const uint32_t inner_need = static_cast<uint32_t>(std::max(1.0, std::ceil(inner_floor)));
+            const auto keep = [&](int j, uint32_t n, long ox0, long ox1, double area) {
                 double rank = static_cast<double>(n) / area;
                 if (compact) {
                     const uint32_t ring = o1[ox1] - o0[ox1] - o1[ox0] + o0[ox0] - n;
@@ -96,7 +94,48 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
                     if (ring_area > 0.0) rank -= static_cast<double>(ring) / ring_area;
                 }
                 cells.push_back(Cell{rank, i * gw + j});
+            };
+            // the cells j_lo..j_hi have centre j g + g / 2 <= W - 1 and ring columns inside [0, W]
+            const long off = g / 2 - half;  // window's first column = j g + off
+            const long j_lo = std::max(0L, (grow - off + g - 1) / g);
+            const long j_hi = std::min<long>(gw - 1, (W - s - grow - off) >= 0 ? (W - s - grow - off) / g : -1);
+            const auto edge = [&](int j) {
+                const long cx = std::min(j * g + g / 2, W - 1);
+                long wx0 = cx - half, wx1 = wx0 + s, ox0 = wx0 - grow, ox1 = wx1 + grow;
+                wx0 = std::max(wx0, 0L), wx1 = std::min<long>(wx1, W), ox0 = std::max(ox0, 0L), ox1 = std::min<long>(ox1, W);
+                const double area = static_cast<double>(wx1 - wx0) * wh;
+                const uint32_t n = w1[wx1] - w0[wx1] - w1[wx0] + w0[wx0];
+                if (n == 0 || static_cast<double>(n) < density * area) return;
+                keep(j, n, ox0, ox1, area);
+            };
+            if (j_lo > j_hi) {
+                for (int j = 0; j < gw; ++j) edge(j);
+                continue;
             }
+            for (int j = 0; j < j_lo; ++j) edge(j);
+            long j = j_lo, wx0 = j_lo * g + off;
+#if defined(__SSE2__)
+            if (g == 1 && small_counts) {  // four neighbouring cells a step (SSE2, every x86-64 CPU has it)
+                const __m128i floor4 = _mm_set1_epi32(static_cast<int>(inner_need) - 1);
+                const auto load4 = [](const uint32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+                for (; j + 3 <= j_hi; j += 4, wx0 += 4) {
+                    const __m128i n4 = _mm_add_epi32(_mm_sub_epi32(_mm_sub_epi32(load4(w1 + wx0 + s), load4(w0 + wx0 + s)),
+                                                                   load4(w1 + wx0)), load4(w0 + wx0));
+                    for (int m = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(n4, floor4))); m; m &= m - 1) {
+                        const int k = __builtin_ctz(static_cast<unsigned>(m));
+                        const long a = wx0 + k, e = a + s;
+                        keep(static_cast<int>(j + k), w1[e] - w0[e] - w1[a] + w0[a], a - grow, e + grow, inner_area);
+                    }
+                }
+            }
+#endif
+            for (; j <= j_hi; ++j, wx0 += g) {
+                const long wx1 = wx0 + s;
+                const uint32_t n = w1[wx1] - w0[wx1] - w1[wx0] + w0[wx0];
+                if (n < inner_need) continue;
+                keep(static_cast<int>(j), n, wx0 - grow, wx1 + grow, inner_area);
+            }
+            for (int j = static_cast<int>(j_hi) + 1; j < gw; ++j) edge(j);
         }
         out.push_back(std::move(b));
         if (s > max_size / 2) break;  // the next band would start past max_size (and s * 2 may overflow)
@@ -164,33 +203,42 @@ std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
     std::vector<uint8_t> grid(static_cast<size_t>(gh) * static_cast<size_t>(gw), 0);
     for (int i = 0; i < gh; ++i) {
         const uint8_t* row = band.mask_row(i * g);
-        for (int j = 0; j < gw; ++j) grid[static_cast<size_t>(i * gw + j)] = row[(j * g) / ms] != 0;
+        uint8_t* cell = &grid[static_cast<size_t>(i) * static_cast<size_t>(gw)];
+        if (g == ms) {  // one mask value per cell (candidate_bands' own masks)
+            for (int j = 0; j < gw; ++j) cell[j] = static_cast<uint8_t>(row[j] != 0);
+        } else if (g % ms == 0) {  // cell j reads mask column j * (g / ms): no division per cell
+            const int d = g / ms;
+            for (int j = 0; j < gw; ++j) cell[j] = row[j * d] != 0;
+        } else {
+            for (int j = 0; j < gw; ++j) cell[j] = row[(j * g) / ms] != 0;
+        }
     }
     std::vector<cv::Rect> boxes;
     std::vector<int> stack;
-    for (int i = 0; i < gh; ++i) {
-        for (int j = 0; j < gw; ++j) {
-            if (grid[static_cast<size_t>(i * gw + j)] != 1) continue;
-            int i0 = i, i1 = i, j0 = j, j1 = j;
-            grid[static_cast<size_t>(i * gw + j)] = 2;
-            stack.assign(1, i * gw + j);
-            while (!stack.empty()) {
-                const int c = stack.back();
-                stack.pop_back();
-                const int ci = c / gw, cj = c % gw;
-                i0 = std::min(i0, ci), i1 = std::max(i1, ci), j0 = std::min(j0, cj), j1 = std::max(j1, cj);
-                for (int di = -1; di <= 1; ++di)
-                    for (int dj = -1; dj <= 1; ++dj) {
-                        const int ni = ci + di, nj = cj + dj;
-                        if (ni < 0 || nj < 0 || ni >= gh || nj >= gw) continue;
-                        uint8_t& v = grid[static_cast<size_t>(ni * gw + nj)];
-                        if (v == 1) v = 2, stack.push_back(ni * gw + nj);
-                    }
-            }
-            const int x0 = std::max(j0 * g - grow, 0), y0 = std::max(i0 * g - grow, 0);
-            const int x1 = std::min(std::min((j1 + 1) * g, W) + grow, W), y1 = std::min(std::min((i1 + 1) * g, H) + grow, H);
-            boxes.emplace_back(x0, y0, x1 - x0, y1 - y0);
+    // the groups in row-major order of their first cell: the next unvisited dense cell by memchr
+    const uint8_t* const first = grid.data();
+    for (const uint8_t* at = first; (at = static_cast<const uint8_t*>(std::memchr(at, 1, grid.size() - (at - first))));) {
+        const int c0 = static_cast<int>(at - first), i = c0 / gw, j = c0 % gw;
+        ++at;
+        int i0 = i, i1 = i, j0 = j, j1 = j;
+        grid[static_cast<size_t>(i * gw + j)] = 2;
+        stack.assign(1, i * gw + j);
+        while (!stack.empty()) {
+            const int c = stack.back();
+            stack.pop_back();
+            const int ci = c / gw, cj = c % gw;
+            i0 = std::min(i0, ci), i1 = std::max(i1, ci), j0 = std::min(j0, cj), j1 = std::max(j1, cj);
+            for (int di = -1; di <= 1; ++di)
+                for (int dj = -1; dj <= 1; ++dj) {
+                    const int ni = ci + di, nj = cj + dj;
+                    if (ni < 0 || nj < 0 || ni >= gh || nj >= gw) continue;
+                    uint8_t& v = grid[static_cast<size_t>(ni * gw + nj)];
+                    if (v == 1) v = 2, stack.push_back(ni * gw + nj);
+                }
         }
+        const int x0 = std::max(j0 * g - grow, 0), y0 = std::max(i0 * g - grow, 0);
+        const int x1 = std::min(std::min((j1 + 1) * g, W) + grow, W), y1 = std::min(std::min((i1 + 1) * g, H) + grow, H);
+        boxes.emplace_back(x0, y0, x1 - x0, y1 - y0);
     }
     for (bool merged = true; merged;) {
         merged = false;

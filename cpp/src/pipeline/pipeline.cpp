@@ -182,14 +182,15 @@ cv::Mat analysis_image(const cv::Mat& frame, int f) {
     if (f == 1) return frame;
     const int H = frame.rows, W = frame.cols, h = (H + f - 1) / f, w = (W + f - 1) / f;
     cv::Mat out(h, w, CV_8UC3);
-    std::vector<int> col(static_cast<size_t>(w));
-    for (int j = 0; j < w; ++j) col[static_cast<size_t>(j)] = 3 * std::min(f * j + f / 2, W - 1);
+    const int inner = std::min(w, (W - 1 - f / 2) / f + 1);  // columns j with f j + f / 2 <= W - 1
     for (int i = 0; i < h; ++i) {
         const uint8_t* s = frame.ptr<uint8_t>(std::min(f * i + f / 2, H - 1));
         uint8_t* d = out.ptr<uint8_t>(i);
-        for (int j = 0; j < w; ++j) {
-            const uint8_t* px = s + col[static_cast<size_t>(j)];
-            d[3 * j] = px[0], d[3 * j + 1] = px[1], d[3 * j + 2] = px[2];
+        const uint8_t* px = s + 3 * (f / 2);
+        for (int j = 0; j < inner; ++j, d += 3, px += 3 * f) d[0] = px[0], d[1] = px[1], d[2] = px[2];
+        for (int j = inner; j < w; ++j, d += 3) {  // past the frame's last column: the last column
+            const uint8_t* last = s + 3 * (W - 1);
+            d[0] = last[0], d[1] = last[1], d[2] = last[2];
         }
     }
     return out;
