@@ -26,6 +26,7 @@ add_library(ahcc_kernels STATIC
   cpp/src/engine/integral.cpp
   cpp/src/engine/resize.cpp
   cpp/src/engine/group_rectangles.cpp
+  cpp/src/engine/grid_parts.cpp
   cpp/src/engine/cascade.cpp
   cpp/src/engine/cascade_scalar.cpp
   cpp/src/engine/cpu_features.cpp

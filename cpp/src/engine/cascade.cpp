@@ -24,6 +24,7 @@
 
 
 #include "ahcc/engine/cpu_features.hpp"
+#include "ahcc/engine/grid_parts.hpp"
 #include "ahcc/engine/group_rectangles.hpp"
 #include "ahcc/engine/integral.hpp"
 #include "ahcc/engine/resize.hpp"
@@ -719,36 +720,8 @@ std::vector<cv::Rect> mask_regions(const cv::Mat& mask, int C) {
             if (row[x]) o[x / C] = 1;
     }
     std::vector<cv::Rect> out;
-    std::vector<int> stack;
-    for (int cy = 0; cy < gh; ++cy) {
-        for (int cx = 0; cx < gw; ++cx) {
-            if (occ[static_cast<size_t>(cy * gw + cx)] != 1) continue;
-            int x0 = cx, x1 = cx, y0 = cy, y1 = cy;
-            occ[static_cast<size_t>(cy * gw + cx)] = 2;
-            stack.assign(1, cy * gw + cx);
-            while (!stack.empty()) {
-                const int c = stack.back();
-                stack.pop_back();
-                const int px = c % gw, py = c / gw;
-                x0 = std::min(x0, px);
-                x1 = std::max(x1, px);
-                y0 = std::min(y0, py);
-                y1 = std::max(y1, py);
-                for (int dy = -1; dy <= 1; ++dy) {
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int nx = px + dx, ny = py + dy;
-                        if (nx < 0 || ny < 0 || nx >= gw || ny >= gh) continue;
-                        uint8_t& v = occ[static_cast<size_t>(ny * gw + nx)];
-                        if (v == 1) {
-                            v = 2;
-                            stack.push_back(ny * gw + nx);
-                        }
-                    }
-                }
-            }
-            out.emplace_back(x0 * C, y0 * C, std::min((x1 + 1) * C, mask.cols) - x0 * C, std::min((y1 + 1) * C, mask.rows) - y0 * C);
-        }
-    }
+    for (const CellBox& c : grid_parts(occ, gw, gh))
+        out.emplace_back(c.x0 * C, c.y0 * C, std::min((c.x1 + 1) * C, mask.cols) - c.x0 * C, std::min((c.y1 + 1) * C, mask.rows) - c.y0 * C);
     if (out.size() > kMaxMaskRegions) {
         cv::Rect all = out[0];
         for (const cv::Rect& r : out) all |= r;

@@ -15,6 +15,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "ahcc/engine/grid_parts.hpp"
 #include "ahcc/engine/integral.hpp"
 
 namespace ahcc {
@@ -214,30 +215,9 @@ std::vector<cv::Rect> band_boxes(const CandidateBand& band, int grow) {
         }
     }
     std::vector<cv::Rect> boxes;
-    std::vector<int> stack;
-    // the groups in row-major order of their first cell: the next unvisited dense cell by memchr
-    const uint8_t* const first = grid.data();
-    for (const uint8_t* at = first; (at = static_cast<const uint8_t*>(std::memchr(at, 1, grid.size() - (at - first))));) {
-        const int c0 = static_cast<int>(at - first), i = c0 / gw, j = c0 % gw;
-        ++at;
-        int i0 = i, i1 = i, j0 = j, j1 = j;
-        grid[static_cast<size_t>(i * gw + j)] = 2;
-        stack.assign(1, i * gw + j);
-        while (!stack.empty()) {
-            const int c = stack.back();
-            stack.pop_back();
-            const int ci = c / gw, cj = c % gw;
-            i0 = std::min(i0, ci), i1 = std::max(i1, ci), j0 = std::min(j0, cj), j1 = std::max(j1, cj);
-            for (int di = -1; di <= 1; ++di)
-                for (int dj = -1; dj <= 1; ++dj) {
-                    const int ni = ci + di, nj = cj + dj;
-                    if (ni < 0 || nj < 0 || ni >= gh || nj >= gw) continue;
-                    uint8_t& v = grid[static_cast<size_t>(ni * gw + nj)];
-                    if (v == 1) v = 2, stack.push_back(ni * gw + nj);
-                }
-        }
-        const int x0 = std::max(j0 * g - grow, 0), y0 = std::max(i0 * g - grow, 0);
-        const int x1 = std::min(std::min((j1 + 1) * g, W) + grow, W), y1 = std::min(std::min((i1 + 1) * g, H) + grow, H);
+    for (const CellBox& c : grid_parts(grid, gw, gh)) {
+        const int x0 = std::max(c.x0 * g - grow, 0), y0 = std::max(c.y0 * g - grow, 0);
+        const int x1 = std::min(std::min((c.x1 + 1) * g, W) + grow, W), y1 = std::min(std::min((c.y1 + 1) * g, H) + grow, H);
         boxes.emplace_back(x0, y0, x1 - x0, y1 - y0);
     }
     for (bool merged = true; merged;) {
