@@ -182,7 +182,8 @@ cv::Mat analysis_image(const cv::Mat& frame, int f) {
     if (f == 1) return frame;
     const int H = frame.rows, W = frame.cols, h = (H + f - 1) / f, w = (W + f - 1) / f;
     cv::Mat out(h, w, CV_8UC3);
-    const int inner = std::min(w, (W - 1 - f / 2) / f + 1);  // columns j with f j + f / 2 <= W - 1
+    // the columns j with f j + f / 2 <= W - 1 (none when f / 2 > W - 1, a scale past the frame's width)
+    const int inner = W - 1 < f / 2 ? 0 : std::min(w, (W - 1 - f / 2) / f + 1);
     for (int i = 0; i < h; ++i) {
         const uint8_t* s = frame.ptr<uint8_t>(std::min(f * i + f / 2, H - 1));
         uint8_t* d = out.ptr<uint8_t>(i);
