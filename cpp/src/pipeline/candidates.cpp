@@ -31,6 +31,9 @@ std::unique_ptr<uint32_t[]> mask_integral(const cv::Mat& m) {
     return s;
 }
 
+// The most entries of a band's two rank tables (below): bands of windows up to 18 pixels wide.
+constexpr long kMaxRankTable = 1024;
+
 }  // namespace
 
 double band_cell_windows(int min_size, int max_size, int step, const BandBudget& budget) {
@@ -58,11 +61,14 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     struct Cell {
         double rank;  // BandBudget: the density, or the density minus the ring's
         int index;    // row-major over the band's grid
+        Cell() {}     // left unset: a row's room is made before its cells are written
+        Cell(double r, int k) : rank(r), index(k) {}
     };
     std::vector<CandidateBand> out;
     // each band's dense cells, in buffers this thread keeps between calls (grown anew for every
     // frame, they were copied about twice over on the way)
     thread_local std::vector<std::vector<Cell>> dense;
+    thread_local std::vector<double> inner_rank, ring_rank;
     size_t nbands = 0;
     for (long s = min_size; s <= max_size; s *= 2) {
         CandidateBand b;
@@ -76,12 +82,24 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
         if (dense.size() <= nbands) dense.emplace_back();
         std::vector<Cell>& cells = dense[nbands++];
         cells.clear();
+        // The ranks of the cells inside the frame (window s x s, ring s + 2 grow wide) from tables of
+        // n / area and ring / ring_area, each entry that very division, made at the first such row: a
+        // band of small cells keeps many, and two divisions per cell took longer than the counting.
+        const long ring_side = s + 2L * grow;
+        const bool tabled = s * s + ring_side * ring_side + 2 <= kMaxRankTable;
+        bool tables_made = false;
         for (int i = 0, y0c = 0; y0c < H; ++i, y0c += g) {
             const int cy = std::min(y0c + g / 2, H - 1);
             const int wy0 = std::max(cy - half, 0), wy1 = static_cast<int>(std::min<long>(cy - half + s, H));
             const int oy0 = std::max(cy - half - grow, 0), oy1 = static_cast<int>(std::min<long>(cy - half + s + grow, H));
             const uint32_t *w0 = row(wy0), *w1 = row(wy1), *o0 = row(oy0), *o1 = row(oy1);
             if (w1[W] == w0[W]) continue;  // no candidate pixel in these rows: every cell of the row has n == 0
+            // room for every cell of the row, written through `put` and cut to what was kept at the row's
+            // end (a push_back per cell was not inlined in the loops below)
+            const size_t row_first = cells.size();
+            cells.resize(row_first + static_cast<size_t>(gw));
+            Cell* put = cells.data() + row_first;
+            const auto end_row = [&] { cells.resize(static_cast<size_t>(put - cells.data())); };
             const double wh = static_cast<double>(wy1 - wy0), oh = static_cast<double>(oy1 - oy0);
             // a cell whose window and ring lie inside the mask's columns (j_lo..j_hi below): no clipping
             const double inner_area = static_cast<double>(s) * wh, inner_floor = density * inner_area;
@@ -94,7 +112,27 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
                     const double ring_area = static_cast<double>(ox1 - ox0) * oh - area;
                     if (ring_area > 0.0) rank -= static_cast<double>(ring) / ring_area;
                 }
-                cells.push_back(Cell{rank, i * gw + j});
+                *put++ = Cell(rank, i * gw + j);
+            };
+            // a row whose windows and rings are not cut by the frame's top or bottom: its inner cells
+            // have the tables' areas (the same expressions as keep's, so the same doubles)
+            const bool row_tabled = tabled && wy1 - wy0 == s && oy1 - oy0 == ring_side;
+            if (row_tabled && !tables_made) {
+                const double ring_area = static_cast<double>(ring_side) * oh - inner_area;
+                inner_rank.resize(static_cast<size_t>(s * s) + 1);
+                for (size_t n = 0; n < inner_rank.size(); ++n) inner_rank[n] = static_cast<double>(n) / inner_area;
+                ring_rank.assign(static_cast<size_t>(ring_side * ring_side - s * s) + 1, 0.0);
+                if (ring_area > 0.0)
+                    for (size_t r = 0; r < ring_rank.size(); ++r) ring_rank[r] = static_cast<double>(r) / ring_area;
+                tables_made = true;
+            }
+            const double *rank_n = inner_rank.data(), *rank_ring = ring_rank.data();  // not a thread_local lookup per cell
+            // keep for a cell of the columns j_lo..j_hi: n <= s * s, and its ring's count <= the ring's area
+            const auto keep_inner = [&](int j, uint32_t n, long ox0, long ox1) {
+                if (!row_tabled) return keep(j, n, ox0, ox1, inner_area);
+                double rank = rank_n[n];
+                if (compact) rank -= rank_ring[o1[ox1] - o0[ox1] - o1[ox0] + o0[ox0] - n];
+                *put++ = Cell(rank, i * gw + j);
             };
             // the cells j_lo..j_hi have centre j g + g / 2 <= W - 1 and ring columns inside [0, W]
             const long off = g / 2 - half;  // window's first column = j g + off
@@ -111,6 +149,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             };
             if (j_lo > j_hi) {
                 for (int j = 0; j < gw; ++j) edge(j);
+                end_row();
                 continue;
             }
             for (int j = 0; j < j_lo; ++j) edge(j);
@@ -119,10 +158,27 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             if (g == 1 && small_counts) {  // four neighbouring cells a step (SSE2, every x86-64 CPU has it)
                 const __m128i floor4 = _mm_set1_epi32(static_cast<int>(inner_need) - 1);
                 const auto load4 = [](const uint32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+                const auto count4 = [&](const uint32_t* r0, const uint32_t* r1, long x0, long x1) {
+                    return _mm_add_epi32(_mm_sub_epi32(_mm_sub_epi32(load4(r1 + x1), load4(r0 + x1)), load4(r1 + x0)), load4(r0 + x0));
+                };
+                alignas(16) uint32_t n_lane[4], ring_lane[4];
                 for (; j + 3 <= j_hi; j += 4, wx0 += 4) {
-                    const __m128i n4 = _mm_add_epi32(_mm_sub_epi32(_mm_sub_epi32(load4(w1 + wx0 + s), load4(w0 + wx0 + s)),
-                                                                   load4(w1 + wx0)), load4(w0 + wx0));
-                    for (int m = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(n4, floor4))); m; m &= m - 1) {
+                    const __m128i n4 = count4(w0, w1, wx0, wx0 + s);
+                    int m = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(n4, floor4)));
+                    if (!m) continue;
+                    if (row_tabled) {  // the lanes' counts and rings at once, the ranks from the tables
+                        _mm_store_si128(reinterpret_cast<__m128i*>(n_lane), n4);
+                        if (compact)
+                            _mm_store_si128(reinterpret_cast<__m128i*>(ring_lane),
+                                            _mm_sub_epi32(count4(o0, o1, wx0 - grow, wx0 + s + grow), n4));
+                        for (; m; m &= m - 1) {
+                            const int k = __builtin_ctz(static_cast<unsigned>(m));
+                            const double rank = compact ? rank_n[n_lane[k]] - rank_ring[ring_lane[k]] : rank_n[n_lane[k]];
+                            *put++ = Cell(rank, i * gw + static_cast<int>(j + k));
+                        }
+                        continue;
+                    }
+                    for (; m; m &= m - 1) {
                         const int k = __builtin_ctz(static_cast<unsigned>(m));
                         const long a = wx0 + k, e = a + s;
                         keep(static_cast<int>(j + k), w1[e] - w0[e] - w1[a] + w0[a], a - grow, e + grow, inner_area);
@@ -134,9 +190,10 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
                 const long wx1 = wx0 + s;
                 const uint32_t n = w1[wx1] - w0[wx1] - w1[wx0] + w0[wx0];
                 if (n < inner_need) continue;
-                keep(static_cast<int>(j), n, wx0 - grow, wx1 + grow, inner_area);
+                keep_inner(static_cast<int>(j), n, wx0 - grow, wx1 + grow);
             }
             for (int j = static_cast<int>(j_hi) + 1; j < gw; ++j) edge(j);
+            end_row();
         }
         out.push_back(std::move(b));
         if (s > max_size / 2) break;  // the next band would start past max_size (and s * 2 may overflow)
