@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
-import sys
 import time
 from pathlib import Path
 
@@ -32,8 +31,7 @@ def main() -> None:
     ap.add_argument("--frames", type=int, nargs="+", default=[25, 50, 100])
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
-    sys.path.insert(0, str(ROOT / "python"))
-    import cv2
+    import cv2  # the installed package (`make setup`): the source tree's `_core` holds only its type stubs
 
     from ahcc_native import Detector
     from ahcc_native.data import datasets
