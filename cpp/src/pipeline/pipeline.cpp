@@ -188,8 +188,12 @@ cv::Mat analysis_image(const cv::Mat& frame, int f) {
         const uint8_t* s = frame.ptr<uint8_t>(std::min(f * i + f / 2, H - 1));
         uint8_t* d = out.ptr<uint8_t>(i);
         const uint8_t* px = s + 3 * (f / 2);
-        for (int j = 0; j < inner; ++j, d += 3, px += 3 * f) d[0] = px[0], d[1] = px[1], d[2] = px[2];
-        for (int j = inner; j < w; ++j, d += 3) {  // past the frame's last column: the last column
+        // four bytes a pixel, the fourth overwritten by the next pixel (or by the loop after this one);
+        // the last inner pixel may be the row's last, whose fourth byte is past the row
+        int j = 0;
+        for (; j + 1 < inner; ++j, d += 3, px += 3 * f) std::memcpy(d, px, 4);
+        for (; j < inner; ++j, d += 3, px += 3 * f) d[0] = px[0], d[1] = px[1], d[2] = px[2];
+        for (; j < w; ++j, d += 3) {  // past the frame's last column: the last column
             const uint8_t* last = s + 3 * (W - 1);
             d[0] = last[0], d[1] = last[1], d[2] = last[2];
         }
