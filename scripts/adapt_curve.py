@@ -31,8 +31,9 @@ def main() -> None:
     ap.add_argument("--frames", type=int, nargs="+", default=[25, 50, 100])
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
-    import cv2  # the installed package (`make setup`): the source tree's `_core` holds only its type stubs
+    import cv2
 
+    # the installed package (`make setup`), not the source tree, whose `_core` holds only type stubs
     from ahcc_native import Detector
     from ahcc_native.data import datasets
     from ahcc_native.evaluate.metrics import run, summarise
