@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import TYPE_CHECKING, Dict, List, Tuple
@@ -123,6 +124,40 @@ def truncate_cascade(src: str, dst: Path, nstages: int) -> str:
     num = top.find("stageNum")
     if num is not None:
         num.text = str(nstages)
+    return _write(tree, dst)
+
+
+def rounding_cascade(src: str, dst: Path, tiny: int = 8) -> str:
+    """One stage of ``src``'s first stump, ``1 + tiny`` times: once worth ``T - u`` on both sides,
+    then ``tiny`` times worth ``u / 4``, where ``T`` is the stage threshold the engine derives from
+    the file (1.5 - 1e-5 in float) and ``u`` the float spacing just below it. Summed in double (as
+    OpenCV does) every window reaches ``T + u`` and passes; summed in float every ``u / 4`` is lost
+    to rounding and every window fails. New-layout stump cascades only."""
+    tree = ET.parse(src)
+    top = _top(tree)
+    stages = top.find("stages")
+    assert stages is not None
+    first = [k for k in stages if k.tag == "_"][0]
+    for item in [k for k in stages if k.tag == "_"][1:]:
+        stages.remove(item)
+    top.find("stageNum").text = "1"  # type: ignore[union-attr]
+    thr = np.float32(np.float32(1.5) - np.float32(1e-5))
+    below = np.nextafter(thr, np.float32(-np.inf))
+    quarter = np.float32((thr - below) / np.float32(4))
+    first.find("stageThreshold").text = repr(1.5)  # type: ignore[union-attr]
+    weaks = first.find("weakClassifiers")
+    assert weaks is not None
+    ws = [k for k in weaks if k.tag == "_"]
+    for w in ws:
+        weaks.remove(w)
+    for k in range(1 + tiny):
+        w = copy.deepcopy(ws[0])
+        v = repr(float(below if k == 0 else quarter))
+        w.find("leafValues").text = f"{v} {v}"  # type: ignore[union-attr]
+        weaks.append(w)
+    mwc = first.find("maxWeakCount")
+    if mwc is not None:
+        mwc.text = str(1 + tiny)
     return _write(tree, dst)
 
 

@@ -12,7 +12,8 @@ import pytest
 
 import ahcc_native as an
 from ahcc_native import reference as ref
-from support import CASCADES, HAS_CV2_CASCADE, cascade, haar_chain_cascade, lbp_tree_cascade, needs_cv2_cascade, photos, rect_set, to_gray, truncate_cascade
+from support import (CASCADES, HAS_CV2_CASCADE, cascade, haar_chain_cascade, lbp_tree_cascade, needs_cv2_cascade, photos, rect_set,
+                     rounding_cascade, to_gray, truncate_cascade)
 
 ALL = sorted(CASCADES)
 TREES = "haarcascade_eye_tree_eyeglasses.xml"  # deeper trees and tilted features
@@ -249,6 +250,21 @@ def test_scalar_and_vector_kernels_agree(name: str) -> None:
     results = at_each_simd_level(an.CascadeClassifier(cascade(name)), to_gray(photos()["astronaut"]))
     assert results[0] == results[1]
     assert len(results[0][0]) > 0
+
+
+@pytest.mark.parametrize("name", [FACE, LBP])
+def test_stage_sums_exact_where_float_rounding_decides(name: str, tmp_path: Path) -> None:
+    """The vector kernels sum a stump stage's leaves in float and fall back to double near the
+    threshold: on a stage whose float sum fails every window that its double sum passes, every
+    window passes at every SIMD level (a kernel that trusted the float sum would find nothing)."""
+    ours = an.CascadeClassifier(rounding_cascade(cascade(name), tmp_path / "rounding.xml"))
+    g = scaled(to_gray(photos()["astronaut"]), 256)
+    results = at_each_simd_level(ours, g)
+    assert results[0] == results[1]
+    passed = len(results[0][0])
+    assert passed > 1000  # the variance rule (HAAR) rejects only flat windows
+    if HAS_CV2_CASCADE:
+        assert results[0][0] == rect_set(cv2.CascadeClassifier(str(tmp_path / "rounding.xml")).detectMultiScale(g, 1.1, 0))
 
 
 @pytest.mark.parametrize("nodes", [3, 7, 8, 12, 32, 33])

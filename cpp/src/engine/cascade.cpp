@@ -69,6 +69,33 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("cascade model: " + what); }
 
+// The band of doubt of a stump stage whose leaves the vector kernels sum in float (Stage::sure_below,
+// sure_above). Each window adds one leaf of every stump, so with A the sum over the stumps of their
+// larger |leaf|, a recursive sum of n leaves is within gamma_n * A of the exact one, gamma_n =
+// n u / (1 - n u), with u = 2^-24 in float rounded to nearest (2^-23 under any other rounding mode)
+// and 2^-53 in double. E = (n + 1) 2^-22 A is over both errors together for n < 2^20, and
+// (n + 1) 2^-100 over what flushing subnormals to zero could add. Where the float sum is below
+// threshold - E, the exact sum and hence the double one is below the threshold; above threshold + E,
+// neither is. The bounds are rounded outwards to float. The float path is off where its partial sums
+// could overflow (A >= 2^100), for huge stages, and where a bound is not finite.
+void sure_bounds(detail::Stage& st, const detail::Stump* sp) {
+    st.float_sum = false;
+    if (st.ntrees >= (1 << 20) || !std::isfinite(st.threshold)) return;
+    double A = 0.0;
+    for (int t = 0; t < st.ntrees; ++t) A += std::max(std::fabs(static_cast<double>(sp[t].left)), std::fabs(static_cast<double>(sp[t].right)));
+    if (!(A < std::ldexp(1.0, 100))) return;  // also NaN
+    const double n1 = static_cast<double>(st.ntrees) + 1.0;
+    const double E = n1 * std::ldexp(A, -22) + n1 * std::ldexp(1.0, -100);
+    const double lo = static_cast<double>(st.threshold) - E, hi = static_cast<double>(st.threshold) + E;
+    float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
+    if (static_cast<double>(flo) > lo) flo = std::nextafter(flo, -HUGE_VALF);
+    if (static_cast<double>(fhi) < hi) fhi = std::nextafter(fhi, HUGE_VALF);
+    if (!std::isfinite(flo) || !std::isfinite(fhi)) return;
+    st.sure_below = flo;
+    st.sure_above = fhi;
+    st.float_sum = true;
+}
+
 Model prepare(CascadeData d) {
     Model m;
     m.type = d.feature_type;
@@ -153,6 +180,7 @@ Model prepare(CascadeData d) {
             std::copy(nd.subset, nd.subset + detail::kLbpWords, sp.subset);
             m.stump.push_back(sp);
         }
+        for (detail::Stage& st : m.stages) sure_bounds(st, &m.stump[static_cast<size_t>(st.first_tree)]);
     }
     m.rects = std::move(d.rects);
     m.weights = std::move(d.weights);

@@ -3,7 +3,11 @@
 //
 // Compiled with -mavx2 -mno-fma and -ffp-contract=off; called only when the CPU has AVX2. Every lane
 // performs the scalar kernel's operations in the same order and precision (int32 rectangle sums,
-// float feature values, double stage sums, double variance rule), so verdicts are identical.
+// float feature values, double variance rule), so verdicts are identical. Stage sums are the one
+// exception, and only in how they get there: stump stages first sum their leaves in float, which
+// settles a window whose float sum lies outside the stage's band of doubt (Stage::sure_below and
+// sure_above, wider than the rounding error of both sums); a group with a window inside it sums that
+// stage again in double, in the scalar kernel's order.
 // Lanes past the row's last window read integral memory that the caller pads, and are discarded.
 #include <immintrin.h>
 
@@ -86,8 +90,9 @@ inline __m256 haar_value8(const HaarFeature& f, const LevelBuffers& b, long at, 
     return _mm256_mul_ps(v, vnf);
 }
 
+// The stage's sum in double, leaf by leaf in the scalar kernel's order.
 template <int STEP>
-int haar_stump_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
+int haar_stump_stage_exact(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
     const Stump* sp = &e.m->stump[static_cast<size_t>(st.first_tree)];
     __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
     for (int t = 0; t < st.ntrees; ++t) {
@@ -96,6 +101,41 @@ int haar_stump_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b,
         accumulate(_mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), lt), acc_lo, acc_hi);
     }
     return below(acc_lo, acc_hi, st.threshold);
+}
+
+// The verdicts of a float sum where it is sure for every lane in `lanes`, else -1.
+inline int sure_verdict(__m256 acc, const Stage& st, int lanes) {
+    const int lo = _mm256_movemask_ps(_mm256_cmp_ps(acc, _mm256_set1_ps(st.sure_below), _CMP_LT_OQ));
+    const int hi = _mm256_movemask_ps(_mm256_cmp_ps(acc, _mm256_set1_ps(st.sure_above), _CMP_GT_OQ));
+    return ((lo | hi) & lanes) == lanes ? lo : -1;
+}
+
+// The feature values read from one record per stump; with TILTED false the model has no tilted feature.
+template <int STEP, bool TILTED>
+int haar_stump_stage_float(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf, int lanes) {
+    const HaarStump* sp = &e.haar_stumps[static_cast<size_t>(st.first_tree)];
+    const int32_t* upright = b.sum + at;
+    __m256 acc = _mm256_setzero_ps();
+    for (int t = 0; t < st.ntrees; ++t) {
+        const HaarStump& f = sp[t];
+        const int32_t* p = TILTED && f.tilted ? b.tilted + at : upright;
+        __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
+                                 _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
+        if (f.third) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
+        v = _mm256_mul_ps(v, vnf);
+        const __m256 lt = _mm256_cmp_ps(v, _mm256_set1_ps(f.threshold), _CMP_LT_OQ);
+        acc = _mm256_add_ps(acc, _mm256_blendv_ps(_mm256_set1_ps(f.right), _mm256_set1_ps(f.left), lt));
+    }
+    const int sure = sure_verdict(acc, st, lanes);
+    return sure >= 0 ? sure : haar_stump_stage_exact<STEP>(e, st, b, at, vnf);
+}
+
+// Bit i set: lane i's stage sum is below the stage threshold. Only the lanes in `lanes` count.
+template <int STEP>
+int haar_stump_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf, int lanes) {
+    if (!st.float_sum) return haar_stump_stage_exact<STEP>(e, st, b, at, vnf);
+    return e.m->has_tilted ? haar_stump_stage_float<STEP, true>(e, st, b, at, vnf, lanes)
+                           : haar_stump_stage_float<STEP, false>(e, st, b, at, vnf, lanes);
 }
 
 // Trees: the eight windows walk the tree together. Nodes are visited in index order; a child's
@@ -136,14 +176,16 @@ int haar_tree_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, 
 }
 
 template <int STEP>
-int haar_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf) {
-    return e.m->stumps ? haar_stump_stage<STEP>(e, st, b, at, vnf) : haar_tree_stage<STEP>(e, st, b, at, vnf);
+int haar_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf, int lanes) {
+    return e.m->stumps ? haar_stump_stage<STEP>(e, st, b, at, vnf, lanes) : haar_tree_stage<STEP>(e, st, b, at, vnf);
 }
 
-template <int STEP>
-int lbp_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at) {
+// LBP stumps; with FLOAT the leaves are summed in float first, as for Haar stumps.
+template <int STEP, bool FLOAT>
+int lbp_stage_sum(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, int lanes) {
     const Stump* sp = &e.m->stump[static_cast<size_t>(st.first_tree)];
     __m256d acc_lo = _mm256_setzero_pd(), acc_hi = _mm256_setzero_pd();
+    __m256 acc = _mm256_setzero_ps();
     const int32_t* p = b.sum + at;
     for (int t = 0; t < st.ntrees; ++t) {
         const int* o = e.lbp[static_cast<size_t>(sp[t].feature)].ofs;
@@ -169,9 +211,24 @@ int lbp_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long a
         const __m256i word = _mm256_permutevar8x32_epi32(subset, _mm256_srli_epi32(code, 5));
         const __m256i set = _mm256_and_si256(_mm256_srlv_epi32(word, _mm256_and_si256(code, _mm256_set1_epi32(31))), _mm256_set1_epi32(1));
         const __m256 left = _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, _mm256_set1_epi32(1)));
-        accumulate(_mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), left), acc_lo, acc_hi);
+        const __m256 leaf = _mm256_blendv_ps(_mm256_set1_ps(sp[t].right), _mm256_set1_ps(sp[t].left), left);
+        if constexpr (FLOAT) {
+            acc = _mm256_add_ps(acc, leaf);
+        } else {
+            accumulate(leaf, acc_lo, acc_hi);
+        }
     }
-    return below(acc_lo, acc_hi, st.threshold);
+    if constexpr (FLOAT) {
+        const int sure = sure_verdict(acc, st, lanes);
+        return sure >= 0 ? sure : lbp_stage_sum<STEP, false>(e, st, b, at, lanes);
+    } else {
+        return below(acc_lo, acc_hi, st.threshold);
+    }
+}
+
+template <int STEP>
+int lbp_stage(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, int lanes) {
+    return st.float_sum ? lbp_stage_sum<STEP, true>(e, st, b, at, lanes) : lbp_stage_sum<STEP, false>(e, st, b, at, lanes);
 }
 
 template <int STEP>
@@ -179,17 +236,18 @@ void run(const Evaluator& e, const LevelBuffers& b, long base, int n, int8_t* re
     alignas(32) float lane_vnf[8];
     for (int i = 0; i < n; i += 8) {
         const long at = base + static_cast<long>(i) * STEP;
+        const int m = n - i < 8 ? n - i : 8;
+        const int lanes = (1 << m) - 1;  // the windows of this group; the rest are padding
         int fail = 0, rej;
         if (e.m->type == FeatureType::haar) {
             const Variance v = variance8<STEP>(e, b, at);
             fail = v.fail_bits;
             _mm256_store_ps(lane_vnf, v.vnf);
-            rej = haar_stage<STEP>(e, e.m->stages[0], b, at, v.vnf);
+            rej = haar_stage<STEP>(e, e.m->stages[0], b, at, v.vnf, lanes & ~fail);
         } else {
             _mm256_store_ps(lane_vnf, _mm256_set1_ps(1.0f));
-            rej = lbp_stage<STEP>(e, e.m->stages[0], b, at);
+            rej = lbp_stage<STEP>(e, e.m->stages[0], b, at, lanes);
         }
-        const int m = n - i < 8 ? n - i : 8;
         for (int k = 0; k < m; ++k) {
             res[i + k] = static_cast<int8_t>((fail >> k) & 1 ? -1 : ((rej >> k) & 1 ? 0 : 1));
             vnf[i + k] = lane_vnf[k];
@@ -218,7 +276,7 @@ void deep(const Evaluator& e, const LevelBuffers& b, long base, int n, uint8_t* 
         for (int k = 0; k < m; ++k) lane_vnf[k] = vnf[i + k];
         const __m256 v = _mm256_load_ps(lane_vnf);
         for (size_t s = 1; s < S && alive; ++s)
-            alive &= ~(haar ? haar_stage<STEP>(e, stages[s], b, at, v) : lbp_stage<STEP>(e, stages[s], b, at));
+            alive &= ~(haar ? haar_stage<STEP>(e, stages[s], b, at, v, alive) : lbp_stage<STEP>(e, stages[s], b, at, alive));
         for (int k = 0; k < m; ++k) flags[i + k] = static_cast<uint8_t>((alive >> k) & 1);
     }
 }

@@ -48,12 +48,26 @@ struct Tree {
     int num_nodes;
 };
 
+// A stump with its Haar feature, in one record for the vector kernels (one read per weak classifier).
+struct HaarStump {
+    int ofs[3][4];
+    float weight[3];
+    float threshold, left, right;
+    bool tilted, third;
+};
+
 // Trees of at most this many nodes have a vector kernel (all nodes evaluated for eight windows).
 constexpr int kMaxVectorTreeNodes = 32;
 
 struct Stage {
     int first_tree, ntrees;
     float threshold;       // file threshold - kStageEps, in float as OpenCV computes it
+    // For the vector stump kernels, which sum a stage's leaves in float: where that float sum is
+    // below `sure_below` the double sum is below `threshold`, and where it is above `sure_above` it is
+    // not, whatever the rounding of either sum (see sure_bounds in cascade.cpp); in between, and for
+    // every stage with `float_sum` false, the kernels sum again in double. Not read by the scalar kernels.
+    bool float_sum = false;
+    float sure_below = 0.0f, sure_above = 0.0f;
 };
 
 struct Model {
@@ -82,6 +96,7 @@ struct Evaluator {
     int stride = 0;
     int half = 0;
     std::vector<HaarFeature> haar;
+    std::vector<HaarStump> haar_stumps;  // per stump of a Haar stump model, in the model's order
     std::vector<LbpFeature> lbp;
     int norm_ofs[4] = {0, 0, 0, 0};   // inner window (1, 1, W-2, H-2)
     double area = 0;

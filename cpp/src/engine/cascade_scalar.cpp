@@ -3,6 +3,7 @@
 // Float discipline (must not change, or windows flip): a Haar feature is
 // float(w0 * float(S0) + w1 * float(S1)) [+ w2 * float(S2)], times the float variance factor;
 // stage sums accumulate float leaves in double; a node goes left when value < threshold.
+#include <algorithm>
 #include <cmath>
 
 #include "cascade_kernels.hpp"
@@ -35,6 +36,21 @@ Evaluator::Evaluator(const Model& model, int stride_elems, int half_elems) : m(&
                 }
             }
             hf.third = hf.weight[2] != 0.0f;
+        }
+        if (model.stumps) {
+            haar_stumps.reserve(model.stump.size());
+            for (const Stump& sp : model.stump) {
+                const HaarFeature& f = haar[static_cast<size_t>(sp.feature)];
+                HaarStump r{};
+                std::copy(&f.ofs[0][0], &f.ofs[0][0] + 12, &r.ofs[0][0]);
+                std::copy(f.weight, f.weight + 3, r.weight);
+                r.threshold = sp.threshold;
+                r.left = sp.left;
+                r.right = sp.right;
+                r.tilted = f.tilted;
+                r.third = f.third;
+                haar_stumps.push_back(r);
+            }
         }
         const int W = model.W, H = model.H;
         norm_ofs[0] = at(1, 1);
