@@ -440,8 +440,10 @@ LevelBuffers build_planes(const Job& job, const Level& L, const cv::Rect& roi, P
 // computed right to left, eight windows at a time, into res/vnf (indexed like the windows).
 int last_non_reject(const Job& job, const LevelBuffers& buf, long row_base, int step, int lo, int hi, int8_t* res, float* vnf,
                     TaskResult& out) {
-    if (hi > lo) {  // the nearest window often settles it: try it alone first
-        detail::first_stage_scalar(*job.eval, buf, row_base + static_cast<long>(hi - 1) * step, step, 1, res + hi - 1, vnf + hi - 1);
+    // The nearest window often settles it: the scalar kernel tries it alone first (a vector kernel's
+    // group of eight costs less than one window of the scalar one, which sums in double).
+    if (hi > lo && job.first_stage == detail::first_stage_scalar) {
+        job.first_stage(*job.eval, buf, row_base + static_cast<long>(hi - 1) * step, step, 1, res + hi - 1, vnf + hi - 1);
         out.windows++;
         if (res[hi - 1] != 0) return hi - 1;
         --hi;
