@@ -62,8 +62,8 @@ FITS = {"msl": ["robocup_msl"]}
 # fit never used (not among the boxed ones) it found a ball in 66.2 % of them, against 60.3 %.
 # Raised to 15,000 on 2026-12-24 (sixth session), when the cascade's stump stages summed in float made
 # `white` about 15 % faster: chosen on sets no fit used and none held out, the largest of 10,000 / 15,000 /
-# 20,000 whose median per bundled frame keeps a millisecond under issue 16's 6 ms (4.2 / 5.0 / 5.5 ms
-# that day; tune_budget.py's timing). At 15,000 against 10,000: the fit's validation part F1 55.1 against
+# 20,000 that leaves about a millisecond under issue 16's 6 ms a bundled frame (medians of four rounds
+# that day: 4.1-4.4 / 4.9-5.4 / 5.5-5.6 ms; 20,000 leaves half of that). At 15,000 against 10,000: the fit's validation part F1 55.1 against
 # 54.6 %; the 290 unused soccer_posneg training photos, image level, P 93.3 R 81.0 F1 86.7 % against
 # 93.8 / 78.6 / 85.6 %; rendered on-field white balls, object F1 71.9 against 68.4 % (seed 73) and 69.1
 # against 67.9 % (seed 74). docs/models.md has the held-out figures.
