@@ -127,12 +127,14 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
                 tables_made = true;
             }
             const double *rank_n = inner_rank.data(), *rank_ring = ring_rank.data();  // not a thread_local lookup per cell
+            // a kept cell of a tabled row, from its count and (for compact) its ring's count
+            const auto put_tabled = [&](int j, uint32_t n, uint32_t ring) {
+                *put++ = Cell(compact ? rank_n[n] - rank_ring[ring] : rank_n[n], i * gw + j);
+            };
             // keep for a cell of the columns j_lo..j_hi: n <= s * s, and its ring's count <= the ring's area
             const auto keep_inner = [&](int j, uint32_t n, long ox0, long ox1) {
                 if (!row_tabled) return keep(j, n, ox0, ox1, inner_area);
-                double rank = rank_n[n];
-                if (compact) rank -= rank_ring[o1[ox1] - o0[ox1] - o1[ox0] + o0[ox0] - n];
-                *put++ = Cell(rank, i * gw + j);
+                put_tabled(j, n, compact ? o1[ox1] - o0[ox1] - o1[ox0] + o0[ox0] - n : 0);
             };
             // the cells j_lo..j_hi have centre j g + g / 2 <= W - 1 and ring columns inside [0, W]
             const long off = g / 2 - half;  // window's first column = j g + off
@@ -173,8 +175,7 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
                                             _mm_sub_epi32(count4(o0, o1, wx0 - grow, wx0 + s + grow), n4));
                         for (; m; m &= m - 1) {
                             const int k = __builtin_ctz(static_cast<unsigned>(m));
-                            const double rank = compact ? rank_n[n_lane[k]] - rank_ring[ring_lane[k]] : rank_n[n_lane[k]];
-                            *put++ = Cell(rank, i * gw + static_cast<int>(j + k));
+                            put_tabled(static_cast<int>(j + k), n_lane[k], compact ? ring_lane[k] : 0);
                         }
                         continue;
                     }
