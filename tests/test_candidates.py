@@ -69,6 +69,32 @@ def test_capped_bands_equal_reference_and_keep_a_subset(cap: float, window: int,
         assert sum((x[3] > 0).sum() for x in a) < sum((y[3] > 0).sum() for y in full)
 
 
+@pytest.mark.parametrize("rank", ["dense", "compact"])
+@pytest.mark.parametrize("share", [0.003, 0.05, 0.3, 0.9])
+def test_a_cap_through_many_tied_cells_keeps_the_references_cells(share: float, rank: str) -> None:
+    """The cap's selection (a histogram of rank buckets, then the bucket that holds the last kept
+    rank): on a frame of textures whose cells' ranks fill many buckets, repeat exactly across
+    thousands of cells (solid areas: density 1, ring 1) and go below zero (compact: a sparse window in
+    a dense ring), caps that cut at several places keep the reference's cells, ties by index."""
+    rng = np.random.default_rng(int(share * 1000))
+    h, w = 150, 200
+    m = np.zeros((h, w), np.uint8)
+    m[:, :70] = np.where(rng.random((h, 70)) < 0.4, 255, 0)  # random texture: ranks in many buckets
+    m[20:130, 80:140] = 255                                 # solid: thousands of equal ranks
+    ring = np.full((60, 50), 255, np.uint8)
+    ring[20:40, 15:35] = np.where(rng.random((20, 20)) < 0.15, 255, 0)  # a sparse hole in a dense ring
+    m[40:100, 145:195] = ring
+    full = native.candidate_bands(m, 4, 30, 0.05)
+    cells = sum(int((mk[::g, ::g] > 0).sum()) for _, _, g, mk in full)
+    cap = share * sum(ref.band_cell_windows(lo, hi, g, 12, 1.2) * int((mk[::g, ::g] > 0).sum()) for lo, hi, g, mk in full)
+    a = native.candidate_bands(m, 4, 30, 0.05, 12, 1.2, cap, rank)
+    b = ref.candidate_bands(m, 4, 30, 0.05, 12, 1.2, cap, rank)
+    for x, y in zip(a, b):
+        np.testing.assert_array_equal(x[3], y[3])
+    kept = sum(int((mk[::g, ::g] > 0).sum()) for _, _, g, mk in a)
+    assert 0 < kept < cells
+
+
 def test_the_cap_keeps_compact_cells_before_dense_areas() -> None:
     """Under the cap with rank "compact", a ball-sized square clear around it outranks an area as dense
     inside as around (a crowd, a shirt, a wide line), even where the area's cells come first in

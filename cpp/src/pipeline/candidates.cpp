@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -33,6 +34,15 @@ std::unique_ptr<uint32_t[]> mask_integral(const cv::Mat& m) {
 
 // The most entries of a band's two rank tables (below): bands of windows up to 18 pixels wide.
 constexpr long kMaxRankTable = 1024;
+
+// Buckets of a cell's rank in [-1, 1] (a density, or a density minus a ring's) for the budget's
+// selection: non-decreasing in the rank (a higher bucket holds only higher ranks), NaN in bucket 0.
+constexpr int kRankBuckets = 2048;
+inline uint16_t rank_bucket(double rank) {
+    const double u = (rank + 1.0) * (kRankBuckets / 2);
+    if (!(u > 0.0)) return 0;
+    return static_cast<uint16_t>(u >= kRankBuckets - 1 ? kRankBuckets - 1 : static_cast<int>(u));
+}
 
 }  // namespace
 
@@ -68,7 +78,9 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
     // each band's dense cells, in buffers this thread keeps between calls (grown anew for every
     // frame, they were copied about twice over on the way)
     thread_local std::vector<std::vector<Cell>> dense;
-    thread_local std::vector<double> inner_rank, ring_rank;
+    thread_local std::vector<double> inner_rank, ring_rank, ranks;
+    thread_local std::vector<uint32_t> hist;
+    thread_local std::vector<uint16_t> slot;
     size_t nbands = 0;
     for (long s = min_size; s <= max_size; s *= 2) {
         CandidateBand b;
@@ -218,12 +230,52 @@ std::vector<CandidateBand> candidate_bands(const cv::Mat& cand, int min_size, in
             const size_t keep = static_cast<size_t>(std::floor(share / cost[k] + 1e-9));
             std::vector<Cell>& cells = dense[k];
             if (keep >= cells.size()) continue;
-            // the first `keep` by rank, descending, ties by index (the order a stable sort gives);
-            // which cells are kept is all that matters, not their order
-            std::nth_element(cells.begin(), cells.begin() + static_cast<long>(keep), cells.end(), [](const Cell& a, const Cell& b) {
-                return a.rank != b.rank ? a.rank > b.rank : a.index < b.index;
-            });
-            cells.resize(keep);
+            if (keep == 0) {
+                cells.clear();
+                continue;
+            }
+            // the first `keep` by rank, descending, ties by index (the order a stable sort gives). A
+            // selection of the cells by rank and index took an eighth of a 1920x1080 frame's time, one of
+            // the ranks alone still half of that, in mispredicted branches; so: a histogram of the ranks'
+            // buckets finds the bucket that holds the keep-th largest rank, a selection among that
+            // bucket's ranks finds the rank itself, and one pass keeps every cell above it and the first
+            // of those at it, in the cells' own order (which is the index's), all without a branch per cell
+            std::vector<uint16_t>& where = slot;  // the thread_local buffers looked up once, not per cell
+            std::vector<uint32_t>& count = hist;
+            std::vector<double>& pick = ranks;
+            where.resize(cells.size());
+            // four histograms, cell c counted in the (c % 4)-th: neighbouring cells mostly share a
+            // bucket, and one histogram's increments waited on each other
+            count.assign(4 * kRankBuckets, 0);
+            uint16_t* w = where.data();
+            uint32_t* h = count.data();
+            for (size_t c = 0; c < cells.size(); ++c) ++h[(c & 3) * kRankBuckets + (w[c] = rank_bucket(cells[c].rank))];
+            for (int q = 0; q < kRankBuckets; ++q) h[q] += h[kRankBuckets + q] + h[2 * kRankBuckets + q] + h[3 * kRankBuckets + q];
+            size_t above = 0;  // cells in buckets above the one found
+            int top = kRankBuckets - 1;
+            while (above + count[static_cast<size_t>(top)] < keep) above += count[static_cast<size_t>(top--)];
+            // the bucket's ranks, without a branch: every cell writes at the next free place (a place
+            // past the last, once the bucket's ranks are in, is dropped after) and only the bucket's move on
+            const size_t in_top = count[static_cast<size_t>(top)];
+            pick.resize(in_top + 1);
+            for (size_t c = 0, m = 0; c < cells.size(); ++c) {
+                pick[m] = cells[c].rank;
+                m += w[c] == top;
+            }
+            pick.pop_back();
+            const size_t need = keep - above;  // 1..pick.size()
+            std::nth_element(pick.begin(), pick.begin() + static_cast<long>(need - 1), pick.end(), std::greater<double>());
+            const double last = pick[need - 1];
+            size_t ties = need;  // cells at that rank still to keep: need minus the bucket's ranks above it
+            for (size_t c = 0; c + 1 < need; ++c) ties -= pick[c] > last;
+            size_t kept = 0;
+            for (const Cell& c : cells) {
+                const bool tie = (c.rank == last) & (ties > 0);
+                ties -= tie;
+                cells[kept] = c;
+                kept += (c.rank > last) | tie;
+            }
+            cells.resize(kept);
         }
     }
     for (size_t k = 0; k < out.size(); ++k) {  // one mask value per grid cell
