@@ -110,22 +110,29 @@ inline int sure_verdict(__m256 acc, const Stage& st, int lanes) {
     return ((lo | hi) & lanes) == lanes ? lo : -1;
 }
 
-// The feature values read from one record per stump; with TILTED false the model has no tilted feature.
+// One stump's leaf for eight windows, its feature value computed as in the scalar kernel (THIRD: the
+// feature has a third rectangle); with TILTED false the model has no tilted feature.
+template <int STEP, bool TILTED, bool THIRD>
+inline __m256 stump_leaf8(const HaarStump& f, const LevelBuffers& b, long at, __m256 vnf) {
+    const int32_t* p = (TILTED && f.tilted ? b.tilted : b.sum) + at;
+    __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
+                             _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
+    if constexpr (THIRD) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
+    v = _mm256_mul_ps(v, vnf);
+    const __m256 lt = _mm256_cmp_ps(v, _mm256_set1_ps(f.threshold), _CMP_LT_OQ);
+    return _mm256_blendv_ps(_mm256_set1_ps(f.right), _mm256_set1_ps(f.left), lt);
+}
+
+// The leaves are read from one record per stump, each stage's stumps of two rectangles first
+// (Evaluator::haar_stumps), so the loops have no branch per stump. The order of a float sum does not
+// matter to the band of doubt, which bounds the error of any order (sure_bounds in cascade.cpp).
 template <int STEP, bool TILTED>
 int haar_stump_stage_float(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf, int lanes) {
     const HaarStump* sp = &e.haar_stumps[static_cast<size_t>(st.first_tree)];
-    const int32_t* upright = b.sum + at;
+    const int two = e.two_rect_stumps[static_cast<size_t>(&st - e.m->stages.data())];
     __m256 acc = _mm256_setzero_ps();
-    for (int t = 0; t < st.ntrees; ++t) {
-        const HaarStump& f = sp[t];
-        const int32_t* p = TILTED && f.tilted ? b.tilted + at : upright;
-        __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(f.weight[0]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[0]))),
-                                 _mm256_mul_ps(_mm256_set1_ps(f.weight[1]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[1]))));
-        if (f.third) v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(f.weight[2]), _mm256_cvtepi32_ps(rect8<STEP>(p, f.ofs[2]))));
-        v = _mm256_mul_ps(v, vnf);
-        const __m256 lt = _mm256_cmp_ps(v, _mm256_set1_ps(f.threshold), _CMP_LT_OQ);
-        acc = _mm256_add_ps(acc, _mm256_blendv_ps(_mm256_set1_ps(f.right), _mm256_set1_ps(f.left), lt));
-    }
+    for (int t = 0; t < two; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, false>(sp[t], b, at, vnf));
+    for (int t = two; t < st.ntrees; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, true>(sp[t], b, at, vnf));
     const int sure = sure_verdict(acc, st, lanes);
     return sure >= 0 ? sure : haar_stump_stage_exact<STEP>(e, st, b, at, vnf);
 }

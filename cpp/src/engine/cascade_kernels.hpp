@@ -48,12 +48,13 @@ struct Tree {
     int num_nodes;
 };
 
-// A stump with its Haar feature, in one record for the vector kernels (one read per weak classifier).
+// A stump with its Haar feature, in one record for the vector kernels (one read per weak classifier;
+// whether the feature has a third rectangle is where the record lies, Evaluator::haar_stumps).
 struct HaarStump {
     int ofs[3][4];
     float weight[3];
     float threshold, left, right;
-    bool tilted, third;
+    bool tilted;
 };
 
 // Trees of at most this many nodes have a vector kernel (all nodes evaluated for eight windows).
@@ -96,7 +97,11 @@ struct Evaluator {
     int stride = 0;
     int half = 0;
     std::vector<HaarFeature> haar;
-    std::vector<HaarStump> haar_stumps;  // per stump of a Haar stump model, in the model's order
+    // Per stump of a Haar stump model, stage by stage (each stage's at its first_tree): its stumps of
+    // two rectangles first, then those of three (two_rect_stumps[s] of stage s are of two), each kind in
+    // the model's order. Only the float sums read them; the double sums keep the model's order.
+    std::vector<HaarStump> haar_stumps;
+    std::vector<int> two_rect_stumps;
     std::vector<LbpFeature> lbp;
     int norm_ofs[4] = {0, 0, 0, 0};   // inner window (1, 1, W-2, H-2)
     double area = 0;

@@ -38,18 +38,28 @@ Evaluator::Evaluator(const Model& model, int stride_elems, int half_elems) : m(&
             hf.third = hf.weight[2] != 0.0f;
         }
         if (model.stumps) {
-            haar_stumps.reserve(model.stump.size());
-            for (const Stump& sp : model.stump) {
-                const HaarFeature& f = haar[static_cast<size_t>(sp.feature)];
-                HaarStump r{};
-                std::copy(&f.ofs[0][0], &f.ofs[0][0] + 12, &r.ofs[0][0]);
-                std::copy(f.weight, f.weight + 3, r.weight);
-                r.threshold = sp.threshold;
-                r.left = sp.left;
-                r.right = sp.right;
-                r.tilted = f.tilted;
-                r.third = f.third;
-                haar_stumps.push_back(r);
+            // Each stage's stumps of two rectangles first, then those of three, each kind in the
+            // model's order: the float kernel runs one loop per kind, with no branch per stump.
+            haar_stumps.resize(model.stump.size());
+            two_rect_stumps.reserve(model.stages.size());
+            for (const Stage& st : model.stages) {
+                size_t k = static_cast<size_t>(st.first_tree);
+                for (const bool third : {false, true}) {
+                    for (int t = st.first_tree; t < st.first_tree + st.ntrees; ++t) {
+                        const Stump& sp = model.stump[static_cast<size_t>(t)];
+                        const HaarFeature& f = haar[static_cast<size_t>(sp.feature)];
+                        if (f.third != third) continue;
+                        HaarStump r{};
+                        std::copy(&f.ofs[0][0], &f.ofs[0][0] + 12, &r.ofs[0][0]);
+                        std::copy(f.weight, f.weight + 3, r.weight);
+                        r.threshold = sp.threshold;
+                        r.left = sp.left;
+                        r.right = sp.right;
+                        r.tilted = f.tilted;
+                        haar_stumps[k++] = r;
+                    }
+                    if (!third) two_rect_stumps.push_back(static_cast<int>(k) - st.first_tree);
+                }
             }
         }
         const int W = model.W, H = model.H;
