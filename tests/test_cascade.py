@@ -267,6 +267,39 @@ def test_stage_sums_exact_where_float_rounding_decides(name: str, tmp_path: Path
         assert results[0][0] == rect_set(cv2.CascadeClassifier(str(tmp_path / "rounding.xml")).detectMultiScale(g, 1.1, 0))
 
 
+def reweighted_cascade(src: str, dst: Path, nstages: int, scale: float) -> str:
+    """``src`` cut after ``nstages`` stages, every rectangle weight times ``scale``."""
+    import xml.etree.ElementTree as ET
+
+    tree = ET.parse(truncate_cascade(src, dst, nstages))
+    for rect in tree.getroot().iter("rects"):
+        for r in rect:
+            v = r.text.split()
+            r.text = " ".join(v[:4] + [repr(float(v[4]) * scale)])
+    tree.write(dst, xml_declaration=True, encoding="utf-8")
+    return str(dst)
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.5, -1.0, 5.0])
+def test_features_summed_in_int32_equal_the_float_rule(scale: float, tmp_path: Path) -> None:
+    """The vector kernels compute a stump's Haar feature in int32 where its weights are integers and
+    no weighted sum reaches 2^24 (cascade_kernels.hpp, IntStump). The bundled `msl` cascade's
+    BASIC features (x2/y2, x3/y3, x4/y4, x2_y2) take that path as they are; weights times 0.5 (not
+    integers), times -1 (x2_y2 then matches no shape) and times 5 (integers past the shapes'
+    coefficients) each send some or all of them down the float path. Every variant, cut after three
+    stages so that thousands of windows reach the later stumps, gives the scalar kernel's windows at
+    the best SIMD level and, where cv2 has a CascadeClassifier, OpenCV's."""
+    src = str(Path(an.__file__).parent / "models" / "msl" / "cascade.xml")
+    path = reweighted_cascade(src, tmp_path / "w.xml", 3, scale)
+    ours = an.CascadeClassifier(path)
+    g = scaled(to_gray(photos()["robocup_msl/20190606_r2_cam0_20190606_204236.jpg"]), 400)
+    results = at_each_simd_level(ours, g)
+    assert results[0] == results[1]
+    assert len(results[0][0]) > 200
+    if HAS_CV2_CASCADE:
+        assert results[0][0] == rect_set(cv2.CascadeClassifier(path).detectMultiScale(g, 1.1, 0))
+
+
 @pytest.mark.parametrize("nodes", [3, 7, 8, 12, 32, 33])
 def test_deep_haar_trees(nodes: int, tmp_path: Path) -> None:
     """Trees of every size class of the vector walk (leaves permuted below 8 nodes, gathered from 8,

@@ -13,6 +13,7 @@
 #include <deque>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <map>
@@ -21,6 +22,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 
 #include "ahcc/engine/cpu_features.hpp"
@@ -94,6 +96,62 @@ void sure_bounds(detail::Stage& st, const detail::Stump* sp) {
     st.sure_below = flo;
     st.sure_above = fhi;
     st.float_sum = true;
+}
+
+// Feature f's terms for the int32 kernels (detail::IntTerms): its rectangles' corners with their
+// weights, corners shared by two rectangles merged, sorted by |coefficient| and sign into one of the
+// shapes of detail::kIntShape. None (shape -1) where the feature is tilted, a weight is not an
+// integer, a weighted rectangle sum or their total could reach 2^24 in magnitude (so that a float
+// operation could round), or the merged terms match no shape.
+detail::IntTerms int_terms(const Model& m, size_t f) {
+    detail::IntTerms out;
+    if (m.tilted[f]) return out;
+    const int nrect = m.weights[f * 3 + 2] != 0.0f ? 3 : 2;
+    struct Term {
+        int x, y, c;
+    };
+    std::vector<Term> terms;
+    double bound = 0.0;
+    for (int r = 0; r < nrect; ++r) {
+        const float w = m.weights[f * 3 + static_cast<size_t>(r)];
+        if (!(std::fabs(w) <= 16.0f) || w != std::trunc(w)) return out;
+        const int* q = &m.rects[f * 12 + static_cast<size_t>(r) * 4];
+        bound += std::fabs(static_cast<double>(w)) * 255.0 * static_cast<double>(q[2]) * static_cast<double>(q[3]);
+        const int c = static_cast<int>(w);
+        const Term corner[4] = {{q[0], q[1], c}, {q[0] + q[2], q[1], -c}, {q[0], q[1] + q[3], -c}, {q[0] + q[2], q[1] + q[3], c}};
+        for (const Term& t : corner) {
+            auto it = std::find_if(terms.begin(), terms.end(), [&t](const Term& u) { return u.x == t.x && u.y == t.y; });
+            if (it == terms.end()) {
+                terms.push_back(t);
+            } else {
+                it->c += t.c;
+            }
+        }
+    }
+    if (!(bound < 16777216.0)) return out;
+    int pos[4] = {0, 0, 0, 0}, neg[4] = {0, 0, 0, 0};
+    for (const Term& t : terms) {
+        const int a = std::abs(t.c);
+        if (a == 0) continue;
+        if (a > 4) return out;
+        ++(t.c > 0 ? pos : neg)[a - 1];
+    }
+    for (int i = 0; i < detail::kIntShapes; ++i) {
+        const detail::IntShape& sh = detail::kIntShape[i];
+        if (!std::equal(pos, pos + 4, sh.pos) || !std::equal(neg, neg + 4, sh.neg)) continue;
+        int k = 0;
+        for (int a = 1; a <= 4; ++a)
+            for (const int sign : {1, -1})
+                for (const Term& t : terms)
+                    if (t.c == sign * a) {
+                        out.x[k] = t.x;
+                        out.y[k] = t.y;
+                        ++k;
+                    }
+        out.shape = i;
+        return out;
+    }
+    return out;
 }
 
 Model prepare(CascadeData d) {
@@ -185,6 +243,10 @@ Model prepare(CascadeData d) {
     m.rects = std::move(d.rects);
     m.weights = std::move(d.weights);
     m.tilted = std::move(d.tilted);
+    if (!lbp) {
+        m.int_terms.resize(nfeat);
+        for (size_t f = 0; f < nfeat; ++f) m.int_terms[f] = int_terms(m, f);
+    }
     return m;
 }
 

@@ -123,16 +123,64 @@ inline __m256 stump_leaf8(const HaarStump& f, const LevelBuffers& b, long at, __
     return _mm256_blendv_ps(_mm256_set1_ps(f.right), _mm256_set1_ps(f.left), lt);
 }
 
-// The leaves are read from one record per stump, each stage's stumps of two rectangles first
-// (Evaluator::haar_stumps), so the loops have no branch per stump. The order of a float sum does not
-// matter to the band of doubt, which bounds the error of any order (sure_bounds in cascade.cpp).
+// Sum of the eight-lane loads at p + o[0..P-1] minus those at p + o[P..P+N-1].
+template <int STEP, int P, int N>
+inline __m256i signed_sum8(const int32_t* p, const int* o) {
+    __m256i s = _mm256_setzero_si256();
+    for (int k = 0; k < P; ++k) s = _mm256_add_epi32(s, load8<STEP>(p + o[k]));
+    for (int k = P; k < P + N; ++k) s = _mm256_sub_epi32(s, load8<STEP>(p + o[k]));
+    return s;
+}
+
+// One int32 stump's leaf for eight windows (IntStump, shape SHAPE): its terms summed by coefficient,
+// each distinct corner read once; the integer is the float feature value before normalisation.
+template <int STEP, int SHAPE>
+inline __m256 int_leaf8(const IntStump& f, const int32_t* p, __m256 vnf) {
+    constexpr IntShape sh = kIntShape[SHAPE];
+    const int* o = f.ofs;
+    __m256i v = signed_sum8<STEP, sh.pos[0], sh.neg[0]>(p, o);
+    o += sh.pos[0] + sh.neg[0];
+    if constexpr (sh.pos[1] + sh.neg[1] > 0) {
+        v = _mm256_add_epi32(v, _mm256_slli_epi32(signed_sum8<STEP, sh.pos[1], sh.neg[1]>(p, o), 1));
+        o += sh.pos[1] + sh.neg[1];
+    }
+    if constexpr (sh.pos[2] + sh.neg[2] > 0) {
+        const __m256i t = signed_sum8<STEP, sh.pos[2], sh.neg[2]>(p, o);
+        v = _mm256_add_epi32(v, _mm256_add_epi32(t, _mm256_slli_epi32(t, 1)));
+        o += sh.pos[2] + sh.neg[2];
+    }
+    if constexpr (sh.pos[3] + sh.neg[3] > 0) v = _mm256_add_epi32(v, _mm256_slli_epi32(signed_sum8<STEP, sh.pos[3], sh.neg[3]>(p, o), 2));
+    const __m256 x = _mm256_mul_ps(_mm256_cvtepi32_ps(v), vnf);
+    const __m256 lt = _mm256_cmp_ps(x, _mm256_set1_ps(f.threshold), _CMP_LT_OQ);
+    return _mm256_blendv_ps(_mm256_set1_ps(f.right), _mm256_set1_ps(f.left), lt);
+}
+
+template <int STEP, int SHAPE>
+inline __m256 int_stumps8(const IntStump* sp, int n, const int32_t* p, __m256 vnf, __m256 acc) {
+    for (int t = 0; t < n; ++t) acc = _mm256_add_ps(acc, int_leaf8<STEP, SHAPE>(sp[t], p, vnf));
+    return acc;
+}
+
+// The stumps are read from one record each, kind by kind (Evaluator::stump_layouts: the int32 shapes,
+// then the other stumps of two rectangles, then those of three), so the loops have no branch per
+// stump. The order of a float sum does not matter to the band of doubt, which bounds the error of any
+// order (sure_bounds in cascade.cpp).
 template <int STEP, bool TILTED>
 int haar_stump_stage_float(const Evaluator& e, const Stage& st, const LevelBuffers& b, long at, __m256 vnf, int lanes) {
-    const HaarStump* sp = &e.haar_stumps[static_cast<size_t>(st.first_tree)];
-    const int two = e.two_rect_stumps[static_cast<size_t>(&st - e.m->stages.data())];
+    const StumpLayout& L = e.stump_layouts[static_cast<size_t>(&st - e.m->stages.data())];
+    const IntStump* ip = e.int_stumps.data() + L.first_int;
+    const int32_t* p = b.sum + at;
     __m256 acc = _mm256_setzero_ps();
-    for (int t = 0; t < two; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, false>(sp[t], b, at, vnf));
-    for (int t = two; t < st.ntrees; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, true>(sp[t], b, at, vnf));
+    acc = int_stumps8<STEP, 0>(ip, L.int_count[0], p, vnf, acc);
+    ip += L.int_count[0];
+    acc = int_stumps8<STEP, 1>(ip, L.int_count[1], p, vnf, acc);
+    ip += L.int_count[1];
+    acc = int_stumps8<STEP, 2>(ip, L.int_count[2], p, vnf, acc);
+    ip += L.int_count[2];
+    acc = int_stumps8<STEP, 3>(ip, L.int_count[3], p, vnf, acc);
+    const HaarStump* sp = e.haar_stumps.data() + L.first_generic;
+    for (int t = 0; t < L.two; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, false>(sp[t], b, at, vnf));
+    for (int t = L.two; t < L.two + L.three; ++t) acc = _mm256_add_ps(acc, stump_leaf8<STEP, TILTED, true>(sp[t], b, at, vnf));
     const int sure = sure_verdict(acc, st, lanes);
     return sure >= 0 ? sure : haar_stump_stage_exact<STEP>(e, st, b, at, vnf);
 }

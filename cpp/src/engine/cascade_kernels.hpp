@@ -57,6 +57,46 @@ struct HaarStump {
     bool tilted;
 };
 
+// A stump whose feature the vector kernels compute in int32 (Evaluator::int_stumps): where a Haar
+// feature's weights are integers and every rectangle sum times its weight, and their total, stays
+// below 2^24 in magnitude, each float operation of w0 * float(S0) + w1 * float(S1) [+ w2 * float(S2)]
+// is exact, so the feature's value before normalisation is the integer sum_k c_k I(o_k) over its
+// distinct rectangle corners (shared corners merged). Its terms are stored by |c_k| (1, 2, 3, 4) and
+// sign, positive first: IntShape gives how many of each, so a kernel per shape reads each distinct
+// corner once and multiplies by shifts. Not for tilted features.
+struct IntShape {
+    int pos[4], neg[4];    // terms with c_k = +(i + 1) and -(i + 1)
+};
+constexpr int kIntShapes = 4;
+constexpr IntShape kIntShape[kIntShapes] = {
+    {{2, 1, 0, 0}, {2, 1, 0, 0}},  // two rectangles, weights -1 and 2, two corners shared (x2, y2)
+    {{2, 0, 2, 0}, {2, 0, 2, 0}},  // two rectangles, weights -1 and 3, none shared (x3, y3)
+    {{2, 2, 0, 0}, {2, 2, 0, 0}},  // two rectangles, weights -1 and 2, none shared (x4, y4)
+    {{4, 0, 0, 1}, {0, 4, 0, 0}},  // three rectangles, weights -1, 2 and 2 on a 3 x 3 grid (x2_y2)
+};
+constexpr int kIntTerms = 9;
+
+// A feature's int32 terms in window coordinates (Model::int_terms): shape -1 where it has none.
+struct IntTerms {
+    int shape = -1;
+    int x[kIntTerms] = {}, y[kIntTerms] = {};
+};
+
+struct IntStump {
+    int ofs[kIntTerms];
+    float threshold, left, right;
+};
+
+// One stage's stumps as the float kernels read them: int_count[i] stumps of shape i from int_stumps
+// (shape by shape, from first_int), then from haar_stumps (from first_generic) `two` stumps of two
+// rectangles and `three` of three. Each kind keeps the model's order.
+struct StumpLayout {
+    int first_int = 0;
+    int int_count[kIntShapes] = {0, 0, 0, 0};
+    int first_generic = 0;
+    int two = 0, three = 0;
+};
+
 // Trees of at most this many nodes have a vector kernel (all nodes evaluated for eight windows).
 constexpr int kMaxVectorTreeNodes = 32;
 
@@ -85,6 +125,7 @@ struct Model {
     std::vector<int> rects;    // as CascadeData
     std::vector<float> weights;
     std::vector<uint8_t> tilted;
+    std::vector<IntTerms> int_terms;  // per Haar feature
     int num_features = 0;
 };
 
@@ -97,11 +138,12 @@ struct Evaluator {
     int stride = 0;
     int half = 0;
     std::vector<HaarFeature> haar;
-    // Per stump of a Haar stump model, stage by stage (each stage's at its first_tree): its stumps of
-    // two rectangles first, then those of three (two_rect_stumps[s] of stage s are of two), each kind in
-    // the model's order. Only the float sums read them; the double sums keep the model's order.
+    // The stumps of a Haar stump model for the float sums, stage by stage (stump_layouts[s] says where
+    // stage s's are): those whose features are computed in int32, then the others. Only the float sums
+    // read them; the double sums keep the model's order.
+    std::vector<IntStump> int_stumps;
     std::vector<HaarStump> haar_stumps;
-    std::vector<int> two_rect_stumps;
+    std::vector<StumpLayout> stump_layouts;
     std::vector<LbpFeature> lbp;
     int norm_ofs[4] = {0, 0, 0, 0};   // inner window (1, 1, W-2, H-2)
     double area = 0;

@@ -5,6 +5,7 @@
 // stage sums accumulate float leaves in double; a node goes left when value < threshold.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "cascade_kernels.hpp"
 
@@ -38,17 +39,37 @@ Evaluator::Evaluator(const Model& model, int stride_elems, int half_elems) : m(&
             hf.third = hf.weight[2] != 0.0f;
         }
         if (model.stumps) {
-            // Each stage's stumps of two rectangles first, then those of three, each kind in the
-            // model's order: the float kernel runs one loop per kind, with no branch per stump.
-            haar_stumps.resize(model.stump.size());
-            two_rect_stumps.reserve(model.stages.size());
+            // Per stage: the stumps computed in int32, shape by shape, then the others, those of two
+            // rectangles before those of three; each kind in the model's order. The float kernels run
+            // one loop per kind, with no branch per stump.
+            haar_stumps.reserve(model.stump.size());
+            stump_layouts.reserve(model.stages.size());
+            std::vector<int> shape(model.stump.size());
+            std::vector<IntStump> as_int(model.stump.size());
+            for (size_t t = 0; t < model.stump.size(); ++t) {
+                const Stump& sp = model.stump[t];
+                const IntTerms& it = model.int_terms[static_cast<size_t>(sp.feature)];
+                shape[t] = it.shape;
+                for (int k = 0; k < kIntTerms; ++k) as_int[t].ofs[k] = it.shape >= 0 ? at(it.x[k], it.y[k]) : 0;
+                as_int[t].threshold = sp.threshold;
+                as_int[t].left = sp.left;
+                as_int[t].right = sp.right;
+            }
             for (const Stage& st : model.stages) {
-                size_t k = static_cast<size_t>(st.first_tree);
+                StumpLayout L;
+                L.first_int = static_cast<int>(int_stumps.size());
+                for (int i = 0; i < kIntShapes; ++i)
+                    for (int t = st.first_tree; t < st.first_tree + st.ntrees; ++t)
+                        if (shape[static_cast<size_t>(t)] == i) {
+                            int_stumps.push_back(as_int[static_cast<size_t>(t)]);
+                            ++L.int_count[i];
+                        }
+                L.first_generic = static_cast<int>(haar_stumps.size());
                 for (const bool third : {false, true}) {
                     for (int t = st.first_tree; t < st.first_tree + st.ntrees; ++t) {
                         const Stump& sp = model.stump[static_cast<size_t>(t)];
                         const HaarFeature& f = haar[static_cast<size_t>(sp.feature)];
-                        if (f.third != third) continue;
+                        if (shape[static_cast<size_t>(t)] >= 0 || f.third != third) continue;
                         HaarStump r{};
                         std::copy(&f.ofs[0][0], &f.ofs[0][0] + 12, &r.ofs[0][0]);
                         std::copy(f.weight, f.weight + 3, r.weight);
@@ -56,10 +77,11 @@ Evaluator::Evaluator(const Model& model, int stride_elems, int half_elems) : m(&
                         r.left = sp.left;
                         r.right = sp.right;
                         r.tilted = f.tilted;
-                        haar_stumps[k++] = r;
+                        haar_stumps.push_back(r);
+                        ++(third ? L.three : L.two);
                     }
-                    if (!third) two_rect_stumps.push_back(static_cast<int>(k) - st.first_tree);
                 }
+                stump_layouts.push_back(L);
             }
         }
         const int W = model.W, H = model.H;
